@@ -1,0 +1,116 @@
+cmake_minimum_required(VERSION 3.18)
+project(shockbench LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+# All dependencies come from Debian's packages (scripts/install-deps); README says why each is here.
+find_package(fmt REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(GTest REQUIRED)
+find_package(OpenMP REQUIRED)
+find_library(GMSH_LIBRARY NAMES gmsh REQUIRED)
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+
+add_compile_options(-Wall -Wextra)
+
+# ---- workbench: units, cards, cases, geometry, references, analysis, output -------------------
+file(GLOB WORKBENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/workbench/*.cpp)
+add_library(sb_workbench STATIC ${WORKBENCH_SOURCES})
+target_include_directories(sb_workbench PUBLIC ${PROJECT_SOURCE_DIR} ${GMSH_INCLUDE_DIR})
+target_link_libraries(sb_workbench PUBLIC fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
+                                           ${GMSH_LIBRARY}
+                                           OpenMP::OpenMP_CXX)
+target_compile_definitions(sb_workbench PUBLIC SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# VTK writes the VTU/PVD field output (workbench/vtk_output.cpp; tests read it back with VTK).
+target_link_libraries(sb_workbench PUBLIC VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+
+# ---- lattice: the DLSM (no deal.II here) ------------------------------------------------------
+file(GLOB LATTICE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lattice/*.cpp)
+if(LATTICE_SOURCES)
+  add_library(sb_lattice STATIC ${LATTICE_SOURCES})
+  target_link_libraries(sb_lattice PUBLIC sb_workbench Eigen3::Eigen)
+  target_compile_options(sb_lattice PRIVATE -march=x86-64-v2)
+endif()
+
+# ---- continuum: explicit deal.II model --------------------------------------------------------
+file(GLOB CONTINUUM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/continuum/*.cpp)
+if(CONTINUUM_SOURCES)
+  find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+  # deal_ii_setup_target() uses the plain target_link_libraries signature; an interface target
+  # with the same include directories and library keeps every target on the keyword signature.
+  if(NOT TARGET ${DEAL_II_TARGET_RELEASE})
+    include(${DEAL_II_TARGET_CONFIG}) # deal.II defines its imported targets lazily
+  endif()
+  add_library(sb_dealii INTERFACE)
+  target_compile_definitions(sb_dealii INTERFACE ${DEAL_II_USER_DEFINITIONS})
+  target_include_directories(sb_dealii SYSTEM INTERFACE ${DEAL_II_INCLUDE_DIRS})
+  target_link_libraries(sb_dealii INTERFACE ${DEAL_II_TARGET_RELEASE})
+  add_library(sb_continuum STATIC ${CONTINUUM_SOURCES})
+  target_link_libraries(sb_continuum PUBLIC sb_workbench sb_dealii)
+endif()
+
+# ---- the CLI ------------------------------------------------------------------------------------
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/workbench/cli/*.cpp)
+add_executable(shockbench ${CLI_SOURCES})
+target_link_libraries(shockbench PRIVATE sb_workbench CLI11::CLI11)
+if(TARGET sb_lattice AND EXISTS ${PROJECT_SOURCE_DIR}/lattice/lattice_run.hpp)
+  target_link_libraries(shockbench PRIVATE sb_lattice)
+  target_compile_definitions(shockbench PRIVATE SB_HAVE_LATTICE=1)
+endif()
+if(TARGET sb_continuum AND EXISTS ${PROJECT_SOURCE_DIR}/continuum/continuum_run.hpp)
+  target_link_libraries(shockbench PRIVATE sb_continuum)
+  target_compile_definitions(shockbench PRIVATE SB_HAVE_CONTINUUM=1)
+endif()
+set_target_properties(shockbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# ---- tests --------------------------------------------------------------------------------------
+enable_testing()
+include(GoogleTest)
+function(sb_test_suite name dir)
+  file(GLOB SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${dir}/*.cpp)
+  if(SOURCES)
+    add_executable(${name} ${SOURCES})
+    target_link_libraries(${name} PRIVATE GTest::gtest_main ${ARGN})
+    target_compile_definitions(${name} PRIVATE SB_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1200)
+  endif()
+endfunction()
+sb_test_suite(tests_workbench workbench sb_workbench)
+if(TARGET sb_lattice)
+  sb_test_suite(tests_lattice lattice sb_lattice)
+endif()
+if(TARGET sb_continuum)
+  sb_test_suite(tests_continuum continuum sb_continuum)
+endif()
+# CLI tests run the real executable (error text, output contract).
+file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/cli/*.cpp)
+if(CLI_TESTS)
+  sb_test_suite(tests_cli cli sb_workbench)
+  add_dependencies(tests_cli shockbench)
+endif()
+
+# ---- benchmarks ---------------------------------------------------------------------------------
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+foreach(src ${BENCH_SOURCES})
+  get_filename_component(bname ${src} NAME_WE)
+  add_executable(${bname} ${src})
+  target_link_libraries(${bname} PRIVATE sb_workbench)
+  if(TARGET sb_lattice)
+    target_link_libraries(${bname} PRIVATE sb_lattice)
+  endif()
+  if(bname MATCHES "^continuum_" AND TARGET sb_continuum)
+    target_link_libraries(${bname} PRIVATE sb_continuum)
+  endif()
+  set_target_properties(${bname} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+endforeach()

@@ -1,0 +1,107 @@
+// The shockbench executable: exit codes, the one-line error text, and the output contract of
+// `analytic` (exact plateau and arrival against hand values).
+#include "workbench/gauge_record.hpp"
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+const fs::path root = SB_SOURCE_DIR;
+const fs::path exe = fs::path(SB_BINARY_DIR) / "shockbench";
+
+struct Result {
+  int code;
+  std::string out; // stdout and stderr together
+};
+
+Result shockbench(const std::string& args) {
+  const std::string cmd = exe.string() + " " + args + " 2>&1";
+  Result r{0, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), p))
+    r.out += buf.data();
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+const std::string bar = (root / "cases/verification/confined_bar.toml").string();
+} // namespace
+
+TEST(Cli, CheckPassesOnEveryShippedCase) {
+  for (const auto& e : fs::recursive_directory_iterator(root / "cases")) {
+    if (e.path().extension() != ".toml" || e.path().parent_path().filename() == "materials")
+      continue;
+    const Result r = shockbench("check " + e.path().string());
+    EXPECT_EQ(r.code, 0) << e.path() << "\n" << r.out;
+    EXPECT_NE(r.out.find("ok\n"), std::string::npos) << r.out;
+  }
+}
+
+TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
+  struct Bad {
+    std::string args, fragment;
+  };
+  const std::vector<Bad> bad = {
+      {"check " + bar + " --set impact.velocity='385 GPa'",
+       "expected velocity (m/s), got stress (Pa)"},
+      {"check " + bar + " --set impact.velocty=3", "did you mean 'impact.velocity'"},
+      {"check " + bar + " --set gauges.gauge1.radius='9 mm'", "the gauge disk leaves the body"},
+      {"check " + bar + " --set gauges.gauge1.surface=nowhere", "has no such physical surface"},
+      {"check " + bar + " --set geometry.parameters.widht='5 mm'", "defines no such constant"},
+      {"check /nonexistent/case.toml", "case file not found"},
+      {"run " + bar + " --method magic --out /tmp/sb_never", "--method 'magic': expected"},
+  };
+  for (const auto& b : bad) {
+    const Result r = shockbench(b.args);
+    EXPECT_EQ(r.code, 2) << b.args << "\n" << r.out;
+    EXPECT_NE(r.out.find(b.fragment), std::string::npos) << b.args << "\n" << r.out;
+    // One line: the message and its newline, nothing else (no stack dump).
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  }
+}
+
+TEST(Cli, AnalyticMatchesHandValues) {
+  const fs::path out = fs::temp_directory_path() / "sb_cli_analytic";
+  fs::remove_all(out);
+  const Result r = shockbench("analytic " + bar + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream in(out / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  // Hand values: Z_Cu = 8930 x 4506, Z_marble = 2680 x 4072, Z_PMMA = 1187 x 2759;
+  // sigma = v Z1 Z2 / (Z1 + Z2) = 3.30 GPa; into PMMA x 2 Z_P / (Z_m + Z_P) = 1.53 GPa.
+  // Tolerance: the hand values are quoted to 3 figures (3.3053 -> 3.30, 1.5260 -> 1.53 GPa).
+  const auto& g = j["exact"]["gauges"];
+  EXPECT_NEAR(g["gauge1"]["plateau_Pa"].get<double>(), 3.30e9, 0.01e9);
+  EXPECT_NEAR(g["gauge2"]["plateau_Pa"].get<double>(), 1.53e9, 0.01e9);
+  // Arrival = gap / v + z / c_L(marble) with gap 0.5 mm, z = 2 and 8 mm (to 1 ns, the hand
+  // computation's rounding).
+  const double t_imp = 0.5e-3 / 385.0;
+  EXPECT_NEAR(j["exact"]["impact_time_s"].get<double>(), t_imp, 1e-12);
+  EXPECT_NEAR(g["gauge1"]["arrival_s"].get<double>(), t_imp + 2e-3 / 4072.0, 1e-9);
+  EXPECT_NEAR(g["gauge2"]["arrival_s"].get<double>(), t_imp + 8e-3 / 4072.0, 1e-9);
+  // The CSV holds the same history on the lab clock: zero before arrival, the plateau after.
+  const auto rec = sb::read_gauge_csv(out / "exact" / "gauges.csv");
+  ASSERT_EQ(rec.names, (std::vector<std::string>{"gauge1", "gauge2"}));
+  const auto& t = rec.time;
+  for (size_t k = 0; k < t.size(); ++k) {
+    if (t[k] < t_imp + 2e-3 / 4072.0 - 1e-9) EXPECT_EQ(rec.stress[0][k], 0.0);
+    if (t[k] > t_imp + 2e-3 / 4072.0 + 1e-9 &&
+        t[k] < g["gauge1"]["plateau_until_s"].get<double>() - 1e-9)
+      EXPECT_NEAR(rec.stress[0][k], g["gauge1"]["plateau_Pa"].get<double>(), 1.0);
+  }
+  // Rows at most 10 ns apart (the output contract).
+  for (size_t k = 1; k < t.size(); ++k)
+    ASSERT_LE(t[k] - t[k - 1], 10e-9 * (1 + 1e-9));
+  EXPECT_TRUE(fs::exists(out / "scene.toml"));
+  fs::remove_all(out);
+}

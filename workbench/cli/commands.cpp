@@ -1,0 +1,247 @@
+#include "workbench/cli/commands.hpp"
+
+#include "workbench/case_file.hpp"
+#include "workbench/cli/methods.hpp"
+#include "workbench/compare.hpp"
+#include "workbench/error.hpp"
+#include "workbench/geometry.hpp"
+#include "workbench/report.hpp"
+#include "workbench/run_summary.hpp"
+#include "workbench/scene_reference.hpp"
+#include "workbench/vtk_output.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <set>
+
+namespace sb::cli {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr double kExactInterval = 1e-9; // s, rows of the exact history
+
+std::string method_names() {
+  std::string s;
+  for (const auto& [name, m] : methods())
+    s += (s.empty() ? "" : " | ") + name;
+  return s.empty() ? "(none built)" : s;
+}
+
+const MethodEntry& method_entry(const std::string& name) {
+  const auto& t = methods();
+  const auto it = t.find(name);
+  if (it == t.end())
+    throw InputError(fmt::format("--method '{}': expected {}", name, method_names()));
+  return it->second;
+}
+
+Mesh method_mesh(const Scene& s, const std::string& kind, const fs::path& cache) {
+  return kind == "tetrahedral"
+             ? generate_mesh(s.geometry, s.geometry_parameters, s.lattice.particle_size,
+                             MeshKind::tetrahedral, cache)
+             : generate_mesh(s.geometry, s.geometry_parameters, s.continuum.mesh_size,
+                             MeshKind::hexahedral, cache);
+}
+
+size_t count_edges(const Mesh& m) {
+  std::set<std::pair<int, int>> edges;
+  const int n = m.nodes_per_cell();
+  for (size_t c = 0; c < m.n_cells(); ++c)
+    for (int a = 0; a < n; ++a)
+      for (int b = a + 1; b < n; ++b) {
+        const int p = m.cells[c * n + a], q = m.cells[c * n + b];
+        edges.insert({std::min(p, q), std::max(p, q)});
+      }
+  return edges.size();
+}
+
+nlohmann::json exact_json(const Scene& s, const SceneReference& ref) {
+  nlohmann::json j;
+  // The exact history analysed by the same gauge analysis as every method, so that differences
+  // compare like with like.
+  j["figures"] = gauge_figures(s, ref.record);
+  j["impact_time_s"] = ref.impact_time;
+  j["valid_until_s"] = ref.valid_until;
+  j["valid_until_reason"] = ref.valid_until_reason;
+  j["impact_stress_Pa"] = ref.history.impact_stress;
+  for (const auto& g : ref.gauges)
+    j["gauges"][g.name] = {{"z_m", g.z},
+                           {"arrival_s", g.arrival_time},
+                           {"plateau_Pa", g.plateau_stress},
+                           {"plateau_until_s", g.plateau_until}};
+  if (ref.shock)
+    j["shock_match"] = {{"up_m_per_s", ref.shock->up},
+                        {"Us_m_per_s", ref.shock->Us},
+                        {"stress_Pa", ref.shock->stress}};
+  return j;
+}
+
+void print_reference(const SceneReference& ref) {
+  fmt::print(
+      "exact 1D reference (uniaxial strain), impact at {:.4f} us, valid until {:.4f} us ({})\n",
+      ref.impact_time * 1e6, ref.valid_until * 1e6, ref.valid_until_reason);
+  fmt::print("  layers:");
+  for (size_t i = 0; i < ref.layers.size(); ++i)
+    fmt::print(" {} {:.3f} mm (Z = {:.4g} MRayl)", ref.layer_bodies[i],
+               ref.layers[i].thickness * 1e3,
+               ref.layers[i].density * ref.layers[i].longitudinal_speed * 1e-6);
+  fmt::print("\n  impact stress (elastic match): {:.4f} GPa\n", ref.history.impact_stress * 1e-9);
+  if (ref.shock)
+    fmt::print("  shock match flyer -> {}: up = {:.2f} m/s, Us = {:.1f} m/s, sigma = {:.4f} GPa\n",
+               ref.layer_bodies[1], ref.shock->up, ref.shock->Us, ref.shock->stress * 1e-9);
+  fmt::print("  {:<10} {:>10} {:>14} {:>16}\n", "gauge", "z [mm]", "arrival [us]", "plateau [GPa]");
+  for (const auto& g : ref.gauges)
+    fmt::print("  {:<10} {:>10.3f} {:>14.4f} {:>16.4f}\n", g.name, g.z * 1e3, g.arrival_time * 1e6,
+               g.plateau_stress * 1e-9);
+}
+
+} // namespace
+
+int check(const Options& o) {
+  const Scene s = load_scene(o.case_file, o.overrides, o.cache_dir);
+  fmt::print("case {}: {}\n", o.case_file.string(), s.geometry.string());
+  fmt::print("  {:<9} {:<8} {:<13} {:>9} {:>6} {:>9} {:>8} {:>11} {:<10} {:<9}\n", "body", "card",
+             "elastic set", "E [GPa]", "nu", "rho", "c_L", "V [mm^3]", "lattice", "continuum");
+  for (const auto& b : s.bodies)
+    fmt::print("  {:<9} {:<8} {:<13} {:>9.2f} {:>6.3f} {:>9.0f} {:>8.0f} {:>11.1f} {:<10} {:<9}\n",
+               b.name, b.material.name, b.elastic_set, b.elastic.E * 1e-9, b.elastic.nu,
+               b.material.density, longitudinal_wave_speed(b.elastic, b.material.density),
+               b.volume * 1e9, b.lattice_law, b.continuum_law);
+  fmt::print("  impact: {} at {:.1f} m/s; end time {:.3f} us\n", s.flyer, s.impact_velocity,
+             s.end_time * 1e6);
+  for (const auto& g : s.gauges)
+    fmt::print("  gauge {}: surface {} at z = {:.3f} mm, radius {:.3f} mm, area {:.3f} mm^2\n",
+               g.name, g.surface, g.plane.center[2] * 1e3, g.radius * 1e3,
+               M_PI * g.radius * g.radius * 1e6);
+  for (const auto& r : s.roller_surfaces)
+    fmt::print("  rollers on {}\n", r);
+  const Mesh tet = method_mesh(s, "tetrahedral", o.cache_dir);
+  fmt::print("  lattice at d = {:.3f} mm: {} particles, {} bonds ({} tets)\n",
+             s.lattice.particle_size * 1e3, tet.nodes.size(), count_edges(tet), tet.n_cells());
+  const Mesh hex = method_mesh(s, "hexahedral", o.cache_dir);
+  fmt::print("  continuum at h = {:.3f} mm: {} hexahedra, {} nodes\n", s.continuum.mesh_size * 1e3,
+             hex.n_cells(), hex.nodes.size());
+  fmt::print("  methods in this build: {}\n", method_names());
+  fmt::print("ok\n");
+  return 0;
+}
+
+int mesh(const Options& o) {
+  const Scene s = load_scene(o.case_file, o.overrides, o.cache_dir);
+  const std::string kind = o.method == "lattice"     ? "tetrahedral"
+                           : o.method == "continuum" ? "hexahedral"
+                                                     : "";
+  if (kind.empty())
+    throw InputError(fmt::format("--method '{}': expected lattice | continuum", o.method));
+  const Mesh m = method_mesh(s, kind, o.cache_dir);
+  write_mesh_vtu(m, o.out);
+  fmt::print("wrote {} ({} nodes, {} cells)\n", o.out.string(), m.nodes.size(), m.n_cells());
+  return 0;
+}
+
+int analytic(const Options& o) {
+  const Scene s = load_scene(o.case_file, o.overrides, o.cache_dir);
+  const SceneReference ref = scene_reference(s, kExactInterval);
+  print_reference(ref);
+  if (!o.out.empty()) {
+    write_gauge_csv(ref.record, o.out / "exact" / "gauges.csv");
+    nlohmann::json summary;
+    summary["case"] = o.case_file.string();
+    summary["exact"] = exact_json(s, ref);
+    write_file_atomically(o.out / "summary.json", summary.dump(2) + "\n");
+    write_file_atomically(o.out / "scene.toml", s.resolved_toml);
+    fmt::print("wrote {}\n", (o.out / "exact" / "gauges.csv").string());
+  }
+  return 0;
+}
+
+namespace {
+
+// Runs the exact reference and each chosen method into o.out; returns summary.json's content.
+nlohmann::json run_methods(const Scene& s, const Options& o, const std::vector<std::string>& chosen,
+                           std::vector<ReportSource>* records) {
+  fs::create_directories(o.out);
+  write_file_atomically(o.out / "scene.toml", s.resolved_toml);
+  nlohmann::json summary;
+  summary["case"] = o.case_file.string();
+  try {
+    const SceneReference ref = scene_reference(s, kExactInterval);
+    summary["exact"] = exact_json(s, ref);
+    write_gauge_csv(ref.record, o.out / "exact" / "gauges.csv");
+    if (records) records->push_back({"exact", ref.record});
+  } catch (const InputError& e) {
+    summary["exact"] = {{"unavailable", e.what()}};
+  }
+  for (size_t i = 0; i < chosen.size(); ++i) {
+    const std::string& name = chosen[i];
+    RunContext ctx;
+    ctx.out_dir = o.out / name;
+    ctx.cache_dir = o.cache_dir;
+    ctx.threads = o.threads;
+    ctx.progress = !o.quiet;
+    fs::create_directories(ctx.out_dir);
+    if (!o.quiet) fmt::print(stderr, "method {} of {}: {}\n", i + 1, chosen.size(), name);
+    const auto t0 = std::chrono::steady_clock::now();
+    MethodResult r = method_entry(name).run(s, ctx);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    write_gauge_csv(r.gauges, ctx.out_dir / "gauges.csv");
+    nlohmann::json j = r.summary;
+    if (!j.contains("wall_time_s")) j["wall_time_s"] = wall;
+    const nlohmann::json fig = gauge_figures(s, r.gauges);
+    j["gauges"] = fig["gauges"];
+    j["between_gauges"] = fig["between_gauges"];
+    summary["methods"][name] = j;
+    write_file_atomically(o.out / "summary.json", summary.dump(2) + "\n");
+    fmt::print("{}: {} steps, dt = {:.4g} ns, wall {:.2f} s -> {}\n", name, j.value("steps", 0L),
+               j.value("dt_s", 0.0) * 1e9, wall, (ctx.out_dir / "gauges.csv").string());
+    if (records) records->push_back({name, r.gauges});
+  }
+  if (!s.experiment_gauges.empty()) {
+    const GaugeRecord exp = read_gauge_csv(s.experiment_gauges);
+    summary["methods"]["experiment"] = gauge_figures(s, exp);
+    summary["methods"]["experiment"]["file"] = s.experiment_gauges.string();
+    if (records) records->push_back({"experiment", exp});
+  }
+  write_file_atomically(o.out / "summary.json", summary.dump(2) + "\n");
+  return summary;
+}
+
+std::vector<std::string> chosen_methods(const std::string& method) {
+  std::vector<std::string> chosen;
+  if (method == "all") {
+    for (const auto& [name, m] : methods())
+      chosen.push_back(name);
+    if (chosen.empty()) throw InputError("--method all: this build has no solver");
+  } else {
+    method_entry(method);
+    chosen.push_back(method);
+  }
+  return chosen;
+}
+
+} // namespace
+
+int run(const Options& o) {
+  const Scene s = load_scene(o.case_file, o.overrides, o.cache_dir);
+  const nlohmann::json summary = run_methods(s, o, chosen_methods(o.method), nullptr);
+  fmt::print("{}", comparison_table(summary));
+  fmt::print("results in {}\n", o.out.string());
+  return 0;
+}
+
+int compare(const Options& o) {
+  const Scene s = load_scene(o.case_file, o.overrides, o.cache_dir);
+  std::vector<ReportSource> records;
+  nlohmann::json summary = run_methods(s, o, chosen_methods("all"), &records);
+  summary["differences"] = differences(summary);
+  write_file_atomically(o.out / "summary.json", summary.dump(2) + "\n");
+  fmt::print("{}", comparison_table(summary));
+  write_compare_report(o.out, summary, records);
+  fmt::print("report: {}\n", (o.out / "report.html").string());
+  return 0;
+}
+
+} // namespace sb::cli

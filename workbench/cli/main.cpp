@@ -1,0 +1,76 @@
+// shockbench: one plate-impact scene, several methods, exact references.
+//   shockbench check CASE        validate everything, print the scene
+//   shockbench mesh CASE --method lattice|continuum --out FILE.vtu
+//   shockbench analytic CASE --out DIR
+//   shockbench run CASE --method lattice|continuum|all --out DIR
+//   shockbench compare CASE --out DIR  exact + all methods, differences, report.html
+//   shockbench keys              every case key with type, default and meaning
+#include "workbench/case_file.hpp"
+#include "workbench/case_schema.hpp"
+#include "workbench/cli/commands.hpp"
+#include "workbench/error.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <fmt/format.h>
+
+int main(int argc, char** argv) {
+  using namespace sb;
+  CLI::App app{"shockbench: plate-impact workbench (DLSM lattice, deal.II continuum, exact)"};
+  app.require_subcommand(1);
+  cli::Options o;
+  auto add_case = [&](CLI::App* sub) {
+    sub->add_option("case", o.case_file, "case file (cases/**/*.toml)")->required();
+    sub->add_option("--set", o.overrides,
+                    "override any case key: --set impact.velocity=\"550 m/s\"");
+    sub->add_option("--cache", o.cache_dir,
+                    "mesh cache folder (default $SB_CACHE_DIR or ~/.cache)");
+  };
+  auto* check = app.add_subcommand("check", "validate a case and print its scene");
+  add_case(check);
+  auto* mesh = app.add_subcommand("mesh", "write the lattice or the continuum mesh as VTU");
+  add_case(mesh);
+  mesh->add_option("--method", o.method, "lattice | continuum")->required();
+  mesh->add_option("--out", o.out, "output .vtu file")->required();
+  auto* analytic = app.add_subcommand("analytic", "exact plateau stress and arrival at each gauge");
+  add_case(analytic);
+  analytic->add_option("--out", o.out, "output folder (exact/gauges.csv, summary.json)");
+  auto* run = app.add_subcommand("run", "run the scene with one method or all");
+  add_case(run);
+  run->add_option("--method", o.method, "lattice | continuum | all")->required();
+  run->add_option("--out", o.out, "output folder")->required();
+  run->add_option("--threads", o.threads, "threads for every method")->check(CLI::PositiveNumber);
+  run->add_flag("--quiet", o.quiet, "no progress line");
+  auto* compare = app.add_subcommand("compare", "exact + every method, differences, report.html");
+  add_case(compare);
+  compare->add_option("--out", o.out, "output folder")->required();
+  compare->add_option("--threads", o.threads, "threads for every method")
+      ->check(CLI::PositiveNumber);
+  compare->add_flag("--quiet", o.quiet, "no progress line");
+  app.add_subcommand("keys", "list every case key");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  if (o.cache_dir.empty()) o.cache_dir = default_cache_dir();
+  try {
+    if (*check) return cli::check(o);
+    if (*mesh) return cli::mesh(o);
+    if (*analytic) return cli::analytic(o);
+    if (*run) return cli::run(o);
+    if (*compare) return cli::compare(o);
+    std::fputs(case_schema().describe().c_str(), stdout);
+    return 0;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "shockbench: error: %s\n", e.what());
+    return 2;
+  } catch (const RunError& e) {
+    std::fprintf(stderr, "shockbench: run stopped: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "shockbench: error: %s\n", e.what());
+    return 1;
+  }
+}

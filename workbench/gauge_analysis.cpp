@@ -1,0 +1,186 @@
+#include "workbench/gauge_analysis.hpp"
+
+#include "workbench/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <string>
+
+namespace sb {
+namespace {
+
+[[noreturn]] void bad_signal(const std::string& what) {
+  throw InputError("gauge analysis: " + what);
+}
+
+void check_signal(const std::vector<double>& t, const std::vector<double>& s) {
+  if (t.empty() || s.empty()) bad_signal("empty signal");
+  if (t.size() != s.size())
+    bad_signal("time has " + std::to_string(t.size()) + " samples but stress has " +
+               std::to_string(s.size()));
+  if (t.size() < 3) bad_signal("only " + std::to_string(t.size()) + " samples, need >= 3");
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (!std::isfinite(t[i]) || !std::isfinite(s[i]))
+      bad_signal("non-finite sample at index " + std::to_string(i));
+    if (i > 0 && !(t[i] > t[i - 1]))
+      bad_signal("time not strictly increasing at index " + std::to_string(i) +
+                 " (t = " + std::to_string(t[i]) + " s after " + std::to_string(t[i - 1]) + " s)");
+  }
+  if (!(*std::max_element(s.begin(), s.end()) > 0))
+    bad_signal("no compressive stress in the signal (peak <= 0)");
+}
+
+/// Time where the segment (i-1, i) crosses `level`, linearly interpolated.
+double crossing_time(const std::vector<double>& t, const std::vector<double>& s, size_t i,
+                     double level) {
+  if (i == 0) return t[0];
+  const double ds = s[i] - s[i - 1];
+  if (ds == 0) return t[i];
+  return t[i - 1] + (level - s[i - 1]) / ds * (t[i] - t[i - 1]);
+}
+
+/// Index of the first sample >= level at or after `from` (s.size() if none).
+size_t first_at_or_above(const std::vector<double>& s, double level, size_t from) {
+  for (size_t i = from; i < s.size(); ++i)
+    if (s[i] >= level) return i;
+  return s.size();
+}
+
+double median_of(std::vector<double> v) {
+  const size_t mid = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + mid, v.end());
+  double m = v[mid];
+  if (v.size() % 2 == 0) m = 0.5 * (m + *std::max_element(v.begin(), v.begin() + mid));
+  return m;
+}
+
+std::vector<double> running_median(const std::vector<double>& s, size_t half) {
+  std::vector<double> m(s.size());
+  for (size_t i = 0; i < s.size(); ++i) {
+    const size_t lo = i >= half ? i - half : 0;
+    const size_t hi = std::min(s.size() - 1, i + half);
+    m[i] = median_of(std::vector<double>(s.begin() + lo, s.begin() + hi + 1));
+  }
+  return m;
+}
+
+/// Longest run [a, b] within [lo, hi) whose values span at most `width` (earliest on ties).
+std::pair<size_t, size_t> longest_flat_run(const std::vector<double>& m, size_t lo, size_t hi,
+                                           double width) {
+  std::deque<size_t> maxq, minq; // indices with decreasing / increasing values
+  size_t a = lo, best_a = lo, best_b = lo;
+  for (size_t b = lo; b < hi; ++b) {
+    while (!maxq.empty() && m[maxq.back()] <= m[b])
+      maxq.pop_back();
+    while (!minq.empty() && m[minq.back()] >= m[b])
+      minq.pop_back();
+    maxq.push_back(b);
+    minq.push_back(b);
+    while (m[maxq.front()] - m[minq.front()] > width) {
+      ++a;
+      if (maxq.front() < a) maxq.pop_front();
+      if (minq.front() < a) minq.pop_front();
+    }
+    if (b - a > best_b - best_a) best_a = a, best_b = b;
+  }
+  return {best_a, best_b};
+}
+
+} // namespace
+
+GaugeMetrics analyse_gauge(const std::vector<double>& t, const std::vector<double>& s,
+                           const PlateauRule& rule) {
+  check_signal(t, s);
+  if (!(rule.band_fraction > 0) || !std::isfinite(rule.band_fraction))
+    bad_signal("plateau band_fraction = " + std::to_string(rule.band_fraction) + ", expected > 0");
+  GaugeMetrics g;
+  const size_t i_peak = static_cast<size_t>(std::max_element(s.begin(), s.end()) - s.begin());
+  g.peak = s[i_peak];
+  g.peak_time = t[i_peak];
+
+  const size_t i50 = first_at_or_above(s, 0.5 * g.peak, 0);
+  const size_t i90 = first_at_or_above(s, 0.9 * g.peak, 0);
+  g.arrival_time = crossing_time(t, s, i50, 0.5 * g.peak);
+  g.t90 = crossing_time(t, s, i90, 0.9 * g.peak);
+  // t10: last up-crossing of 0.1 P before t90 = the sample after the last one below 0.1 P.
+  size_t i10 = 0;
+  for (size_t j = i90; j-- > 0;)
+    if (s[j] < 0.1 * g.peak) {
+      i10 = j + 1;
+      break;
+    }
+  g.t10 = crossing_time(t, s, i10, 0.1 * g.peak);
+  g.rise_time = g.t90 - g.t10;
+
+  size_t i_release = s.size();
+  for (size_t k = i50 + 1; k < s.size(); ++k)
+    if (s[k] < 0.5 * g.peak) {
+      i_release = k;
+      break;
+    }
+  if (i_release < s.size()) {
+    const double ds = s[i_release] - s[i_release - 1]; // < 0
+    g.release_time = t[i_release - 1] +
+                     (0.5 * g.peak - s[i_release - 1]) / ds * (t[i_release] - t[i_release - 1]);
+    g.pulse_duration = *g.release_time - g.arrival_time;
+  }
+
+  const std::vector<double> smooth = running_median(s, rule.median_half_window);
+  const auto [a, b] = longest_flat_run(smooth, i50, i_release, 2.0 * rule.band_fraction * g.peak);
+  g.plateau = median_of(std::vector<double>(s.begin() + a, s.begin() + b + 1));
+  g.plateau_start = t[a];
+  g.plateau_end = t[b];
+  return g;
+}
+
+double peak_stress(const std::vector<double>& t, const std::vector<double>& s) {
+  check_signal(t, s);
+  return *std::max_element(s.begin(), s.end());
+}
+
+double arrival_time(const std::vector<double>& t, const std::vector<double>& s) {
+  return analyse_gauge(t, s).arrival_time;
+}
+
+double rise_time(const std::vector<double>& t, const std::vector<double>& s) {
+  return analyse_gauge(t, s).rise_time;
+}
+
+double plateau_stress(const std::vector<double>& t, const std::vector<double>& s,
+                      const PlateauRule& rule) {
+  return analyse_gauge(t, s, rule).plateau;
+}
+
+std::optional<double> pulse_duration(const std::vector<double>& t, const std::vector<double>& s) {
+  return analyse_gauge(t, s).pulse_duration;
+}
+
+double wave_speed(double z1, double t1, double z2, double t2) {
+  const double c = (z2 - z1) / (t2 - t1);
+  if (!std::isfinite(c) || !(c > 0))
+    throw InputError("wave speed: gauges at z = " + std::to_string(z1) + " and " +
+                     std::to_string(z2) + " m with arrivals " + std::to_string(t1) + " and " +
+                     std::to_string(t2) + " s give no positive finite speed");
+  return c;
+}
+
+HugoniotPoint hugoniot_point(double z1, double t1, double z2, double t2, double stress,
+                             double rho0) {
+  if (!(rho0 > 0) || !std::isfinite(rho0))
+    throw InputError("hugoniot point: rho0 = " + std::to_string(rho0) + ", expected > 0");
+  if (!std::isfinite(stress)) throw InputError("hugoniot point: stress is not finite");
+  HugoniotPoint p;
+  p.Us = wave_speed(z1, t1, z2, t2);
+  p.stress = stress;
+  p.up = stress / (rho0 * p.Us);
+  return p;
+}
+
+HugoniotPoint hugoniot_point(const GaugeMetrics& upstream, double z_upstream,
+                             const GaugeMetrics& downstream, double z_downstream, double rho0) {
+  return hugoniot_point(z_upstream, upstream.arrival_time, z_downstream, downstream.arrival_time,
+                        upstream.plateau, rho0);
+}
+
+} // namespace sb

@@ -1,0 +1,78 @@
+// Reduction of one sampled gauge signal (time, stress; compression > 0) to the figures compared
+// between methods, references and experiment: arrival, peak, plateau, rise time, pulse duration;
+// and of two gauges to a wave speed and a Hugoniot point.
+//
+// Rules (all levels are fractions of the peak P = max stress):
+//  - crossings are linearly interpolated between the two samples around the level;
+//  - arrival = first up-crossing of 0.5 P;
+//  - rise time = t90 - t10, t90 = first up-crossing of 0.9 P, t10 = the last up-crossing of 0.1 P
+//    before t90 (so pre-arrival noise that pokes above 0.1 P does not count);
+//  - release = first down-crossing of 0.5 P after the arrival; pulse duration = release - arrival
+//    (absent when the signal never falls back below 0.5 P);
+//  - plateau: the signal is smoothed by a running median over 2 m + 1 samples (m =
+//    median_half_window), and within the pulse (samples from the arrival up to the release) the
+//    longest run of consecutive samples is taken whose smoothed values stay inside a band of
+//    width 2 band_fraction P (i.e. within +-band_fraction P of the band's middle); the plateau is
+//    the median of the raw samples of that run. Ties go to the earliest run.
+// Bad signals (empty, fewer than 3 samples, sizes that differ, non-finite values, time not
+// strictly increasing, no compressive stress) throw InputError.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+namespace sb {
+
+struct PlateauRule {
+  double band_fraction = 0.05;        // half-width of the flatness band, fraction of the peak
+  std::size_t median_half_window = 2; // running-median half window, samples
+};
+
+struct GaugeMetrics {
+  double peak = 0;                      // Pa
+  double peak_time = 0;                 // s
+  double arrival_time = 0;              // s, 50 % up-crossing
+  double t10 = 0, t90 = 0;              // s
+  double rise_time = 0;                 // s, t90 - t10
+  double plateau = 0;                   // Pa
+  double plateau_start = 0;             // s, first sample of the plateau run
+  double plateau_end = 0;               // s, last sample of the plateau run
+  std::optional<double> release_time;   // s, 50 % down-crossing after arrival
+  std::optional<double> pulse_duration; // s, release - arrival
+};
+
+/// All single-gauge figures at once (the functions below return parts of it).
+GaugeMetrics analyse_gauge(const std::vector<double>& time, const std::vector<double>& stress,
+                           const PlateauRule& rule = {});
+
+double peak_stress(const std::vector<double>& time, const std::vector<double>& stress);
+double arrival_time(const std::vector<double>& time, const std::vector<double>& stress);
+double rise_time(const std::vector<double>& time, const std::vector<double>& stress);
+double plateau_stress(const std::vector<double>& time, const std::vector<double>& stress,
+                      const PlateauRule& rule = {});
+std::optional<double> pulse_duration(const std::vector<double>& time,
+                                     const std::vector<double>& stress);
+
+/// Speed of a wave seen at z1 at t1 and at z2 at t2: (z2 - z1) / (t2 - t1). Throws InputError
+/// unless it is finite and positive (the wave must run from gauge 1 to gauge 2).
+double wave_speed(double z1, double t1, double z2, double t2);
+
+struct HugoniotPoint {
+  double Us = 0;     // shock speed, m/s
+  double up = 0;     // particle velocity, m/s
+  double stress = 0; // Pa
+};
+
+/// Hugoniot point of a layer of initial density rho0 from the shock's arrival at two gauges in it
+/// and the stress behind it: Us = dz/dt, up = stress / (rho0 Us) (momentum jump condition).
+HugoniotPoint hugoniot_point(double z1, double t1, double z2, double t2, double stress,
+                             double rho0);
+
+/// Same from two analysed gauges; the stress is the upstream (first-reached) gauge's plateau,
+/// the state of the incident shock before it meets anything downstream (a gauge at the next
+/// interface records the transmitted stress instead).
+HugoniotPoint hugoniot_point(const GaugeMetrics& upstream, double z_upstream,
+                             const GaugeMetrics& downstream, double z_downstream, double rho0);
+
+} // namespace sb

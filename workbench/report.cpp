@@ -1,0 +1,191 @@
+#include "workbench/report.hpp"
+
+#include "workbench/compare.hpp"
+#include "workbench/error.hpp"
+#include "workbench/plot.hpp"
+
+#include <fmt/format.h>
+#include <fstream>
+#include <sstream>
+
+namespace sb {
+namespace fs = std::filesystem;
+
+std::string base64_encode(const std::string& in) {
+  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((in.size() + 2) / 3 * 4);
+  size_t i = 0;
+  for (; i + 2 < in.size(); i += 3) {
+    const unsigned n = (static_cast<unsigned char>(in[i]) << 16) |
+                       (static_cast<unsigned char>(in[i + 1]) << 8) |
+                       static_cast<unsigned char>(in[i + 2]);
+    for (int k = 3; k >= 0; --k)
+      out += table[(n >> (6 * k)) & 63];
+  }
+  if (i < in.size()) {
+    unsigned n = static_cast<unsigned char>(in[i]) << 16;
+    if (i + 1 < in.size()) n |= static_cast<unsigned char>(in[i + 1]) << 8;
+    out += table[(n >> 18) & 63];
+    out += table[(n >> 12) & 63];
+    out += i + 1 < in.size() ? table[(n >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+std::string html_figure(const fs::path& png, const std::string& caption) {
+  std::ifstream in(png, std::ios::binary);
+  if (!in) throw RunError(fmt::format("report: plot {} was not written", png.string()));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  fs::path svg = png;
+  svg.replace_extension(".svg");
+  return fmt::format("<figure><img alt=\"{0}\" src=\"data:image/png;base64,{1}\">"
+                     "<figcaption>{0} (<a href=\"{2}\">SVG</a>)</figcaption></figure>\n",
+                     caption, base64_encode(ss.str()),
+                     fs::relative(svg, png.parent_path().parent_path()).string());
+}
+
+namespace {
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// The quantity a pointer names: its last segment, or for ".../<q>/<pair>/abs" the <q>.
+std::string quantity_of(const std::string& pointer) {
+  std::string p = pointer;
+  if (ends_with(p, "/abs")) {
+    p = p.substr(0, p.size() - 4);
+    p = p.substr(0, p.rfind('/'));
+  }
+  return p.substr(p.rfind('/') + 1);
+}
+
+std::string shown(const std::string& pointer, double v) {
+  if (ends_with(pointer, "/pct")) return fmt::format("{:+.2f} %", v);
+  const std::string q = quantity_of(pointer);
+  if (q == "wall_time_s") return fmt::format("{:.3f} s", v);
+  if (q == "dt_s") return fmt::format("{:.4f} ns", v * 1e9);
+  if (ends_with(q, "_s")) return fmt::format("{:.4f} &micro;s", v * 1e6);
+  if (ends_with(q, "_Pa")) return fmt::format("{:.4f} GPa", v * 1e-9);
+  if (ends_with(q, "_m_per_s")) return fmt::format("{:.1f} m/s", v);
+  return fmt::format("{:.6g}", v);
+}
+} // namespace
+
+std::string html_number(const nlohmann::json& summary, const std::string& pointer) {
+  const nlohmann::json::json_pointer p(pointer);
+  if (!summary.contains(p) || !summary[p].is_number()) return "<td>-</td>";
+  const double v = summary[p].get<double>();
+  return fmt::format("<td class=\"num\" data-key=\"{}\" data-value=\"{:.17g}\">{}</td>", pointer, v,
+                     shown(pointer, v));
+}
+
+std::string html_page(const std::string& title, const std::string& body) {
+  return fmt::format(R"(<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{0}</title>
+<style>
+body {{ font-family: sans-serif; margin: 2em; max-width: 1100px; }}
+table {{ border-collapse: collapse; margin: 1em 0; }}
+td, th {{ border: 1px solid #bbb; padding: 0.25em 0.6em; }}
+td.num {{ text-align: right; font-variant-numeric: tabular-nums; }}
+figure img {{ max-width: 100%; }}
+</style></head>
+<body><h1>{0}</h1>
+{1}
+<script>
+// Marks on the page whether every image decoded (read by the report test in headless Chromium).
+window.addEventListener('load', () => {{
+  const imgs = Array.from(document.images);
+  const ok = imgs.filter(i => i.complete && i.naturalWidth > 0).length;
+  document.body.setAttribute('data-images-ok', ok + '/' + imgs.length);
+}});
+</script>
+</body></html>
+)",
+                     title, body);
+}
+
+void write_compare_report(const fs::path& dir, const nlohmann::json& summary,
+                          const std::vector<ReportSource>& sources) {
+  const fs::path plots = dir / "plots";
+  fs::create_directories(plots);
+  std::string body;
+  body += fmt::format("<p>Case <code>{}</code>. Stress compressive positive.</p>\n",
+                      summary.value("case", std::string("?")));
+
+  // Gauge histories overlaid, one plot per gauge.
+  if (!sources.empty()) {
+    for (const auto& gauge : sources.front().record.names) {
+      Plot p{fmt::format("Gauge {}", gauge), "time [us]", "stress [GPa]", {}, false, false};
+      for (const auto& src : sources) {
+        Series s{src.name, {}, {}, "lines"};
+        size_t g;
+        try {
+          g = src.record.gauge_index(gauge);
+        } catch (const std::out_of_range&) {
+          continue;
+        }
+        for (size_t k = 0; k < src.record.time.size(); ++k) {
+          s.x.push_back(src.record.time[k] * 1e6);
+          s.y.push_back(src.record.stress[g][k] * 1e-9);
+        }
+        p.series.push_back(std::move(s));
+      }
+      render_plot(p, plots / ("history_" + gauge));
+      body += html_figure(plots / ("history_" + gauge + ".png"), "Stress history at " + gauge);
+    }
+  }
+
+  // Figures of merit per gauge and source.
+  const auto src = ::sb::sources(summary);
+  auto pointer_of = [](const std::string& source, const std::string& rest) {
+    return source == "exact" ? "/exact/figures/" + rest : "/methods/" + source + "/" + rest;
+  };
+  body += "<h2>Figures per gauge</h2>\n<table><tr><th>gauge</th><th>quantity</th>";
+  for (const auto& s : src)
+    body += "<th>" + s + "</th>";
+  body += "</tr>\n";
+  if (!src.empty()) {
+    const nlohmann::json& first =
+        summary[nlohmann::json::json_pointer(pointer_of(src.front(), "gauges"))];
+    for (const auto& [g, unused] : first.items())
+      for (const auto& q : compared_gauge_quantities()) {
+        body += "<tr><td>" + g + "</td><td>" + q + "</td>";
+        for (const auto& s : src)
+          body += html_number(summary, pointer_of(s, "gauges/" + g + "/" + q));
+        body += "</tr>\n";
+      }
+  }
+  body += "</table>\n";
+
+  // Differences.
+  const nlohmann::json d = differences(summary);
+  nlohmann::json with_d = summary;
+  with_d["differences"] = d;
+  body +=
+      "<h2>Differences (a &minus; b, and % of b)</h2>\n<table><tr><th>gauge</th><th>quantity</th>"
+      "<th>pair</th><th>a &minus; b</th><th>%</th></tr>\n";
+  for (const auto& [g, qs] : d["gauges"].items())
+    for (const auto& [q, pairs] : qs.items())
+      for (const auto& [pair, unused] : pairs.items()) {
+        const std::string base = "/differences/gauges/" + g + "/" + q + "/" + pair;
+        body += "<tr><td>" + g + "</td><td>" + q + "</td><td>" + pair + "</td>" +
+                html_number(with_d, base + "/abs") + html_number(with_d, base + "/pct") + "</tr>\n";
+      }
+  body += "</table>\n";
+
+  // Cost of each method.
+  body += "<h2>Cost</h2>\n<table><tr><th>method</th><th>wall time [s]</th><th>steps</th>"
+          "<th>dt</th></tr>\n";
+  if (summary.contains("methods"))
+    for (const auto& [m, unused] : summary["methods"].items())
+      body += "<tr><td>" + m + "</td>" + html_number(summary, "/methods/" + m + "/wall_time_s") +
+              html_number(summary, "/methods/" + m + "/steps") +
+              html_number(summary, "/methods/" + m + "/dt_s") + "</tr>\n";
+  body += "</table>\n";
+  write_file_atomically(dir / "report.html", html_page("shockbench comparison", body));
+}
+
+} // namespace sb

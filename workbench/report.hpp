@@ -1,0 +1,36 @@
+// report.html: a self-contained page (images embedded as data URIs, no network) that shows how the
+// methods differ from each other, from the exact solution and from experiment. Every number in a
+// table carries data-key (a JSON pointer into summary.json) and data-value, so a test can check
+// that the page shows exactly what summary.json holds.
+#pragma once
+
+#include "workbench/gauge_record.hpp"
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace sb {
+
+struct ReportSource {
+  std::string name; // "exact", "lattice", "continuum", "experiment"
+  GaugeRecord record;
+};
+
+/// Plots (PNG + SVG under dir/plots/) and dir/report.html for one scene run by several methods.
+void write_compare_report(const std::filesystem::path& dir, const nlohmann::json& summary,
+                          const std::vector<ReportSource>& sources);
+
+/// A figure section: the PNG embedded, the SVG linked beside it.
+std::string html_figure(const std::filesystem::path& png, const std::string& caption);
+
+/// <td> for a number at `pointer` in summary.json, shown in the unit its key ends with.
+std::string html_number(const nlohmann::json& summary, const std::string& pointer);
+
+/// The page frame around `body`.
+std::string html_page(const std::string& title, const std::string& body);
+
+std::string base64_encode(const std::string& bytes);
+
+} // namespace sb

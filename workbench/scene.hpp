@@ -1,0 +1,81 @@
+// A Scene is everything a solver needs, resolved from a case file, its material cards and its
+// geometry: bodies with materials and laws, impact, gauges, boundary conditions, method settings.
+#pragma once
+
+#include "workbench/material.hpp"
+#include "workbench/mesh.hpp"
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace sb {
+
+struct Body {
+  std::string name; // physical volume name in the .geo
+  MaterialCard material;
+  std::string elastic_set;   // key into material.elastic
+  ElasticSet elastic;        // the chosen set
+  std::string lattice_law;   // "elastic" | "brittle" | "hydro" | "hydro_rate"
+  std::string continuum_law; // "elastic" | "eos_j2" | "rock"
+  Vec3 initial_velocity{0, 0, 0};
+  // Extent in the geometry (filled by load_scene from the mesh), m.
+  double z_min = 0, z_max = 0;
+  double lateral_extent = 0; // largest distance of a node from the z axis
+  double volume = 0;         // m^3, of the mesh
+};
+
+struct GaugeSpec {
+  std::string name;    // column name in gauges.csv
+  std::string surface; // physical surface in the .geo
+  double radius = 0;   // m, gauge disk radius around the plane's center
+  GaugePlane plane;    // filled from the geometry
+};
+
+struct LatticeSettings {
+  double particle_size = 1e-3;             // m
+  std::string alpha_mode = "local";        // "local" | "global"
+  std::string shear_form = "conservative"; // "conservative" | "paper"
+  double dt_safety = 0.5;
+  double porosity = 0.0;
+  long seed = 1;
+  double damping = 0.0;                  // 1/s, mass-proportional; 0 = none
+  double contact_stiffness_factor = 1.0; // contact spring = factor * k_n of the softer side
+};
+
+struct ContinuumSettings {
+  double mesh_size = 1e-3; // m
+  int degree = 1;
+  double cfl = 0.3;
+  double viscosity_linear = 0.06;
+  double viscosity_quadratic = 1.5;
+  bool viscosity = true;
+};
+
+struct OutputSettings {
+  double gauge_interval = 10e-9;  // s, at most 10 ns between gauge rows
+  double snapshot_interval = 0.0; // s, 0 = no field snapshots
+};
+
+struct Scene {
+  std::filesystem::path case_file;
+  std::filesystem::path geometry;                    // .geo file
+  std::map<std::string, double> geometry_parameters; // gmsh constants, in the .geo's units (mm)
+  std::vector<Body> bodies;
+  std::string flyer;          // body name of the flyer
+  double impact_velocity = 0; // m/s along +z
+  double end_time = 0;        // s
+  std::vector<GaugeSpec> gauges;
+  std::vector<std::string> roller_surfaces; // lateral faces with zero normal displacement
+  LatticeSettings lattice;
+  ContinuumSettings continuum;
+  OutputSettings output;
+  std::filesystem::path experiment_gauges; // empty when the case gives no experiment
+  std::string resolved_toml;               // the fully resolved case, written next to every result
+
+  const Body& body(const std::string& name) const;
+  int body_index(const std::string& name) const;
+};
+
+} // namespace sb

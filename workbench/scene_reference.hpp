@@ -1,0 +1,41 @@
+// The exact references of a Scene: the bodies stacked along z as elastic layers (uniaxial strain),
+// the layered 1D history at every gauge until it stops holding (contact opens or, without rollers,
+// the lateral release arrives), and the shock impedance match where the cards give Hugoniots.
+#pragma once
+
+#include "workbench/gauge_record.hpp"
+#include "workbench/impedance.hpp"
+#include "workbench/layered_history.hpp"
+#include "workbench/scene.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sb {
+
+struct GaugeExpectation {
+  std::string name;
+  double z = 0;              // m, lab frame
+  double arrival_time = 0;   // s, lab time (impact at impact_time)
+  double plateau_stress = 0; // Pa, behind the first front
+  double plateau_until = 0;  // s, lab time of the next front
+};
+
+struct SceneReference {
+  std::vector<std::string> layer_bodies; // flyer first, then the bodies it meets along +z
+  std::vector<ElasticLayer> layers;
+  double impact_time = 0; // s: gap / v (the flyer starts at rest relative to its gap)
+  double valid_until = 0; // s, lab time up to which `record` is exact
+  std::string valid_until_reason;
+  double lateral_release_time = 0; // s, lab; +inf with rollers on the lateral faces
+  LayeredHistory history;          // in time since impact
+  std::vector<GaugeExpectation> gauges;
+  GaugeRecord record;              // lab time, 0 .. min(end, valid_until), gauge names of the scene
+  std::optional<ShockMatch> shock; // flyer -> first target layer (acoustic where no [eos])
+};
+
+/// Needs the body extents and gauge planes that load_scene fills from the geometry.
+SceneReference scene_reference(const Scene& scene, double dt_out);
+
+} // namespace sb
