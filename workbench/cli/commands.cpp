@@ -5,6 +5,7 @@
 #include "workbench/compare.hpp"
 #include "workbench/error.hpp"
 #include "workbench/geometry.hpp"
+#include "workbench/history_error.hpp"
 #include "workbench/report.hpp"
 #include "workbench/run_summary.hpp"
 #include "workbench/scene_reference.hpp"
@@ -14,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
+#include <optional>
 #include <set>
 
 namespace sb::cli {
@@ -75,6 +77,21 @@ nlohmann::json exact_json(const Scene& s, const SceneReference& ref) {
     j["shock_match"] = {{"up_m_per_s", ref.shock->up},
                         {"Us_m_per_s", ref.shock->Us},
                         {"stress_Pa", ref.shock->stress}};
+  return j;
+}
+
+// Relative L2 error of each gauge history against the exact one, over the span where the exact
+// one holds.
+nlohmann::json history_errors(const GaugeRecord& exact, const GaugeRecord& r) {
+  nlohmann::json j = nlohmann::json::object();
+  for (size_t g = 0; g < exact.names.size(); ++g) {
+    try {
+      const size_t m = r.gauge_index(exact.names[g]);
+      j[exact.names[g]] = relative_l2_error(r.time, r.stress[m], exact.time, exact.stress[g]);
+    } catch (const std::exception&) {
+      // a gauge the method did not record, or no overlap: no figure rather than a made-up one
+    }
+  }
   return j;
 }
 
@@ -166,10 +183,12 @@ nlohmann::json run_methods(const Scene& s, const Options& o, const std::vector<s
   write_file_atomically(o.out / "scene.toml", s.resolved_toml);
   nlohmann::json summary;
   summary["case"] = o.case_file.string();
+  std::optional<GaugeRecord> exact;
   try {
     const SceneReference ref = scene_reference(s, kExactInterval);
     summary["exact"] = exact_json(s, ref);
     write_gauge_csv(ref.record, o.out / "exact" / "gauges.csv");
+    exact = ref.record;
     if (records) records->push_back({"exact", ref.record});
   } catch (const InputError& e) {
     summary["exact"] = {{"unavailable", e.what()}};
@@ -193,6 +212,7 @@ nlohmann::json run_methods(const Scene& s, const Options& o, const std::vector<s
     const nlohmann::json fig = gauge_figures(s, r.gauges);
     j["gauges"] = fig["gauges"];
     j["between_gauges"] = fig["between_gauges"];
+    if (exact) j["history_error"] = history_errors(*exact, r.gauges);
     summary["methods"][name] = j;
     write_file_atomically(o.out / "summary.json", summary.dump(2) + "\n");
     fmt::print("{}: {} steps, dt = {:.4g} ns, wall {:.2f} s -> {}\n", name, j.value("steps", 0L),

@@ -4,6 +4,7 @@
 //   shockbench analytic CASE --out DIR
 //   shockbench run CASE --method lattice|continuum|all --out DIR
 //   shockbench compare CASE --out DIR  exact + all methods, differences, report.html
+//   shockbench sweep CASE --vary KEY=V1,V2 --out DIR [--jobs N]
 //   shockbench keys              every case key with type, default and meaning
 #include "workbench/case_file.hpp"
 #include "workbench/case_schema.hpp"
@@ -47,6 +48,14 @@ int main(int argc, char** argv) {
   compare->add_option("--threads", o.threads, "threads for every method")
       ->check(CLI::PositiveNumber);
   compare->add_flag("--quiet", o.quiet, "no progress line");
+  std::vector<std::string> vary;
+  int jobs = 1;
+  auto* sweep = app.add_subcommand("sweep", "run a grid of scenes, one table, studies, report");
+  add_case(sweep);
+  sweep->add_option("--vary", vary, "KEY=V1,V2,... (repeat for a grid)")->required();
+  sweep->add_option("--out", o.out, "output folder")->required();
+  sweep->add_option("--method", o.method, "lattice | continuum | all")->default_val("all");
+  sweep->add_option("--jobs", jobs, "runs at a time")->check(CLI::PositiveNumber);
   app.add_subcommand("keys", "list every case key");
 
   try {
@@ -61,6 +70,7 @@ int main(int argc, char** argv) {
     if (*analytic) return cli::analytic(o);
     if (*run) return cli::run(o);
     if (*compare) return cli::compare(o);
+    if (*sweep) return cli::sweep(o, vary, jobs);
     std::fputs(case_schema().describe().c_str(), stdout);
     return 0;
   } catch (const InputError& e) {

@@ -1,0 +1,43 @@
+// Fits used by sweeps, against data built from known lines and power laws.
+#include "workbench/sweep_analysis.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
+
+using namespace sb;
+
+TEST(SweepAnalysis, LineFitRecoversCopperHugoniot) {
+  // Points on Us = 3940 + 1.49 up (LASL copper) are fitted exactly, with zero standard error.
+  std::vector<double> up{100, 200, 300, 400, 500}, Us;
+  for (double u : up)
+    Us.push_back(3940 + 1.49 * u);
+  const LineFit f = fit_line(up, Us);
+  EXPECT_NEAR(f.intercept, 3940, 1e-9);
+  EXPECT_NEAR(f.slope, 1.49, 1e-12);
+  EXPECT_NEAR(f.slope_error, 0, 1e-9);
+}
+
+TEST(SweepAnalysis, LineFitStandardErrorsMatchHandComputation) {
+  // x = 0,1,2,3, y = 0,1,1,3: Sxx = 5, Sxy = 4.5 -> slope 0.9, intercept 1.25 - 1.35 = -0.1;
+  // residuals 0.1, 0.2, -0.7, 0.4 -> RSS = 0.70, s^2 = 0.35 -> se(slope) = sqrt(0.35 / 5),
+  // se(intercept) = sqrt(s^2 sum x^2 / (n Sxx)) = sqrt(0.35 x 14 / 20).
+  const LineFit f = fit_line({0, 1, 2, 3}, {0, 1, 1, 3});
+  EXPECT_NEAR(f.slope, 0.9, 1e-12);
+  EXPECT_NEAR(f.intercept, -0.1, 1e-12);
+  EXPECT_NEAR(f.slope_error, std::sqrt(0.07), 1e-12);
+  EXPECT_NEAR(f.intercept_error, std::sqrt(0.35 * 14 / 20), 1e-12);
+}
+
+TEST(SweepAnalysis, ConvergenceOrderOfAPowerLaw) {
+  std::vector<double> h{2, 1, 0.5, 0.25}, e;
+  for (double x : h)
+    e.push_back(0.3 * std::pow(x, 1.5));
+  EXPECT_NEAR(convergence_order(h, e).slope, 1.5, 1e-12);
+}
+
+TEST(SweepAnalysis, CostAtErrorInterpolatesLogLog) {
+  // error = 1/time: the cost of error 0.02 is 50 s, between runs at 10 s (0.1) and 100 s (0.01).
+  EXPECT_NEAR(*cost_at_error({10, 100, 1000}, {0.1, 0.01, 0.001}, 0.02), 50.0, 1e-9);
+  EXPECT_FALSE(cost_at_error({10, 100}, {0.1, 0.05}, 0.01).has_value());
+  EXPECT_NEAR(*cost_at_error({10, 100}, {0.005, 0.001}, 0.01), 10.0, 1e-12);
+}

@@ -1,0 +1,133 @@
+// `shockbench sweep CASE --vary KEY=V1,V2 [--vary ...] --out DIR`: the grid, one table, and the
+// studies the grid serves (Hugoniot, resolution, porosity).
+#include "workbench/case_file.hpp"
+#include "workbench/cli/commands.hpp"
+#include "workbench/cli/methods.hpp"
+#include "workbench/cli/sweep_runner.hpp"
+#include "workbench/error.hpp"
+#include "workbench/gauge_record.hpp"
+#include "workbench/mesh_cache.hpp"
+#include "workbench/sweep_report.hpp"
+
+#include <fmt/format.h>
+
+namespace sb::cli {
+namespace fs = std::filesystem;
+namespace {
+
+std::vector<std::vector<std::pair<std::string, std::string>>>
+grid(const std::vector<std::pair<std::string, std::vector<std::string>>>& axes) {
+  std::vector<std::vector<std::pair<std::string, std::string>>> points{{}};
+  for (const auto& [key, values] : axes) {
+    std::vector<std::vector<std::pair<std::string, std::string>>> next;
+    for (const auto& p : points)
+      for (const auto& v : values) {
+        auto q = p;
+        q.push_back({key, v});
+        next.push_back(q);
+      }
+    points = next;
+  }
+  return points;
+}
+
+// One flat row of the sweep table.
+nlohmann::json table_row(const SweepJob& job, const nlohmann::json& m) {
+  nlohmann::json row;
+  for (const auto& [k, v] : job.point)
+    row[k] = v;
+  row["method"] = job.method;
+  row["run"] = job.dir.filename().string();
+  for (const char* k :
+       {"wall_time_s", "steps", "dt_s", "particles", "bonds", "cells", "dofs", "max_rss_MiB"})
+    if (m.contains(k)) row[k] = m[k];
+  if (m.contains("gauges"))
+    for (const auto& [g, f] : m["gauges"].items())
+      for (const char* q : {"arrival_s", "peak_Pa", "plateau_Pa", "rise_time_s"})
+        if (f.contains(q)) row[g + "." + q] = f[q];
+  if (m.contains("history_error"))
+    for (const auto& [g, e] : m["history_error"].items())
+      row[g + ".history_error"] = e;
+  if (m.contains("between_gauges") && !m["between_gauges"].empty()) {
+    const auto& p = m["between_gauges"][0];
+    for (const char* q : {"wave_speed_m_per_s", "Us_m_per_s", "up_m_per_s", "stress_Pa"})
+      if (p.contains(q)) row[std::string("hugoniot.") + q] = p[q];
+  }
+  return row;
+}
+
+std::string csv_of(const std::vector<nlohmann::json>& rows) {
+  std::vector<std::string> cols;
+  for (const auto& r : rows)
+    for (const auto& [k, v] : r.items())
+      if (std::find(cols.begin(), cols.end(), k) == cols.end()) cols.push_back(k);
+  std::string s;
+  for (size_t i = 0; i < cols.size(); ++i)
+    s += (i ? "," : "") + cols[i];
+  s += "\n";
+  for (const auto& r : rows) {
+    for (size_t i = 0; i < cols.size(); ++i) {
+      if (i) s += ",";
+      if (!r.contains(cols[i])) continue;
+      const auto& v = r[cols[i]];
+      s += v.is_string() ? v.get<std::string>() : v.dump();
+    }
+    s += "\n";
+  }
+  return s;
+}
+
+} // namespace
+
+int sweep(const Options& o, const std::vector<std::string>& vary, int parallel) {
+  if (vary.empty()) throw InputError("sweep: give at least one --vary KEY=V1,V2,...");
+  std::vector<std::pair<std::string, std::vector<std::string>>> axes;
+  for (const auto& v : vary)
+    axes.push_back(parse_vary(v));
+  std::vector<std::string> chosen;
+  for (const auto& [name, m] : methods())
+    if (o.method == "all" || o.method == name) chosen.push_back(name);
+  if (chosen.empty())
+    throw InputError(fmt::format("--method '{}': not a method of this build", o.method));
+
+  std::vector<SweepJob> jobs;
+  for (const auto& point : grid(axes)) {
+    SweepJob job;
+    job.point = point;
+    job.overrides = o.overrides;
+    for (const auto& [k, v] : point)
+      job.overrides.push_back(k + "=" + v);
+    // Validates the point now (bad keys stop the sweep before anything runs) and names its run
+    // by the resolved scene, so an unchanged scene is not run again.
+    const Scene s = load_scene_without_geometry(o.case_file, job.overrides);
+    for (const auto& m : chosen) {
+      SweepJob j = job;
+      j.method = m;
+      j.dir = o.out / "runs" / (m + "-" + fnv1a_hex(s.resolved_toml + m));
+      jobs.push_back(j);
+    }
+  }
+  fmt::print(stderr, "[sweep] {} runs ({} points x {} methods), {} at a time\n", jobs.size(),
+             jobs.size() / chosen.size(), chosen.size(), parallel);
+  const auto results = run_sweep_jobs(jobs, o.case_file, o.cache_dir, parallel);
+
+  std::vector<nlohmann::json> rows;
+  for (size_t i = 0; i < jobs.size(); ++i)
+    rows.push_back(table_row(jobs[i], results[i]));
+  write_file_atomically(o.out / "sweep.csv", csv_of(rows));
+  nlohmann::json summary;
+  summary["case"] = o.case_file.string();
+  summary["axes"] = nlohmann::json::object();
+  for (const auto& [k, v] : axes)
+    summary["axes"][k] = v;
+  summary["rows"] = rows;
+  summary["studies"] = sweep_studies(rows, axes);
+  write_file_atomically(o.out / "summary.json", summary.dump(2) + "\n");
+  fmt::print("{}", sweep_table(summary));
+  write_sweep_report(o.out, summary);
+  fmt::print("table: {}\nreport: {}\n", (o.out / "sweep.csv").string(),
+             (o.out / "report.html").string());
+  return 0;
+}
+
+} // namespace sb::cli

@@ -1,0 +1,128 @@
+#include "workbench/cli/sweep_runner.hpp"
+
+#include "workbench/error.hpp"
+#include "workbench/gauge_record.hpp"
+
+#include <chrono>
+#include <fmt/format.h>
+#include <fstream>
+#include <map>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace sb::cli {
+namespace fs = std::filesystem;
+
+std::pair<std::string, std::vector<std::string>> parse_vary(const std::string& vary) {
+  const auto eq = vary.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == vary.size())
+    throw InputError(fmt::format("--vary '{}': expected KEY=V1,V2,...", vary));
+  std::vector<std::string> values;
+  std::string rest = vary.substr(eq + 1), v;
+  size_t pos = 0;
+  while (pos <= rest.size()) {
+    const size_t comma = rest.find(',', pos);
+    v = rest.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+    if (v.empty()) throw InputError(fmt::format("--vary '{}': empty value", vary));
+    values.push_back(v);
+    if (comma == std::string::npos) break;
+    pos = comma + 1;
+  }
+  return {vary.substr(0, eq), values};
+}
+
+namespace {
+
+pid_t spawn(const SweepJob& job, const fs::path& case_file, const fs::path& cache_dir) {
+  const fs::path self = fs::read_symlink("/proc/self/exe");
+  std::vector<std::string> args = {self.string(), "run",   case_file.string(), "--method",
+                                   job.method,    "--out", job.dir.string(),   "--quiet",
+                                   "--threads",   "1",     "--cache",          cache_dir.string()};
+  for (const auto& o : job.overrides) {
+    args.push_back("--set");
+    args.push_back(o);
+  }
+  const pid_t pid = fork();
+  if (pid < 0) throw RunError("sweep: fork failed");
+  if (pid == 0) {
+    const fs::path log = job.dir / "run.log";
+    FILE* f = std::freopen(log.c_str(), "w", stdout);
+    if (f) dup2(fileno(stdout), fileno(stderr));
+    std::vector<char*> argv;
+    for (auto& a : args)
+      argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+} // namespace
+
+std::vector<nlohmann::json> run_sweep_jobs(std::vector<SweepJob>& jobs, const fs::path& case_file,
+                                           const fs::path& cache_dir, int parallel) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::map<pid_t, size_t> running;
+  size_t next = 0, finished = 0;
+  auto report = [&](size_t i, const char* what) {
+    ++finished;
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double eta = finished ? el / finished * (jobs.size() - finished) : 0;
+    std::string desc;
+    for (const auto& [k, v] : jobs[i].point)
+      desc += fmt::format(" {}={}", k, v);
+    fmt::print(stderr, "[sweep] run {} of {} {}: {}{} (elapsed {:.0f} s, ETA {:.0f} s)\n", finished,
+               jobs.size(), what, jobs[i].method, desc, el, eta);
+  };
+  while (next < jobs.size() || !running.empty()) {
+    while (next < jobs.size() && static_cast<int>(running.size()) < parallel) {
+      SweepJob& job = jobs[next];
+      fs::create_directories(job.dir);
+      if (fs::exists(job.dir / "done") && fs::exists(job.dir / "summary.json")) {
+        job.reused = true;
+        report(next++, "reused");
+        continue;
+      }
+      fs::remove(job.dir / "done");
+      running[spawn(job, case_file, cache_dir)] = next++;
+    }
+    if (running.empty()) break;
+    int status = 0;
+    rusage use{};
+    const pid_t pid = wait4(-1, &status, 0, &use);
+    if (pid < 0) throw RunError("sweep: wait failed");
+    const size_t i = running.at(pid);
+    running.erase(pid);
+    SweepJob& job = jobs[i];
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      for (const auto& [p, k] : running)
+        kill(p, SIGTERM);
+      throw RunError(fmt::format("sweep: run in {} failed (see {})", job.dir.string(),
+                                 (job.dir / "run.log").string()));
+    }
+    job.max_rss_mb = use.ru_maxrss / 1024.0; // Linux reports KiB
+    write_file_atomically(job.dir / "resources.json",
+                          nlohmann::json{{"max_rss_MiB", job.max_rss_mb}}.dump() + "\n");
+    write_file_atomically(job.dir / "done", "ok\n");
+    report(i, "done");
+  }
+  std::vector<nlohmann::json> out;
+  for (const auto& job : jobs) {
+    nlohmann::json s = read_json(job.dir / "summary.json");
+    nlohmann::json m = s["methods"][job.method];
+    m["exact"] = s["exact"];
+    if (fs::exists(job.dir / "resources.json"))
+      m["max_rss_MiB"] = read_json(job.dir / "resources.json")["max_rss_MiB"];
+    out.push_back(m);
+  }
+  return out;
+}
+
+} // namespace sb::cli
