@@ -114,6 +114,7 @@ Scene read_case(const fs::path& case_file, const std::vector<std::string>& overr
 
   s.output.gauge_interval = t.number("output.gauge_interval");
   s.output.snapshot_interval = t.number("output.snapshot_interval");
+  s.sweep_axes = t.string_list("sweep.vary");
   if (t.has("experiment.gauges")) {
     s.experiment_gauges = base / t.string("experiment.gauges");
     if (!fs::exists(s.experiment_gauges))

@@ -83,6 +83,8 @@ const Schema& case_schema() {
     non_negative(s.declare("continuum.viscosity_quadratic", T::number, dim::none,
                            "quadratic bulk viscosity coefficient", "1.5"));
 
+    s.declare("sweep.vary", T::string_list, dim::none,
+              "the grid `shockbench sweep` runs when no --vary is given (KEY=V1,V2,...)", "[]");
     s.declare("experiment.gauges", T::string, dim::none,
               "digitised experimental gauge histories (gauges.csv format), relative to the case");
 

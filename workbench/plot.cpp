@@ -42,9 +42,9 @@ void render_plot(const Plot& plot, const std::filesystem::path& stem) {
   if (plot.logx) common += "set logscale x\n";
   if (plot.logy) common += "set logscale y\n";
   std::string script;
-  script += "set terminal pngcairo size 900,520 font 'sans,10'\n";
+  script += "set terminal pngcairo noenhanced size 900,520 font 'sans,10'\n";
   script += "set output " + quoted(stem.string() + ".png") + "\n" + common + plot_cmd + "\n";
-  script += "set terminal svg size 900,520 font 'sans,10'\n";
+  script += "set terminal svg noenhanced size 900,520 font 'sans,10'\n";
   script += "set output " + quoted(stem.string() + ".svg") + "\n" + plot_cmd + "\n";
   const auto gp = stem.string() + ".gp";
   write_file_atomically(gp, script);

@@ -34,6 +34,15 @@ std::string base64_encode(const std::string& in) {
   return out;
 }
 
+Series history_series(const GaugeRecord& record, size_t gauge, const std::string& label) {
+  Series s{label, {}, {}, "lines"};
+  for (size_t k = 0; k < record.time.size(); ++k) {
+    s.x.push_back(record.time[k] * 1e6);
+    s.y.push_back(record.stress[gauge][k] * 1e-9);
+  }
+  return s;
+}
+
 std::string html_figure(const fs::path& png, const std::string& caption) {
   std::ifstream in(png, std::ios::binary);
   if (!in) throw RunError(fmt::format("report: plot {} was not written", png.string()));
@@ -120,18 +129,13 @@ void write_compare_report(const fs::path& dir, const nlohmann::json& summary,
     for (const auto& gauge : sources.front().record.names) {
       Plot p{fmt::format("Gauge {}", gauge), "time [us]", "stress [GPa]", {}, false, false};
       for (const auto& src : sources) {
-        Series s{src.name, {}, {}, "lines"};
         size_t g;
         try {
           g = src.record.gauge_index(gauge);
         } catch (const std::out_of_range&) {
           continue;
         }
-        for (size_t k = 0; k < src.record.time.size(); ++k) {
-          s.x.push_back(src.record.time[k] * 1e6);
-          s.y.push_back(src.record.stress[g][k] * 1e-9);
-        }
-        p.series.push_back(std::move(s));
+        p.series.push_back(history_series(src.record, g, src.name));
       }
       render_plot(p, plots / ("history_" + gauge));
       body += html_figure(plots / ("history_" + gauge + ".png"), "Stress history at " + gauge);

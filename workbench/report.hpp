@@ -5,6 +5,7 @@
 #pragma once
 
 #include "workbench/gauge_record.hpp"
+#include "workbench/plot.hpp"
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -30,6 +31,9 @@ std::string html_number(const nlohmann::json& summary, const std::string& pointe
 
 /// The page frame around `body`.
 std::string html_page(const std::string& title, const std::string& body);
+
+/// One gauge of a record as a plot series: time in us, stress in GPa.
+Series history_series(const GaugeRecord& record, size_t gauge, const std::string& label);
 
 std::string base64_encode(const std::string& bytes);
 

@@ -71,6 +71,7 @@ struct Scene {
   LatticeSettings lattice;
   ContinuumSettings continuum;
   OutputSettings output;
+  std::vector<std::string> sweep_axes;     // sweep.vary: the study this case stands for
   std::filesystem::path experiment_gauges; // empty when the case gives no experiment
   std::string resolved_toml;               // the fully resolved case, written next to every result
 

@@ -136,6 +136,47 @@ resolution_study(const std::vector<nlohmann::json>& rows,
   return study;
 }
 
+// Every run's gauge histories overlaid, one plot per gauge: the paper's waveform figures
+// (Fig. 6, 7, 9, 10) are sweeps seen this way.
+std::string histories_section(const std::filesystem::path& dir, const nlohmann::json& summary) {
+  constexpr size_t max_runs = 16; // beyond that an overlay is unreadable
+  const auto& rows = summary["rows"];
+  if (rows.empty() || rows.size() > max_runs) return "";
+  std::map<std::string, Plot> plots;
+  // The exact layered history of the first run, for reference (where its scene has one).
+  const auto exact_file = dir / "runs" / rows[0]["run"].get<std::string>() / "exact" / "gauges.csv";
+  if (std::filesystem::exists(exact_file)) {
+    const GaugeRecord rec = read_gauge_csv(exact_file);
+    for (size_t g = 0; g < rec.names.size(); ++g) {
+      plots[rec.names[g]].series.push_back(history_series(rec, g, "exact (1D, first run)"));
+    }
+  }
+  for (const auto& r : rows) {
+    const auto file =
+        dir / "runs" / r["run"].get<std::string>() / r["method"].get<std::string>() / "gauges.csv";
+    if (!std::filesystem::exists(file)) continue;
+    const GaugeRecord rec = read_gauge_csv(file);
+    std::string label = r["method"].get<std::string>();
+    for (const auto& [k, v] : summary["axes"].items()) {
+      const std::string first = k.substr(0, k.find('+')); // a linked axis is named by its first key
+      label += " " + first.substr(first.rfind('.') + 1) + "=" + r[k].get<std::string>();
+    }
+    for (size_t g = 0; g < rec.names.size(); ++g) {
+      auto& p = plots[rec.names[g]];
+      p.title = "Gauge " + rec.names[g];
+      p.xlabel = "time [us]";
+      p.ylabel = "stress [GPa]";
+      p.series.push_back(history_series(rec, g, label));
+    }
+  }
+  std::string body = plots.empty() ? "" : "<h2>Gauge histories</h2>\n";
+  for (const auto& [g, p] : plots) {
+    render_plot(p, dir / "plots" / ("histories_" + g));
+    body += html_figure(dir / "plots" / ("histories_" + g + ".png"), "Stress history at " + g);
+  }
+  return body;
+}
+
 } // namespace
 
 nlohmann::json
@@ -144,7 +185,8 @@ sweep_studies(const std::vector<nlohmann::json>& rows,
   nlohmann::json s = nlohmann::json::object();
   for (const auto& [k, v] : axes) {
     if (k == "impact.velocity") s["hugoniot"] = hugoniot_study(rows, axes);
-    if (k == "lattice.particle_size" || k == "continuum.mesh_size")
+    if (k.find("lattice.particle_size") != std::string::npos ||
+        k.find("continuum.mesh_size") != std::string::npos)
       s["resolution"] = resolution_study(rows, axes, k);
   }
   return s;
@@ -258,6 +300,7 @@ void write_sweep_report(const std::filesystem::path& dir, const nlohmann::json& 
     body += html_figure(plots / "error_vs_size.png", "Error against resolution");
     body += html_figure(plots / "time_vs_error.png", "Run time against error");
   }
+  body += histories_section(dir, summary);
   write_file_atomically(dir / "report.html", html_page("shockbench sweep", body));
 }
 

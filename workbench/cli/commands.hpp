@@ -22,6 +22,6 @@ int mesh(const Options& o);
 int analytic(const Options& o);
 int run(const Options& o);
 int compare(const Options& o);
-int sweep(const Options& o, const std::vector<std::string>& vary, int parallel);
+int sweep(const Options& o, std::vector<std::string> vary, int parallel);
 
 } // namespace sb::cli

@@ -52,7 +52,9 @@ int main(int argc, char** argv) {
   int jobs = 1;
   auto* sweep = app.add_subcommand("sweep", "run a grid of scenes, one table, studies, report");
   add_case(sweep);
-  sweep->add_option("--vary", vary, "KEY=V1,V2,... (repeat for a grid)")->required();
+  sweep->add_option("--vary", vary,
+                    "KEY=V1,V2,... (repeat for a grid; K1+K2=... links keys; default: the case's "
+                    "sweep.vary)");
   sweep->add_option("--out", o.out, "output folder")->required();
   sweep->add_option("--method", o.method, "lattice | continuum | all")->default_val("all");
   sweep->add_option("--jobs", jobs, "runs at a time")->check(CLI::PositiveNumber);

@@ -79,8 +79,11 @@ std::string csv_of(const std::vector<nlohmann::json>& rows) {
 
 } // namespace
 
-int sweep(const Options& o, const std::vector<std::string>& vary, int parallel) {
-  if (vary.empty()) throw InputError("sweep: give at least one --vary KEY=V1,V2,...");
+int sweep(const Options& o, std::vector<std::string> vary, int parallel) {
+  if (vary.empty()) vary = load_scene_without_geometry(o.case_file, o.overrides).sweep_axes;
+  if (vary.empty())
+    throw InputError(
+        fmt::format("{}: no sweep.vary in the case and no --vary given", o.case_file.string()));
   std::vector<std::pair<std::string, std::vector<std::string>>> axes;
   for (const auto& v : vary)
     axes.push_back(parse_vary(v));
@@ -96,7 +99,8 @@ int sweep(const Options& o, const std::vector<std::string>& vary, int parallel) 
     job.point = point;
     job.overrides = o.overrides;
     for (const auto& [k, v] : point)
-      job.overrides.push_back(k + "=" + v);
+      for (const auto& key : linked_keys(k))
+        job.overrides.push_back(key + "=" + v);
     // Validates the point now (bad keys stop the sweep before anything runs) and names its run
     // by the resolved scene, so an unchanged scene is not run again.
     const Scene s = load_scene_without_geometry(o.case_file, job.overrides);

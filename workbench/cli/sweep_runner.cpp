@@ -29,7 +29,19 @@ std::pair<std::string, std::vector<std::string>> parse_vary(const std::string& v
     if (comma == std::string::npos) break;
     pos = comma + 1;
   }
-  return {vary.substr(0, eq), values};
+  return {vary.substr(0, eq), values}; // "K1+K2" keys are expanded by linked_keys()
+}
+
+std::vector<std::string> linked_keys(const std::string& key) {
+  std::vector<std::string> keys;
+  size_t pos = 0;
+  while (true) {
+    const size_t plus = key.find('+', pos);
+    keys.push_back(key.substr(pos, plus == std::string::npos ? std::string::npos : plus - pos));
+    if (plus == std::string::npos) break;
+    pos = plus + 1;
+  }
+  return keys;
 }
 
 namespace {

@@ -19,8 +19,12 @@ struct SweepJob {
   double max_rss_mb = 0; // peak resident memory of the child, MiB
 };
 
-/// Splits "KEY=V1,V2,..." into the key and its values. Throws InputError.
+/// Splits "KEY=V1,V2,..." into the key and its values. Throws InputError. KEY may link several
+/// keys that take the same value: "bodies.marble1.elastic_set+bodies.marble2.elastic_set=...".
 std::pair<std::string, std::vector<std::string>> parse_vary(const std::string& vary);
+
+/// The keys of a (possibly linked, '+'-joined) sweep axis.
+std::vector<std::string> linked_keys(const std::string& key);
 
 /// Runs (or reuses) every job; returns each job's summary.json (method section) with
 /// "max_rss_MiB" added.
