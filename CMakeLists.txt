@@ -44,8 +44,9 @@ if(LATTICE_SOURCES)
 endif()
 
 # ---- continuum: explicit deal.II model --------------------------------------------------------
+option(SB_WITH_CONTINUUM "build the deal.II continuum solver" ON)
 file(GLOB CONTINUUM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/continuum/*.cpp)
-if(CONTINUUM_SOURCES)
+if(CONTINUUM_SOURCES AND SB_WITH_CONTINUUM)
   find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
   # deal_ii_setup_target() uses the plain target_link_libraries signature; an interface target
   # with the same include directories and library keeps every target on the keyword signature.
