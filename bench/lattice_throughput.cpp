@@ -1,0 +1,113 @@
+// Throughput of the lattice time loop: bond updates per second (one bond update = one bond
+// through a whole step: its normal and shear spring, the strain sweep and gathers that feed it)
+// for each physics variant, on one lattice, as ratios to a baseline measured in the same run:
+//  - the bare force kernel (ElasticOperator::apply, conservative shear, no time loop around it)
+//    against a full elastic step (integration, rollers, stability checks): "physics a scene does
+//    not use costs nothing" (issue 3: within 1.1x);
+//  - shear forms: none (normal springs only) / paper / conservative;
+//  - laws: elastic / brittle / hydro / hydro_rate (the same lattice, laws that never break).
+//
+// The machine may be shared: every figure is the best of `repeats` runs.
+//
+// usage: lattice_throughput [side_mm=30] [d_mm=1] [steps=200] [threads=1] [repeats=3]
+#include "lattice/elastic_operator.hpp"
+#include "lattice/lattice_build.hpp"
+#include "lattice/lattice_solver.hpp"
+#include "workbench/geometry.hpp"
+
+#include <ctime>
+#include <cstdio>
+#include <algorithm>
+#include <cstdlib>
+#include <random>
+#include <string>
+
+using namespace sb;
+using namespace sb::lattice;
+
+namespace {
+
+// CPU time of the process (all threads): on a shared machine wall time measures the neighbours;
+// the rates below are per core (bond updates per CPU second).
+struct Timer {
+  std::clock_t c0 = std::clock();
+  double cpu() const { return double(std::clock() - c0) / CLOCKS_PER_SEC; }
+};
+
+double run_solver(const Lattice& L, ShearForm form, const std::string& law, int steps,
+                  int threads) {
+  LawParameters p;
+  // Strengths far beyond what the random velocities reach, yield well inside: the laws take
+  // their full code path (history, rate average) without breaking anything.
+  p.un_star = p.us_star = 1e-3;
+  p.uc1 = 1e-9;
+  p.uc2 = 1e-3;
+  p.beta_c1 = 0.5;
+  p.v_ref = 1.0;
+  p.rate_alpha = 0.43;
+  SolverSettings s;
+  s.shear_form = form;
+  s.threads = threads;
+  Lattice copy = L;
+  auto groups = make_bond_groups(copy, {law}, {p});
+  Solver solver(std::move(copy), std::move(groups), {}, s);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> U(-1, 1);
+  std::vector<double> v(3 * L.particle_count());
+  for (double& x : v)
+    x = U(rng);
+  solver.start(v);
+  const Timer t;
+  for (int k = 0; k < steps; ++k)
+    solver.step();
+  return static_cast<double>(steps) * L.bond_count() / t.cpu();
+}
+
+double run_kernel(const Lattice& L, ShearForm form, int steps, int threads) {
+  ElasticOperator K(L, form, threads);
+  std::vector<double> u(3 * L.particle_count(), 1e-9), f(u.size());
+  const Timer t;
+  for (int k = 0; k < steps; ++k) {
+    K.apply(u.data(), f.data());
+    u[0] += 1e-12 * f[0]; // keep the loop honest
+  }
+  return static_cast<double>(steps) * L.bond_count() / t.cpu();
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  const double side = argc > 1 ? std::atof(argv[1]) : 30.0;
+  const double d = argc > 2 ? std::atof(argv[2]) : 1.0;
+  const int steps = argc > 3 ? std::atoi(argv[3]) : 200;
+  const int threads = argc > 4 ? std::atoi(argv[4]) : 1;
+  const int repeats = argc > 5 ? std::atoi(argv[5]) : 3;
+  const auto best = [&](auto&& f) {
+    double r = 0;
+    for (int k = 0; k < repeats; ++k)
+      r = std::max(r, f());
+    return r;
+  };
+  const Mesh mesh =
+      generate_mesh(std::filesystem::path(SB_SOURCE_DIR) / "tests/lattice/data/box.geo",
+                    {{"lx", side}, {"ly", side}, {"lz", side}}, d * 1e-3, MeshKind::tetrahedral,
+                    {});
+  const Lattice L = build_lattice(mesh, {{"block", 2680, 40e9, 0.2}}, AlphaMode::local);
+  std::printf("lattice: %zu particles, %zu bonds (%.1f per particle), %d steps, %d thread(s)\n",
+              L.particle_count(), L.bond_count(),
+              double(L.bond_count()) / L.particle_count(), steps, threads);
+  const double base = best([&] { return run_kernel(L, ShearForm::conservative, steps, threads); });
+  std::printf("%-44s %12.4g bond-updates/cpu-s  (baseline)\n", "bare kernel, conservative shear", base);
+  const auto line = [&](const char* what, double rate) {
+    std::printf("%-44s %12.4g bond-updates/cpu-s  %.3fx baseline\n", what, rate, rate / base);
+  };
+  line("bare kernel, normal springs only", best([&] { return run_kernel(L, ShearForm::none, steps, threads); }));
+  line("bare kernel, paper shear", best([&] { return run_kernel(L, ShearForm::paper, steps, threads); }));
+  line("step, elastic, conservative", best([&] { return run_solver(L, ShearForm::conservative, "elastic", steps, threads); }));
+  line("step, elastic, paper", best([&] { return run_solver(L, ShearForm::paper, "elastic", steps, threads); }));
+  line("step, elastic, normal springs only", best([&] { return run_solver(L, ShearForm::none, "elastic", steps, threads); }));
+  line("step, brittle, conservative", best([&] { return run_solver(L, ShearForm::conservative, "brittle", steps, threads); }));
+  line("step, hydro, conservative", best([&] { return run_solver(L, ShearForm::conservative, "hydro", steps, threads); }));
+  line("step, hydro_rate, conservative", best([&] { return run_solver(L, ShearForm::conservative, "hydro_rate", steps, threads); }));
+  return 0;
+}

@@ -1,0 +1,61 @@
+#include "continuum/continuum_run.hpp"
+
+#include "continuum/explicit_solver.hpp"
+#include "workbench/geometry.hpp"
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/multithread_info.h>
+
+#include <cstdlib>
+#include <mpi.h>
+
+namespace sb::continuum {
+
+struct MpiScope::Impl {
+  dealii::Utilities::MPI::MPI_InitFinalize mpi;
+  Impl(int& argc, char**& argv) : mpi(argc, argv, dealii::numbers::invalid_unsigned_int) {}
+};
+
+MpiScope::MpiScope(int& argc, char**& argv) : impl_(std::make_unique<Impl>(argc, argv)) {}
+MpiScope::~MpiScope() = default;
+int MpiScope::rank() {
+  return dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
+}
+int MpiScope::size() {
+  return dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+}
+
+void ensure_mpi() {
+  int initialized = 0;
+  MPI_Initialized(&initialized);
+  if (initialized) return;
+  int provided = 0;
+  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided);
+  std::atexit([] {
+    int finalized = 0;
+    MPI_Finalized(&finalized);
+    if (!finalized) MPI_Finalize();
+  });
+}
+
+sb::MethodResult run(const sb::Scene& scene, const sb::Mesh& mesh, const sb::RunContext& ctx) {
+  ensure_mpi();
+  dealii::MultithreadInfo::set_thread_limit(static_cast<unsigned int>(std::max(ctx.threads, 1)));
+  SolverOptions options;
+  options.out_dir = ctx.out_dir;
+  options.threads = ctx.threads;
+  options.progress = ctx.progress;
+  options.comm = MPI_COMM_WORLD;
+  auto solver = make_solver(scene, options);
+  solver->setup(mesh);
+  return solver->run();
+}
+
+sb::MethodResult run(const sb::Scene& scene, const sb::RunContext& ctx) {
+  const sb::Mesh mesh =
+      sb::generate_mesh(scene.geometry, scene.geometry_parameters, scene.continuum.mesh_size,
+                        sb::MeshKind::hexahedral, ctx.cache_dir);
+  return run(scene, mesh, ctx);
+}
+
+} // namespace sb::continuum

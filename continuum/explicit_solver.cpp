@@ -1,0 +1,495 @@
+#include "continuum/explicit_solver.hpp"
+
+#include "continuum/internal_force.hpp"
+#include "continuum/mesh_import.hpp"
+#include "workbench/error.hpp"
+#include "workbench/gauge_record.hpp"
+
+#include <deal.II/base/mpi.templates.h>
+#include <deal.II/base/multithread_info.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/distributed/fully_distributed_tria.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q1.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/grid/tria_description.h>
+#include <deal.II/numerics/data_out.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fmt/format.h>
+#include <fstream>
+
+namespace sb::continuum {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+template <int degree> class ExplicitSolver final : public Solver {
+public:
+  ExplicitSolver(const sb::Scene& scene, const SolverOptions& options)
+      : scene_(scene), opt_(options), comm_(options.comm),
+        rank_(dealii::Utilities::MPI::this_mpi_process(options.comm)),
+        fe_(dealii::FE_Q<3>(dealii::QGaussLobatto<1>(degree + 1)), 3) {}
+
+  void setup(const sb::Mesh& mesh) override;
+  NodePairContact::Work apply(const Vector& u, const Vector& v, Vector& r,
+                              const ForceOptions& opt) override;
+  void internal_force(const Vector& u, const Vector& v, Vector& f,
+                      const ForceOptions& opt) override {
+    op_.apply(u, v, f, opt);
+  }
+  sb::MethodResult run() override;
+  void output_results(unsigned int index, double time);
+
+  const dealii::DoFHandler<3>& dof_handler() const override { return dof_handler_; }
+  const dealii::Mapping<3>& mapping() const override { return mapping_; }
+  MaterialModel& model() override { return model_; }
+  void initialize_vector(Vector& v) const override { op_.initialize_dof_vector(v); }
+  const Vector& lumped_mass() const override { return mass_; }
+  double dt() const override { return dt_; }
+  double stable_dt() const override { return stable_dt_; }
+  const std::vector<EnergyRow>& energy_history() const override { return energy_; }
+  std::size_t memory_bytes() const override {
+    return op_.matrix_free().memory_consumption() + model_.state_bytes();
+  }
+
+private:
+  void make_grid(const sb::Mesh& mesh);
+  void compute_lumped_mass();
+  void choose_time_step();
+  double estimate_omega_max();
+  void set_initial_velocity();
+  EnergyRow energy_row(unsigned long step, double time, const Vector& v_before) const;
+  [[noreturn]] void report_instability(unsigned long step, double time) const;
+
+  const sb::Scene scene_; // a copy: the solver may outlive the caller's scene
+  SolverOptions opt_;
+  MPI_Comm comm_;
+  unsigned int rank_;
+  std::unique_ptr<dealii::Triangulation<3>> tria_;
+  dealii::MappingQ1<3> mapping_;
+  dealii::FESystem<3> fe_;
+  dealii::DoFHandler<3> dof_handler_;
+  std::vector<std::string> body_names_;
+  std::vector<dealii::types::boundary_id> roller_ids_;
+  int flyer_body_ = -1;
+  MaterialModel model_;
+  InternalForceOperator<degree> op_;
+  NodeTable nodes_;
+  RollerConstraints rollers_;
+  NodePairContact contact_;
+  bool has_contact_ = false;
+  GaugeSet gauges_;
+  Vector u_, v_, r_, mass_, inv_mass_, scratch_;
+  double dt_ = 0, stable_dt_ = 0, h_min_ = 0, c_max_ = 0, viscous_work_ = 0;
+  double contact_dissipated_ = 0; // -(work of the contact forces), through step n
+  double contact_pending_ = 0;    // the part of it that belongs to the interval after t_n
+  double setup_seconds_ = 0;
+  std::vector<EnergyRow> energy_;
+  std::vector<std::pair<double, std::string>> pvd_records_;
+};
+
+template <int degree> void ExplicitSolver<degree>::make_grid(const sb::Mesh& mesh) {
+  body_names_.clear();
+  for (const auto& b : mesh.bodies)
+    body_names_.push_back(b.name);
+  flyer_body_ = mesh.body_index(scene_.flyer);
+  roller_ids_.clear();
+  for (const auto& name : scene_.roller_surfaces) {
+    const int s = mesh.surface_index(name);
+    if (s < 0)
+      throw sb::InputError(fmt::format("boundary.rollers: surface '{}' is not a physical surface "
+                                       "of {}",
+                                       name, scene_.geometry.string()));
+    roller_ids_.push_back(boundary_id_of_surface(s));
+  }
+  const std::set<std::string> separate{scene_.flyer};
+  if (dealii::Utilities::MPI::n_mpi_processes(comm_) == 1) {
+    tria_ = std::make_unique<dealii::Triangulation<3>>();
+    make_triangulation(mesh, separate, *tria_);
+    return;
+  }
+  // Every rank builds the serial mesh (cheap at these sizes), METIS partitions it, and each rank
+  // keeps its part plus one layer of ghosts.
+  dealii::Triangulation<3> serial;
+  make_triangulation(mesh, separate, serial);
+  dealii::GridTools::partition_triangulation(dealii::Utilities::MPI::n_mpi_processes(comm_),
+                                             serial);
+  const auto description =
+      dealii::TriangulationDescription::Utilities::create_description_from_triangulation(serial,
+                                                                                         comm_);
+  auto tria = std::make_unique<dealii::parallel::fullydistributed::Triangulation<3>>(comm_);
+  tria->create_triangulation(description);
+  tria_ = std::move(tria);
+}
+
+template <int degree> void ExplicitSolver<degree>::compute_lumped_mass() {
+  // Gauss-Lobatto quadrature at the Gauss-Lobatto support points: phi_i(x_q) = delta_iq, so the
+  // mass matrix is diagonal by construction, M_ii = rho JxW_i (row-sum lumping gives the same).
+  dealii::FEValues<3> fv(mapping_, fe_, dealii::QGaussLobatto<3>(degree + 1),
+                         dealii::update_values | dealii::update_JxW_values);
+  std::vector<dealii::types::global_dof_index> dofs(fe_.dofs_per_cell);
+  mass_ = 0;
+  for (const auto& cell : dof_handler_.active_cell_iterators()) {
+    if (!cell->is_locally_owned()) continue;
+    fv.reinit(cell);
+    cell->get_dof_indices(dofs);
+    const double rho = model_.density(cell->material_id());
+    for (unsigned int i = 0; i < fe_.dofs_per_cell; ++i) {
+      const unsigned int c = fe_.system_to_component_index(i).first;
+      double m = 0;
+      for (unsigned int q = 0; q < fv.n_quadrature_points; ++q)
+        m += rho * fv.shape_value_component(i, q, c) * fv.JxW(q);
+      mass_(dofs[i]) += m;
+    }
+  }
+  mass_.compress(dealii::VectorOperation::add);
+  for (const auto i : mass_.locally_owned_elements()) {
+    if (!(mass_(i) > 0))
+      throw sb::RunError(
+          fmt::format("continuum: lumped mass of DoF {} is {} (degenerate cell?)", i, mass_(i)));
+    inv_mass_(i) = 1.0 / mass_(i);
+  }
+}
+
+template <int degree> void ExplicitSolver<degree>::choose_time_step() {
+  double ratio = std::numeric_limits<double>::max(), h = ratio, c = 0;
+  for (const auto& cell : tria_->active_cell_iterators()) {
+    if (!cell->is_locally_owned()) continue;
+    // Characteristic length V / A_max (the cell's thickness across its largest face), per node
+    // spacing: unlike the shortest edge it is not fooled by one short edge of a skewed hex.
+    double a_max = 0;
+    for (const unsigned int f : cell->face_indices())
+      a_max = std::max(a_max, cell->face(f)->measure());
+    const double hc = cell->measure() / a_max / degree;
+    const double cc = model_.wave_speed(cell->material_id());
+    ratio = std::min(ratio, hc / cc);
+    h = std::min(h, hc);
+    c = std::max(c, cc);
+  }
+  ratio = dealii::Utilities::MPI::min(ratio, comm_);
+  h_min_ = dealii::Utilities::MPI::min(h, comm_) * degree;
+  c_max_ = dealii::Utilities::MPI::max(c, comm_);
+  dt_ = scene_.continuum.cfl * ratio;
+}
+
+template <int degree> double ExplicitSolver<degree>::estimate_omega_max() {
+  // Power iteration on M^-1 K with the Rayleigh quotient x.Kx / x.Mx. K is applied through the
+  // force routine at a displacement amplitude small enough (strain ~1e-9) that every law is in
+  // its elastic range, with the viscosity off.
+  Vector x(u_), y(u_), zero(u_);
+  zero = 0;
+  for (const auto i : x.locally_owned_elements())
+    x(i) = std::sin(0.7 * double(i) + 0.3) + 0.5 * std::cos(1.3 * double(i));
+  rollers_.project(x);
+  const double amplitude = 1e-9 * h_min_;
+  ForceOptions lin;
+  lin.viscosity = false;
+  double lambda = 0;
+  for (int it = 0; it < 30; ++it) { // ~30 give omega_max to a few % (DESIGN.md)
+    x *= amplitude / x.linfty_norm();
+    op_.apply(x, zero, y, lin); // y = K x
+    const double xKx = x * y;
+    scratch_ = x;
+    scratch_.scale(mass_);
+    const double xMx = x * scratch_;
+    lambda = xKx / xMx;
+    y.scale(inv_mass_);
+    rollers_.project(y);
+    x = y;
+  }
+  return std::sqrt(std::max(lambda, 0.0));
+}
+
+template <int degree> void ExplicitSolver<degree>::set_initial_velocity() {
+  v_ = 0;
+  const auto& owned = dof_handler_.locally_owned_dofs();
+  for (const auto& node : nodes_.nodes()) {
+    const auto& name = body_names_.at(node.body);
+    for (const auto& b : scene_.bodies)
+      if (b.name == name)
+        for (unsigned int c = 0; c < 3; ++c)
+          if (owned.is_element(node.dofs[c])) v_(node.dofs[c]) = b.initial_velocity[c];
+  }
+  rollers_.project(v_);
+}
+
+template <int degree> void ExplicitSolver<degree>::setup(const sb::Mesh& mesh) {
+  const auto t0 = Clock::now();
+  make_grid(mesh);
+  dof_handler_.reinit(*tria_);
+  dof_handler_.distribute_dofs(fe_);
+  model_.build(scene_, body_names_, *tria_, degree, InternalForceOperator<degree>::n_q_points);
+  op_.reinit(mapping_, dof_handler_, model_);
+  for (Vector* v : {&u_, &v_, &r_, &mass_, &inv_mass_, &scratch_})
+    op_.initialize_dof_vector(*v);
+  nodes_.build(mapping_, dof_handler_);
+  compute_lumped_mass();
+  rollers_.build(nodes_, mapping_, dof_handler_, roller_ids_);
+  choose_time_step();
+  has_contact_ = flyer_body_ >= 0 && body_names_.size() > 1;
+  if (has_contact_)
+    contact_.build(nodes_, mapping_, dof_handler_, flyer_body_, mass_, h_min_, comm_);
+  const double omega = estimate_omega_max();
+  stable_dt_ = omega > 0 ? 2.0 / omega : std::numeric_limits<double>::infinity();
+  if (dt_ > 0.95 * stable_dt_)
+    throw sb::InputError(fmt::format(
+        "continuum.cfl = {}: dt = {:.4g} s is above the stable limit (0.95 x 2/omega_max = "
+        "{:.4g} s, omega_max by power iteration); use continuum.cfl <= {:.3g}",
+        scene_.continuum.cfl, dt_, 0.95 * stable_dt_,
+        scene_.continuum.cfl * 0.95 * stable_dt_ / dt_));
+  gauges_.build(
+      mapping_, dof_handler_, scene_.gauges,
+      [this](unsigned int body) { return model_.density(body) * model_.wave_speed(body); }, comm_);
+  set_initial_velocity();
+  u_ = 0;
+  setup_seconds_ = seconds_since(t0);
+  if (opt_.progress && rank_ == 0)
+    std::fprintf(stderr,
+                 "continuum: %u cells, %llu DoFs, degree %d; dt = %.4g s = cfl %.3g x min(h/c) "
+                 "(stable limit 2/omega_max = %.4g s); %zu contact pairs, %zu roller nodes; "
+                 "%u thread(s), %u rank(s)\n",
+                 tria_->n_global_active_cells(),
+                 static_cast<unsigned long long>(dof_handler_.n_dofs()), degree, dt_,
+                 scene_.continuum.cfl, stable_dt_, has_contact_ ? contact_.n_pairs() : 0,
+                 rollers_.n_nodes(), dealii::MultithreadInfo::n_threads(),
+                 dealii::Utilities::MPI::n_mpi_processes(comm_));
+}
+
+template <int degree>
+NodePairContact::Work ExplicitSolver<degree>::apply(const Vector& u, const Vector& v, Vector& r,
+                                                    const ForceOptions& opt) {
+  op_.apply(u, v, r, opt);
+  r *= -1.0;
+  if (!has_contact_) return {};
+  return contact_.add_forces(u, v, r, opt.dt, opt.velocity_step > 0 ? opt.velocity_step : opt.dt);
+}
+
+template <int degree>
+EnergyRow ExplicitSolver<degree>::energy_row(unsigned long step, double time,
+                                             const Vector& v_before) const {
+  EnergyRow row;
+  row.step = step;
+  row.time = time;
+  double ke = 0;
+  for (const auto i : v_.locally_owned_elements())
+    ke += 0.5 * mass_(i) * v_before(i) * v_(i);
+  const LawEnergy law = op_.energy(u_);
+  row.kinetic = dealii::Utilities::MPI::sum(ke, comm_);
+  row.strain = dealii::Utilities::MPI::sum(law.stored, comm_);
+  row.plastic = dealii::Utilities::MPI::sum(law.dissipated, comm_);
+  row.viscous = viscous_work_;
+  // H_n = 1/2 v_{n-1/2}.M v_{n+1/2} + W(u_n) changes by 1/2 dt v_{n+1/2}.(f_n + f_{n+1}) over
+  // [t_n, t_{n+1}], so at t_n the contact's share of f_n's work after t_n is not yet spent.
+  row.contact = contact_dissipated_ - contact_pending_;
+  return row;
+}
+
+template <int degree>
+void ExplicitSolver<degree>::report_instability(unsigned long step, double time) const {
+  std::array<double, 4> worst{-1, 0, 0, 0};
+  for (const auto i : v_.locally_owned_elements()) {
+    const double a = std::isfinite(v_(i)) ? std::abs(v_(i)) : std::numeric_limits<double>::max();
+    if (a > worst[0]) {
+      const long n = nodes_.node_of_dof(i);
+      worst = {a, 0, 0, 0};
+      if (n >= 0)
+        for (int d = 0; d < 3; ++d)
+          worst[d + 1] = nodes_.nodes()[n].position[d];
+    }
+  }
+  for (const auto& w : dealii::Utilities::MPI::all_gather(comm_, worst))
+    if (w[0] > worst[0]) worst = w;
+  const std::string speed = worst[0] == std::numeric_limits<double>::max()
+                                ? std::string("a non-finite velocity")
+                                : fmt::format("velocity {:.3g} m/s", worst[0]);
+  throw sb::RunError(fmt::format(
+      "continuum: unstable at step {} (t = {:.6g} s): {} at ({:.4g}, {:.4g}, {:.4g}) m (limit "
+      "10 x max wave speed = {:.3g} m/s); lower continuum.cfl or check the material laws",
+      step, time, speed, worst[1], worst[2], worst[3], 10 * c_max_));
+}
+
+template <int degree> void ExplicitSolver<degree>::output_results(unsigned int index, double time) {
+  if (opt_.out_dir.empty()) return;
+  const auto dir = opt_.out_dir / "fields";
+  if (rank_ == 0) std::filesystem::create_directories(dir);
+  MPI_Barrier(comm_);
+  dealii::DataOut<3> data_out;
+  data_out.attach_dof_handler(dof_handler_);
+  const std::vector<dealii::DataComponentInterpretation::DataComponentInterpretation> vector(
+      3, dealii::DataComponentInterpretation::component_is_part_of_vector);
+  u_.update_ghost_values();
+  v_.update_ghost_values();
+  data_out.add_data_vector(u_, std::vector<std::string>(3, "displacement"),
+                           dealii::DataOut<3>::type_dof_data, vector);
+  data_out.add_data_vector(v_, std::vector<std::string>(3, "velocity"),
+                           dealii::DataOut<3>::type_dof_data, vector);
+  const char* names[] = {"stress_xx", "stress_yy", "stress_zz", "stress_xy", "stress_xz",
+                         "stress_yz", "pressure",  "damage",    "material"};
+  std::vector<dealii::Vector<float>> cell_data(9, dealii::Vector<float>(tria_->n_active_cells()));
+  for (const auto& cell : tria_->active_cell_iterators()) {
+    if (!cell->is_locally_owned()) continue;
+    const unsigned int c = cell->active_cell_index();
+    const auto& s = model_.recorded_stress()[model_.record_slots()[c]];
+    for (int k = 0; k < 6; ++k)
+      cell_data[k][c] = s[k];
+    cell_data[6][c] = -(s[0] + s[1] + s[2]) / 3.0;
+    cell_data[7][c] = model_.recorded_damage()[model_.record_slots()[c]];
+    cell_data[8][c] = cell->material_id();
+  }
+  for (int k = 0; k < 9; ++k)
+    data_out.add_data_vector(cell_data[k], names[k], dealii::DataOut<3>::type_cell_data);
+  data_out.build_patches(mapping_, degree);
+  const std::string pvtu =
+      data_out.write_vtu_with_pvtu_record(dir.string() + "/", "continuum", index, comm_, 4, 0);
+  u_.zero_out_ghost_values();
+  v_.zero_out_ghost_values();
+  pvd_records_.emplace_back(time, pvtu);
+  if (rank_ == 0) {
+    std::ofstream pvd(dir / "continuum.pvd");
+    dealii::DataOutBase::write_pvd_record(pvd, pvd_records_);
+  }
+}
+
+template <int degree> sb::MethodResult ExplicitSolver<degree>::run() {
+  const auto t0 = Clock::now();
+  sb::MethodResult result;
+  result.method = "continuum";
+  auto& record = result.gauges;
+  for (const auto& g : scene_.gauges)
+    record.names.push_back(g.name);
+  std::unique_ptr<sb::GaugeCsvStream> csv;
+  if (rank_ == 0 && !opt_.out_dir.empty())
+    csv = std::make_unique<sb::GaugeCsvStream>(opt_.out_dir / "gauges.csv", record.names);
+
+  const double end = scene_.end_time, dt = dt_;
+  const double interval = scene_.output.gauge_interval > 0 ? scene_.output.gauge_interval : dt;
+  const double snap = scene_.output.snapshot_interval;
+  const unsigned long n_steps = static_cast<unsigned long>(std::ceil(end / dt - 1e-9));
+  unsigned long next_row = 0, snaps = 0;
+  double prev_t = -1;
+  std::vector<double> prev_values, row(record.names.size());
+  Vector v_before(v_);
+  energy_.clear();
+  viscous_work_ = 0;
+  contact_dissipated_ = 0;
+  contact_pending_ = 0;
+  auto last_print = Clock::now();
+
+  for (unsigned long n = 0;; ++n) {
+    const double t = n * dt;
+    const double next_out = next_row * interval;
+    const bool gauge_step = !record.names.empty() && t + dt > next_out * (1 - 1e-12);
+    const bool snap_step = snap > 0 && t >= snaps * snap - 1e-9 * dt;
+    const bool last = n >= n_steps;
+    const bool energy_step = last || (opt_.energy_every > 0 && n % opt_.energy_every == 0);
+    ForceOptions fo;
+    fo.time = t;
+    fo.dt = dt;
+    fo.commit = true;
+    fo.record_stress = gauge_step || snap_step;
+    fo.velocity_step = n == 0 ? 0.5 * dt : dt;
+    const NodePairContact::Work contact_work = apply(u_, v_, r_, fo);
+    const double q_power = dealii::Utilities::MPI::sum(op_.viscous_power(), comm_);
+
+    if (snap_step) output_results(snaps++, t);
+
+    // Leapfrog update of the velocity (also on the last step: the kinetic energy's product form
+    // and the gauges need v_{n+1/2}), then of the displacement.
+    if (energy_step || gauge_step) v_before = v_;
+    r_.scale(inv_mass_);
+    rollers_.project(r_);
+    v_.add(fo.velocity_step, r_);
+    viscous_work_ += q_power * dt;
+    contact_dissipated_ -= contact_work.before + contact_work.after;
+    contact_pending_ = -contact_work.after;
+    const double vmax = v_.linfty_norm();
+    if (!std::isfinite(vmax) || vmax > 10 * c_max_) report_instability(n, t);
+    if (energy_step) {
+      energy_.push_back(energy_row(n, t, v_before));
+      energy_.back().closed_pairs = contact_work.closed;
+    }
+    if (gauge_step) {
+      const std::vector<double> values =
+          gauges_.read(model_.recorded_stress(), model_.record_slots(), v_before, v_);
+      while (next_row * interval <= std::min(t, end) + 1e-9 * dt) {
+        const double tr = next_row * interval;
+        const double w = (prev_t >= 0 && t > prev_t) ? (tr - prev_t) / (t - prev_t) : 1.0;
+        for (std::size_t g = 0; g < row.size(); ++g)
+          row[g] = w >= 1.0 ? values[g] : (1 - w) * prev_values[g] + w * values[g];
+        record.add_row(tr, row);
+        if (csv) csv->write_row(tr, row);
+        ++next_row;
+      }
+      prev_t = t;
+      prev_values = values;
+    } else {
+      prev_t = -1;
+    }
+    if (last) break;
+    u_.add(dt, v_);
+
+    if (opt_.progress && rank_ == 0 && seconds_since(last_print) > 0.3) {
+      last_print = Clock::now();
+      const double elapsed = seconds_since(t0), eta = elapsed / (n + 1) * (n_steps - n - 1);
+      std::fprintf(stderr, "\rcontinuum: step %lu/%lu  t = %.4g us  ETA %.1f s   ", n + 1, n_steps,
+                   (n + 1) * dt * 1e6, eta);
+    }
+  }
+  if (opt_.progress && rank_ == 0) std::fprintf(stderr, "\n");
+
+  const auto& e = energy_.back();
+  const double initial = energy_.front().total();
+  nlohmann::json& s = result.summary;
+  s["cells"] = tria_->n_global_active_cells();
+  s["dofs"] = dof_handler_.n_dofs();
+  s["degree"] = degree;
+  s["mesh_size_m"] = scene_.continuum.mesh_size;
+  s["dt_s"] = dt_;
+  s["dt_stable_s"] = stable_dt_;
+  s["cfl"] = scene_.continuum.cfl;
+  s["steps"] = n_steps;
+  s["wall_time_s"] = seconds_since(t0) + setup_seconds_;
+  s["setup_time_s"] = setup_seconds_;
+  s["mpi_ranks"] = dealii::Utilities::MPI::n_mpi_processes(comm_);
+  s["threads"] = opt_.threads;
+  s["contact_pairs"] = has_contact_ ? contact_.n_pairs() : 0;
+  s["contact"] = "kinematic node pairs (forward-increment Lagrange multiplier)";
+  s["contact_reduced_mass_kg"] = has_contact_ ? contact_.reduced_mass() : 0.0;
+  s["viscosity"] = model_.viscosity().on;
+  s["energy"] = {{"initial_j", initial},
+                 {"kinetic_j", e.kinetic},
+                 {"strain_j", e.strain},
+                 {"viscous_j", e.viscous},
+                 {"plastic_j", e.plastic},
+                 {"contact_j", e.contact},
+                 {"total_j", e.total()},
+                 {"balance_error", initial > 0 ? (e.total() - initial) / initial : 0.0}};
+  for (unsigned int b = 0; b < body_names_.size(); ++b)
+    s["laws"][body_names_[b]] = model_.law_name(b);
+  return result;
+}
+
+} // namespace
+
+std::unique_ptr<Solver> make_solver(const sb::Scene& scene, const SolverOptions& options) {
+  switch (scene.continuum.degree) {
+  case 1:
+    return std::make_unique<ExplicitSolver<1>>(scene, options);
+  case 2:
+    return std::make_unique<ExplicitSolver<2>>(scene, options);
+  default:
+    throw sb::InputError(
+        fmt::format("continuum.degree = {}: only 1 and 2 are built", scene.continuum.degree));
+  }
+}
+
+} // namespace sb::continuum

@@ -1,0 +1,83 @@
+// The explicit elastodynamics solver (after deal.II step-48 / step-8): setup() builds the mesh,
+// DoFs, matrix-free operator, lumped mass, rollers, contact and gauges and picks dt; apply()
+// evaluates the force; run() integrates to the end time; output_results() writes VTU fields.
+//
+// Central difference (leapfrog) with the diagonal Gauss-Lobatto mass M:
+//   r_n = f_contact(u_n) - f_int(u_n, v_{n-1/2}),  a_n = M^-1 r_n (rollers projected out),
+//   v_{n+1/2} = v_{n-1/2} + dt a_n   (dt/2 on the first step),   u_{n+1} = u_n + dt v_{n+1/2}.
+// dt = cfl * min_cells(h / c), h = V_cell / A_max_face / degree (the cell's thickness across its
+// largest face, per node spacing), c the law's elastic wave speed.
+// The stable limit 2 / omega_max of M^-1 K (K: the elastic operator, by power iteration through
+// the force routine itself; the kinematic contact adds no stiffness) is checked at setup: a cfl
+// beyond it is refused, with the largest one that is stable.
+#pragma once
+
+#include "continuum/contact.hpp"
+#include "continuum/dof_nodes.hpp"
+#include "continuum/gauges.hpp"
+#include "continuum/material_model.hpp"
+#include "continuum/rollers.hpp"
+#include "workbench/method.hpp"
+#include "workbench/scene.hpp"
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/mapping.h>
+
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+namespace sb::continuum {
+
+struct SolverOptions {
+  std::filesystem::path out_dir; // gauges.csv, fields/ (empty: write nothing)
+  int threads = 1;
+  bool progress = false;         // dt line and progress line on stderr (rank 0)
+  unsigned int energy_every = 0; // record the energy balance every this many steps (0: end)
+  MPI_Comm comm = MPI_COMM_WORLD;
+};
+
+/// One row of the energy balance, J (all ranks summed).
+struct EnergyRow {
+  unsigned long step = 0;
+  double time = 0;
+  double kinetic = 0; // 1/2 v_{n-1/2} . M v_{n+1/2}: the leapfrog's conserved kinetic form
+  double strain = 0;  // stored in the laws (elastic energy, EOS internal energy)
+  double plastic = 0; // dissipated by the laws (plastic work, damage)
+  double viscous = 0; // dissipated by the artificial viscosity, cumulative
+  double contact = 0; // dissipated by the contact (node pairs closing), cumulative
+  unsigned int closed_pairs = 0; // contact pairs carrying force at this step
+  double total() const { return kinetic + strain + plastic + viscous + contact; }
+};
+
+/// Degree-independent face of the solver, so callers need not be templates.
+class Solver {
+public:
+  using Vector = dealii::LinearAlgebra::distributed::Vector<double>;
+  virtual ~Solver() = default;
+  virtual void setup(const sb::Mesh& mesh) = 0;
+  /// r = f_contact - f_int(u, v) (contact from u, v, opt.dt, opt.velocity_step); returns the
+  /// work of the contact forces over the step.
+  virtual NodePairContact::Work apply(const Vector& u, const Vector& v, Vector& r,
+                                      const ForceOptions& opt) = 0;
+  /// Internal force only (matrix-free), f = f_int(u, v).
+  virtual void internal_force(const Vector& u, const Vector& v, Vector& f,
+                              const ForceOptions& opt) = 0;
+  virtual sb::MethodResult run() = 0;
+
+  virtual const dealii::DoFHandler<3>& dof_handler() const = 0;
+  virtual const dealii::Mapping<3>& mapping() const = 0;
+  virtual MaterialModel& model() = 0;
+  virtual void initialize_vector(Vector& v) const = 0;
+  virtual const Vector& lumped_mass() const = 0;
+  virtual double dt() const = 0;
+  virtual double stable_dt() const = 0;
+  virtual const std::vector<EnergyRow>& energy_history() const = 0;
+  virtual std::size_t memory_bytes() const = 0; // matrix-free operator data + law states
+};
+
+/// A solver of the scene's degree (scene.continuum.degree: 1 or 2).
+std::unique_ptr<Solver> make_solver(const sb::Scene& scene, const SolverOptions& options);
+
+} // namespace sb::continuum

@@ -1,0 +1,91 @@
+// What every constitutive law of the continuum sees at one quadrature point, and the small tensor
+// helpers they share. Laws work in plain double (deal.II's VectorizedArray<double> has width 1 in
+// Debian's build, so there is nothing to gain from vectorised laws); the operators unpack lanes.
+//
+// A law is a small struct with
+//   static constexpr const char* name;            // the case-file tag (continuum_law = "...")
+//   struct State { ... };                          // per-quadrature-point history (may be empty)
+//   static constexpr bool has_state;
+//   static Law from_body(const sb::Body&, const LawContext&);  // card -> parameters, InputError
+//   double density() const; double wave_speed() const;        // rho0, elastic c_L (for dt, q)
+//   Sym2 stress(const Tensor2& grad_u, const State& old, State& updated, const PointStep&) const;
+//   LawEnergy energy(const Tensor2& grad_u, const State&) const; // stored and dissipated, J/m^3
+//   double damage(const State&) const;                          // 0..1, for output
+// and registers itself in law_registry.hpp. Small strain throughout: eps = sym(grad u); the
+// volume ratio J = det(I + grad u) is used where an EOS needs a finite compression.
+#pragma once
+
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/base/tensor.h>
+
+namespace sb::continuum {
+
+using Tensor2 = dealii::Tensor<2, 3, double>;
+using Sym2 = dealii::SymmetricTensor<2, 3, double>;
+
+/// Time and rate information a law may need (rate laws, energy updates).
+struct PointStep {
+  double time = 0;             // s, time of the state being computed
+  double dt = 0;               // s
+  double viscous_pressure = 0; // Pa, artificial bulk viscosity q at this point (>= 0)
+};
+
+/// Energy densities at one point, J/m^3 of reference volume.
+struct LawEnergy {
+  double stored = 0;     // recoverable (elastic) energy
+  double dissipated = 0; // plastic work, damage dissipation (cumulative)
+};
+
+/// Settings a law may need beyond its body's card.
+struct LawContext {
+  double lattice_reference_length = 1e-3; // m: bond length the card's raw lattice u* refer to
+};
+
+/// Lamé parameters from Young's modulus and Poisson's ratio.
+struct Lame {
+  double lambda = 0;
+  double mu = 0;
+  static Lame from(double E, double nu) {
+    return {E * nu / ((1 + nu) * (1 - 2 * nu)), E / (2 * (1 + nu))};
+  }
+  double bulk() const { return lambda + 2.0 * mu / 3.0; }
+  double constrained() const { return lambda + 2.0 * mu; } // P-wave modulus M
+};
+
+// The two routines below run at every quadrature point of every step: they are written out
+// component by component (raw entries 0..5 of a symmetric tensor are xx, yy, zz, xy, xz, yz),
+// which the compiler turns into straight-line code without temporaries.
+
+/// Isotropic Hooke's law sigma = lambda tr(eps) I + 2 mu eps.
+inline Sym2 hooke(const Lame& m, const Sym2& eps) {
+  Sym2 s;
+  const double lt =
+      m.lambda * (eps.access_raw_entry(0) + eps.access_raw_entry(1) + eps.access_raw_entry(2));
+  for (unsigned int k = 0; k < 3; ++k)
+    s.access_raw_entry(k) = lt + 2.0 * m.mu * eps.access_raw_entry(k);
+  for (unsigned int k = 3; k < 6; ++k)
+    s.access_raw_entry(k) = 2.0 * m.mu * eps.access_raw_entry(k);
+  return s;
+}
+
+/// eps = sym(grad u).
+inline Sym2 small_strain(const Tensor2& g) {
+  Sym2 e;
+  e.access_raw_entry(0) = g[0][0];
+  e.access_raw_entry(1) = g[1][1];
+  e.access_raw_entry(2) = g[2][2];
+  e.access_raw_entry(3) = 0.5 * (g[0][1] + g[1][0]);
+  e.access_raw_entry(4) = 0.5 * (g[0][2] + g[2][0]);
+  e.access_raw_entry(5) = 0.5 * (g[1][2] + g[2][1]);
+  return e;
+}
+
+/// J = det(F), F = I + grad u: the exact volume ratio V/V0 = rho0/rho.
+inline double volume_ratio(const Tensor2& grad_u) {
+  Tensor2 F = grad_u;
+  for (unsigned int d = 0; d < 3; ++d)
+    F[d][d] += 1.0;
+  return dealii::determinant(F);
+}
+
+} // namespace sb::continuum

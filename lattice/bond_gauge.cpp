@@ -1,0 +1,76 @@
+#include "lattice/bond_gauge.hpp"
+
+#include "workbench/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace sb::lattice {
+
+BondGauges::BondGauges(const Lattice& L, const std::vector<GaugeDefinition>& gauges, double slab) {
+  const auto& X = L.particles.position;
+  row_.push_back(0);
+  for (const auto& g : gauges) {
+    if (!(g.radius > 0))
+      throw InputError(fmt::format("gauge '{}': radius must be > 0 (got {} m)", g.name, g.radius));
+    double n[3] = {g.normal[0], g.normal[1], g.normal[2]};
+    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (double& v : n)
+      v /= len;
+    names_.push_back(g.name);
+    normal_.insert(normal_.end(), n, n + 3);
+    area_.push_back(M_PI * g.radius * g.radius);
+    for (std::size_t b = 0; b < L.bond_count(); ++b) {
+      const int i = L.bonds.i[b], j = L.bonds.j[b];
+      double zi = 0, zj = 0, mid[3];
+      for (int a = 0; a < 3; ++a) {
+        zi += (X[3 * i + a] - g.center[a]) * n[a];
+        zj += (X[3 * j + a] - g.center[a]) * n[a];
+        mid[a] = 0.5 * (X[3 * i + a] + X[3 * j + a]) - g.center[a];
+      }
+      const double zm = mid[0] * n[0] + mid[1] * n[1] + mid[2] * n[2];
+      double r2 = 0;
+      for (int a = 0; a < 3; ++a)
+        r2 += (mid[a] - zm * n[a]) * (mid[a] - zm * n[a]);
+      if (r2 > g.radius * g.radius) continue;
+      const double lo = std::min(zi, zj), hi = std::max(zi, zj);
+      double fraction;
+      if (slab > 0)
+        fraction = std::max(0.0, std::min(hi, 0.5 * slab) - std::max(lo, -0.5 * slab)) / slab;
+      else
+        fraction = (lo <= 0 && hi > 0) ? 1.0 : 0.0;
+      if (fraction <= 0) continue;
+      const double* nb = &L.bonds.normal[3 * b];
+      const double dot = nb[0] * n[0] + nb[1] * n[1] + nb[2] * n[2];
+      const double sign = dot > 0 ? 1.0 : (dot < 0 ? -1.0 : 0.0); // Eq. 9
+      if (sign == 0) continue;
+      bond_.push_back(static_cast<int>(b));
+      weight_.push_back(sign * fraction);
+    }
+    row_.push_back(bond_.size());
+    if (row_.back() == row_[row_.size() - 2])
+      throw InputError(fmt::format("gauge '{}': no bond of the lattice crosses its plane within "
+                                   "radius {} m of ({}, {}, {}) m",
+                                   g.name, g.radius, g.center[0], g.center[1], g.center[2]));
+  }
+}
+
+void BondGauges::evaluate(const Lattice& L, const BondForces& f, std::vector<double>& out) const {
+  out.resize(names_.size());
+  for (std::size_t g = 0; g < names_.size(); ++g) {
+    const double* n = &normal_[3 * g];
+    double sum = 0;
+    for (std::size_t q = row_[g]; q < row_[g + 1]; ++q) {
+      const int b = bond_[q];
+      const double* nb = &L.bonds.normal[3 * b];
+      const double* fs = f.fs(b);
+      const double Fn = f.fn(b) * (nb[0] * n[0] + nb[1] * n[1] + nb[2] * n[2]) + fs[0] * n[0] +
+                        fs[1] * n[1] + fs[2] * n[2];
+      sum += weight_[q] * Fn;
+    }
+    out[g] = -sum / area_[g];
+  }
+}
+
+} // namespace sb::lattice

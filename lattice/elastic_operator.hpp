@@ -1,0 +1,32 @@
+// The elastic force of a lattice as a linear operator f = -K u, through the same kernels as the
+// time loop (local strains, bond sweep with every spring elastic, gather, multi-body shear).
+// Used to check the stiffness (symmetry, definiteness), for static relaxation and power
+// iteration, and by the benchmarks.
+#pragma once
+
+#include "lattice/bond_group.hpp"
+#include "lattice/force_gather.hpp"
+#include "lattice/lattice.hpp"
+
+#include <vector>
+
+namespace sb::lattice {
+
+class ElasticOperator {
+public:
+  ElasticOperator(const Lattice& lattice, ShearForm form, int threads = 1);
+  /// f = -K u (3 per particle each).
+  void apply(const double* u, double* f);
+  /// Bond forces of the last apply().
+  const BondForces& bond_forces() const { return forces_; }
+  std::size_t size() const { return 3 * L_.particle_count(); }
+
+private:
+  const Lattice& L_;
+  ShearForm form_;
+  int threads_;
+  std::vector<double> strain_, hstress_;
+  BondForces forces_;
+};
+
+} // namespace sb::lattice

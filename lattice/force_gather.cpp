@@ -1,0 +1,119 @@
+#include "lattice/force_gather.hpp"
+
+#include "workbench/error.hpp"
+
+#include <fmt/format.h>
+
+namespace sb::lattice {
+
+ShearForm parse_shear_form(const std::string& text) {
+  if (text == "conservative") return ShearForm::conservative;
+  if (text == "paper") return ShearForm::paper;
+  if (text == "none") return ShearForm::none;
+  throw InputError(fmt::format(
+      "lattice.shear_form = '{}': expected \"conservative\", \"paper\" or \"none\"", text));
+}
+
+const char* shear_form_name(ShearForm form) {
+  switch (form) {
+  case ShearForm::conservative: return "conservative";
+  case ShearForm::paper: return "paper";
+  default: return "none";
+  }
+}
+
+namespace {
+
+template <ShearForm Form>
+void gather(const Lattice& L, const BondForces& bf, double* force, double* hstress, int threads) {
+  const int* row = L.adjacency.row.data();
+  const int* bond = L.adjacency.bond.data();
+  const signed char* side = L.adjacency.side.data();
+  const double* geo = L.bonds.geometry.data(); // n, l
+  const double* fp = bf.packed.data();         // f_n, f_s
+  const long n = static_cast<long>(L.particle_count());
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (long p = 0; p < n; ++p) {
+    double F0 = 0, F1 = 0, F2 = 0;
+    double Hxx = 0, Hyy = 0, Hzz = 0, Hyz = 0, Hxz = 0, Hxy = 0;
+    for (int q = row[p]; q < row[p + 1]; ++q) {
+      const double* g = geo + 4 * bond[q];
+      const double* f = fp + 4 * bond[q];
+      const double sign = side[q];
+      const double sfn = sign * f[0];
+      if constexpr (Form == ShearForm::paper) {
+        F0 += sfn * g[0] + sign * f[1];
+        F1 += sfn * g[1] + sign * f[2];
+        F2 += sfn * g[2] + sign * f[3];
+      } else {
+        F0 += sfn * g[0];
+        F1 += sfn * g[1];
+        F2 += sfn * g[2];
+      }
+      if constexpr (Form == ShearForm::conservative) {
+        // 1/2 T_b = 1/2 l sym(f_s (x) n); the same for both ends (f_s and n flip together).
+        const double h = 0.5 * g[3];
+        Hxx += h * f[1] * g[0];
+        Hyy += h * f[2] * g[1];
+        Hzz += h * f[3] * g[2];
+        Hyz += 0.5 * h * (f[2] * g[2] + f[3] * g[1]);
+        Hxz += 0.5 * h * (f[1] * g[2] + f[3] * g[0]);
+        Hxy += 0.5 * h * (f[1] * g[1] + f[2] * g[0]);
+      }
+    }
+    force[3 * p] = F0;
+    force[3 * p + 1] = F1;
+    force[3 * p + 2] = F2;
+    if constexpr (Form == ShearForm::conservative) {
+      double* H = hstress + 6 * p;
+      H[0] = Hxx;
+      H[1] = Hyy;
+      H[2] = Hzz;
+      H[3] = Hyz;
+      H[4] = Hxz;
+      H[5] = Hxy;
+    }
+  }
+}
+
+} // namespace
+
+void gather_bond_forces(ShearForm form, const Lattice& L, const BondForces& bf, double* force,
+                        double* hstress, int threads) {
+  if (form == ShearForm::paper)
+    gather<ShearForm::paper>(L, bf, force, hstress, threads);
+  else if (form == ShearForm::none)
+    gather<ShearForm::none>(L, bf, force, hstress, threads);
+  else
+    gather<ShearForm::conservative>(L, bf, force, hstress, threads);
+}
+
+void add_multibody_shear_forces(const Lattice& L, const double* H, double* force, int threads) {
+  const int* row = L.adjacency.row.data();
+  const int* nbr = L.adjacency.neighbour.data();
+  const StencilScalar* g = L.stencil.grad.data();
+  const StencilScalar* grev = L.stencil.grad_reverse.data();
+  const long n = static_cast<long>(L.particle_count());
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (long p = 0; p < n; ++p) {
+    const double* Hp = H + 6 * p;
+    // sum_k g_pk first: H_p sum_k g_pk needs one tensor-vector product.
+    double a0 = 0, a1 = 0, a2 = 0;
+    double F0 = 0, F1 = 0, F2 = 0;
+    for (int q = row[p]; q < row[p + 1]; ++q) {
+      a0 += g[3 * q];
+      a1 += g[3 * q + 1];
+      a2 += g[3 * q + 2];
+      const double* Hk = H + 6 * nbr[q];
+      const StencilScalar* gk = grev + 3 * q; // g_kp
+      F0 -= Hk[0] * gk[0] + Hk[5] * gk[1] + Hk[4] * gk[2];
+      F1 -= Hk[5] * gk[0] + Hk[1] * gk[1] + Hk[3] * gk[2];
+      F2 -= Hk[4] * gk[0] + Hk[3] * gk[1] + Hk[2] * gk[2];
+    }
+    force[3 * p] += F0 + Hp[0] * a0 + Hp[5] * a1 + Hp[4] * a2;
+    force[3 * p + 1] += F1 + Hp[5] * a0 + Hp[1] * a1 + Hp[3] * a2;
+    force[3 * p + 2] += F2 + Hp[4] * a0 + Hp[3] * a1 + Hp[2] * a2;
+  }
+}
+
+} // namespace sb::lattice

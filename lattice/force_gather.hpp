@@ -1,0 +1,38 @@
+// Kernels that turn the per-bond forces of a sweep into particle forces, per particle (a
+// gather over its CSR row: no write conflicts, deterministic for any thread count).
+//
+// Two shear forms (lattice.shear_form):
+//  - `paper`: the seed's reading of Eq. 4, the shear force f_s = k_s s of each bond applied as
+//    an equal and opposite pair, +f_s on i and -f_s on j. It is not the gradient of the shear
+//    energy (s depends on the neighbours' displacements through the least-squares strains), so
+//    its stiffness is not symmetric and an undamped run can gain energy.
+//  - `conservative`: the exact gradient of W = sum_b 1/2 k_s |s_b|^2 (DESIGN.md, "The
+//    energy-consistent multi-body shear force"): H_p = 1/2 sum_{b at p} T_b with
+//    T_b = l sym(f_s (x) n); then F_p += sum_k (H_p g_pk - H_k g_kp), which in scatter form is
+//    "F_k -= H_p g_pk for every neighbour k of p, F_p += sum_k H_p g_pk".
+#pragma once
+
+#include "lattice/bond_group.hpp"
+#include "lattice/lattice.hpp"
+
+#include <string>
+
+namespace sb::lattice {
+
+/// `none`: normal springs only (the classical lattice spring model; a baseline for benchmarks).
+enum class ShearForm { conservative, paper, none };
+
+/// "conservative" | "paper" | "none"; anything else throws InputError naming lattice.shear_form.
+ShearForm parse_shear_form(const std::string& text);
+const char* shear_form_name(ShearForm form);
+
+/// force[3p..] = sum over p's bonds of +-(f_n n) (and +-f_s for `paper`); for `conservative`
+/// also hstress[6p..] = H_p (xx yy zz yz xz xy). Overwrites force (and hstress).
+void gather_bond_forces(ShearForm form, const Lattice& lattice, const BondForces& bond_forces,
+                        double* force, double* hstress, int threads);
+
+/// Adds the conservative multi-body shear forces from H (see above) to force.
+void add_multibody_shear_forces(const Lattice& lattice, const double* hstress, double* force,
+                                int threads);
+
+} // namespace sb::lattice

@@ -1,0 +1,178 @@
+#include "lattice/lattice_run.hpp"
+
+#include "lattice/lattice_scene.hpp"
+#include "lattice/lattice_snapshots.hpp"
+#include "lattice/lattice_solver.hpp"
+#include "lattice/lattice_summary.hpp"
+#include "workbench/error.hpp"
+#include "workbench/gauge_record.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace sb::lattice {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// Progress on stderr, at most four times a second.
+class Progress {
+public:
+  Progress(bool on, double end_time) : on_(on), end_(end_time), t0_(Clock::now()) {}
+  void update(long step, double t) {
+    if (!on_ || step % 16 != 0) return;
+    const double wall = seconds_since(t0_);
+    if (wall - last_ < 0.25) return;
+    last_ = wall;
+    const double eta = t > 0 ? wall * (end_ - t) / t : 0.0;
+    fmt::print(stderr, "\rlattice: step {:>8}  t = {:8.4f} us / {:.4g} us  ETA {:6.1f} s ", step,
+               t * 1e6, end_ * 1e6, eta);
+  }
+  void finish() {
+    if (on_) fmt::print(stderr, "\n");
+  }
+
+private:
+  bool on_;
+  double end_;
+  Clock::time_point t0_;
+  double last_ = -1;
+};
+
+} // namespace
+
+nlohmann::json describe(const Scene& scene, const std::filesystem::path& cache_dir) {
+  SceneModel model = build_scene_model(scene, cache_dir, 1);
+  nlohmann::json j = describe_model(scene, model, 1);
+  auto groups = make_bond_groups(model.lattice, model.laws, model.parameters);
+  Solver solver(std::move(model.lattice), std::move(groups), std::move(model.rollers),
+                model.settings);
+  j["time_step"] = time_step_json(solver);
+  j["steps_estimate"] = static_cast<long>(std::ceil(scene.end_time / solver.dt()));
+  return j;
+}
+
+MethodResult run(const Scene& scene, const RunContext& ctx) {
+  const auto t0 = Clock::now();
+  const int threads = std::max(1, ctx.threads);
+  SceneModel model = build_scene_model(scene, ctx.cache_dir, threads);
+  nlohmann::json summary = describe_model(scene, model, threads);
+  const double setup_lattice = seconds_since(t0);
+
+  auto groups = make_bond_groups(model.lattice, model.laws, model.parameters);
+  const BondGauges gauges(model.lattice, model.gauges, model.gauge_slab);
+  Solver solver(std::move(model.lattice), std::move(groups), std::move(model.rollers),
+                model.settings);
+  if (ctx.progress)
+    fmt::print(stderr,
+               "lattice: {} particles, {} bonds, d = {:.4g} mm; dt = {:.4g} ns = {} x the "
+               "Gershgorin bound {:.4g} ns; shear '{}', alpha '{}'\n",
+               solver.lattice().particle_count(), solver.lattice().bond_count(),
+               solver.lattice().mean_bond_length() * 1e3, solver.dt() * 1e9,
+               scene.lattice.dt_safety, solver.bound().dt_critical * 1e9,
+               scene.lattice.shear_form, scene.lattice.alpha_mode);
+
+  MethodResult result;
+  result.method = "lattice";
+  result.gauges.names = gauges.names();
+  GaugeCsvStream csv(ctx.out_dir / "gauges.csv", gauges.names());
+  SnapshotWriter snapshots(ctx.out_dir, scene.output.snapshot_interval);
+  std::vector<double> values;
+  double last_row = -1;
+  const auto write_row = [&] {
+    gauges.evaluate(solver.lattice(), solver.bond_forces(), values);
+    for (double v : values)
+      if (!std::isfinite(v)) solver.check_stability(); // throws with the particle's story
+    csv.write_row(solver.time(), values);
+    result.gauges.add_row(solver.time(), values);
+    last_row = solver.time();
+  };
+
+  const auto t_loop = Clock::now();
+  solver.start(model.initial_velocity);
+  const EnergyBalance e0 = solver.energy();
+  Progress progress(ctx.progress, scene.end_time);
+  const double interval = scene.output.gauge_interval;
+  write_row();
+  if (snapshots.due(0)) snapshots.write(solver);
+  // Energy balance at 20 moments of the run (each costs about one force evaluation).
+  nlohmann::json energy_history = nlohmann::json::array();
+  const double energy_interval = scene.end_time / 20;
+  double next_energy = energy_interval;
+  const auto record_energy = [&] {
+    nlohmann::json e = energy_json(solver.energy());
+    e["time_s"] = solver.time();
+    energy_history.push_back(e);
+  };
+  record_energy();
+  while (solver.time() < scene.end_time * (1 - 1e-12)) {
+    solver.step();
+    const bool last = solver.time() >= scene.end_time * (1 - 1e-12);
+    // A row whenever the next step would leave more than `interval` since the last one.
+    if (last || solver.time() - last_row + solver.dt() > interval * (1 + 1e-9)) {
+      solver.check_stability();
+      write_row();
+    }
+    if (snapshots.due(solver.time())) snapshots.write(solver);
+    if (solver.time() >= next_energy) {
+      record_energy();
+      next_energy += energy_interval;
+    }
+    progress.update(solver.steps(), solver.time());
+  }
+  progress.finish();
+  const double loop_wall = seconds_since(t_loop);
+  const EnergyBalance e1 = solver.energy();
+
+  summary["method"] = "lattice";
+  summary["threads"] = threads;
+  summary["steps"] = solver.steps();
+  summary["end_time_s"] = solver.time();
+  summary["dt_s"] = solver.dt();
+  summary["time_step"] = time_step_json(solver);
+  summary["setup_time_s"] = setup_lattice;
+  summary["loop_time_s"] = loop_wall;
+  summary["wall_time_s"] = seconds_since(t0);
+  const double updates = static_cast<double>(solver.steps()) * solver.lattice().bond_count();
+  summary["bond_updates_per_s"] = loop_wall > 0 ? updates / loop_wall : 0.0;
+  nlohmann::json energy = {{"initial", energy_json(e0)}, {"final", energy_json(e1)}};
+  const double scale = std::max(std::abs(e0.total()), 1e-300);
+  energy["balance_error"] = (e1.total() - e0.total()) / scale;
+  energy["note"] = "kinetic = 1/2 m v(n-1/2).v(n+1/2); balance_error = total(end)/total(0) - 1";
+  if (scene.lattice.shear_form == "paper") energy["paper_shear_energy_growth"] = energy["balance_error"];
+  energy["history"] = energy_history;
+  summary["energy"] = energy;
+  std::size_t broken = 0;
+  nlohmann::json broken_per_body = nlohmann::json::object();
+  for (const auto& g : solver.groups()) {
+    broken += g->broken_count();
+    broken_per_body[solver.lattice().body_names[solver.lattice().bonds.body[g->begin()]]] =
+        g->broken_count();
+  }
+  summary["broken_bonds"] = broken;
+  summary["broken_bonds_per_body"] = broken_per_body;
+  const double t_contact = solver.first_contact_time();
+  summary["contact"] = {
+      {"first_contact_time_s", t_contact >= 0 ? nlohmann::json(t_contact) : nlohmann::json(nullptr)},
+      {"stiffness_factor", scene.lattice.contact_stiffness_factor},
+      {"rebuilds", solver.contact().rebuilds()},
+      {"active_at_end", solver.active_contacts()},
+      {"depth_m", solver.contact().depth()},
+      {"skin_m", solver.contact().skin()}};
+  nlohmann::json gauge_setup = nlohmann::json::array();
+  for (std::size_t g = 0; g < gauges.size(); ++g)
+    gauge_setup.push_back({{"name", gauges.names()[g]},
+                           {"bonds_cut", gauges.bonds_cut(g)},
+                           {"slab_m", model.gauge_slab}});
+  summary["gauge_setup"] = gauge_setup;
+  summary["snapshots"] = snapshots.count();
+  result.summary = summary;
+  return result;
+}
+
+} // namespace sb::lattice

@@ -1,0 +1,103 @@
+#include "lattice/lattice_scene.hpp"
+
+#include "lattice/relaxed_calibration.hpp"
+#include "workbench/error.hpp"
+#include "workbench/geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace sb::lattice {
+
+SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& cache_dir,
+                             int threads) {
+  SceneModel m;
+  const LatticeSettings& ls = scene.lattice;
+  const AlphaMode alpha = parse_alpha_mode(ls.alpha_mode);
+  m.settings.shear_form = parse_shear_form(ls.shear_form);
+  if (!(ls.dt_safety > 0) || ls.dt_safety > 1)
+    throw InputError(fmt::format("lattice.dt_safety = {}: expected 0 < dt_safety <= 1",
+                                 ls.dt_safety));
+  m.settings.dt_safety = ls.dt_safety;
+  m.settings.damping = ls.damping;
+  m.settings.contact_stiffness_factor = ls.contact_stiffness_factor;
+  m.settings.threads = std::max(1, threads);
+
+  const Mesh mesh = generate_mesh(scene.geometry, scene.geometry_parameters, ls.particle_size,
+                                  MeshKind::tetrahedral, cache_dir);
+  std::vector<BodyElastic> elastic;
+  for (const auto& g : mesh.bodies) {
+    const int s = scene.body_index(g.name);
+    if (s < 0)
+      throw InputError(fmt::format("{}: the geometry has a volume '{}' that the case defines no "
+                                   "[bodies.{}] for",
+                                   scene.case_file.string(), g.name, g.name));
+    const Body& b = scene.bodies[s];
+    elastic.push_back({b.name, b.material.density, b.elastic.E, b.elastic.nu});
+    m.scene_body.push_back(s);
+  }
+  for (const auto& b : scene.bodies)
+    if (mesh.body_index(b.name) < 0)
+      throw InputError(fmt::format("{}: bodies.{}: the geometry {} has no volume of that name",
+                                   scene.case_file.string(), b.name, scene.geometry.string()));
+  m.relaxation_kappa.assign(elastic.size(), 1.0);
+  if (alpha == AlphaMode::relaxed) {
+    // One calibration per Poisson ratio (kappa does not depend on E or density).
+    const Mesh cube = calibration_cube_mesh(ls.particle_size, cache_dir);
+    std::vector<std::pair<double, double>> done; // (nu, kappa)
+    for (std::size_t b = 0; b < elastic.size(); ++b) {
+      double kappa = 0;
+      for (const auto& [nu, k] : done)
+        if (nu == elastic[b].nu) kappa = k;
+      if (kappa == 0) {
+        kappa = measure_relaxation(cube, elastic[b].nu, threads).kappa_M;
+        done.emplace_back(elastic[b].nu, kappa);
+      }
+      m.relaxation_kappa[b] = kappa;
+      elastic[b].E /= kappa;
+    }
+  }
+  m.lattice = build_lattice(mesh, elastic, alpha, &m.build);
+
+  // Porosity in every body but the flyer (the seed's pores are in the specimen).
+  std::vector<unsigned char> porous(mesh.bodies.size(), 1);
+  for (std::size_t b = 0; b < mesh.bodies.size(); ++b)
+    if (mesh.bodies[b].name == scene.flyer) porous[b] = 0;
+  m.porosity = remove_random_particles(m.lattice, ls.porosity, ls.seed, porous);
+
+  const double d = m.lattice.mean_bond_length();
+  for (std::size_t b = 0; b < mesh.bodies.size(); ++b) {
+    const Body& body = scene.bodies[m.scene_body[b]];
+    const std::string law = body.lattice_law.empty() ? "elastic" : body.lattice_law;
+    m.laws.push_back(law);
+    m.parameters.push_back(resolve_law_parameters(body, law, d));
+  }
+
+  m.rollers = build_rollers(mesh, m.lattice, scene.roller_surfaces);
+  for (const auto& g : scene.gauges)
+    m.gauges.push_back({g.name, g.plane.center, g.plane.normal, g.radius});
+  m.gauge_slab = d;
+
+  // Initial velocities: the flyer at the impact velocity along +z, the others as the case says.
+  const std::size_t n = m.lattice.particle_count();
+  m.initial_velocity.assign(3 * n, 0.0);
+  double vmax = std::abs(scene.impact_velocity);
+  for (std::size_t p = 0; p < n; ++p) {
+    const Body& body = scene.bodies[m.scene_body[m.lattice.particles.body[p]]];
+    Vec3 v = body.initial_velocity;
+    if (body.name == scene.flyer) v = {0.0, 0.0, scene.impact_velocity};
+    for (int a = 0; a < 3; ++a)
+      m.initial_velocity[3 * p + a] = v[a];
+    vmax = std::max(vmax, std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
+  }
+  // Instability: particle speeds far beyond anything the impact can produce (a plate impact
+  // gives at most ~2x the impact velocity at a free surface).
+  double c_max = 0;
+  for (const auto& b : scene.bodies)
+    c_max = std::max(c_max, longitudinal_wave_speed(b.elastic, b.material.density));
+  m.settings.velocity_limit = std::max(20.0 * vmax, 0.1 * c_max);
+  return m;
+}
+
+} // namespace sb::lattice

@@ -1,0 +1,41 @@
+// From a Scene to everything the lattice solver needs: the tet mesh of the scene's geometry at
+// the lattice particle size, the lattice with each body's card, porosity, laws and their
+// parameters, rollers, gauges and the initial velocity field.
+#pragma once
+
+#include "lattice/bond_gauge.hpp"
+#include "lattice/lattice.hpp"
+#include "lattice/lattice_build.hpp"
+#include "lattice/lattice_solver.hpp"
+#include "lattice/law_parameters.hpp"
+#include "lattice/porosity.hpp"
+#include "lattice/rollers.hpp"
+#include "workbench/scene.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sb::lattice {
+
+struct SceneModel {
+  Lattice lattice;
+  BuildReport build;
+  PorosityReport porosity;
+  std::vector<int> scene_body;          // lattice body index -> scene.bodies index
+  std::vector<std::string> laws;        // per lattice body
+  std::vector<LawParameters> parameters;// per lattice body
+  RollerConstraints rollers;
+  std::vector<GaugeDefinition> gauges;
+  double gauge_slab = 0;                // m (bond_gauge.hpp)
+  std::vector<double> relaxation_kappa; // per lattice body: kappa_M ("relaxed" alpha; else 1)
+  std::vector<double> initial_velocity; // 3 per particle
+  SolverSettings settings;
+};
+
+/// Builds the model. Throws InputError for a body of the mesh the scene does not define (or the
+/// reverse), an unknown law or setting, or a gauge that cuts no bond.
+SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& cache_dir,
+                             int threads);
+
+} // namespace sb::lattice

@@ -1,0 +1,201 @@
+#include "lattice/lattice_solver.hpp"
+
+#include "lattice/strain_sweep.hpp"
+#include "workbench/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace sb::lattice {
+
+Solver::Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
+               RollerConstraints rollers, const SolverSettings& settings)
+    : lattice_(std::move(lattice)), groups_(std::move(groups)), rollers_(std::move(rollers)),
+      settings_(settings), contact_(lattice_, settings.contact_stiffness_factor) {
+  const std::size_t n = lattice_.particle_count();
+  inv_mass_.resize(n);
+  for (std::size_t p = 0; p < n; ++p)
+    inv_mass_[p] = 1.0 / lattice_.particles.mass[p];
+  u_.assign(3 * n, 0.0);
+  v_.assign(3 * n, 0.0);
+  f_.assign(3 * n, 0.0);
+  strain_.assign(6 * n, 0.0);
+  hstress_.assign(6 * n, 0.0);
+  bond_forces_.resize(lattice_.bond_count());
+  // Largest tangent stiffness of each body's normal springs relative to k_n.
+  std::vector<double> tangent(lattice_.body_names.size(), 1.0);
+  for (const auto& g : groups_) {
+    const auto& p = g->parameters();
+    const double t = std::max({1.0, std::abs(p.beta_c1), std::abs(p.beta_c2)});
+    for (std::size_t b = g->begin(); b < g->end(); ++b)
+      tangent[lattice_.bonds.body[b]] = std::max(tangent[lattice_.bonds.body[b]], t);
+  }
+  bonded_bound_ = bonded_stiffness_bound(lattice_, settings_.shear_form, tangent);
+  bound_ = time_step_bound(bonded_bound_, {}, lattice_.particles.mass);
+  dt_ = dt_prev_ = dt_initial_ = settings_.dt_safety * bound_.dt_critical;
+  if (!(dt_ > 0))
+    throw InputError(fmt::format("lattice: no positive time step (dt_safety = {}, bound {} s)",
+                                 settings_.dt_safety, bound_.dt_critical));
+}
+
+void Solver::update_time_step() {
+  bound_ = time_step_bound(bonded_bound_, contact_.stiffness_bound(), lattice_.particles.mass);
+  dt_ = std::min(dt_, settings_.dt_safety * bound_.dt_critical);
+}
+
+void Solver::compute_forces() {
+  const int nt = settings_.threads;
+  const std::size_t n = lattice_.particle_count();
+  const bool shear = settings_.shear_form != ShearForm::none;
+  if (shear)
+    compute_local_strains(lattice_.adjacency, lattice_.stencil, u_.data(), strain_.data(), n, nt);
+  BondSweepInput in;
+  in.bonds = &lattice_.bonds;
+  in.u = u_.data();
+  in.strain = shear ? strain_.data() : nullptr;
+  in.time = time_;
+  in.dt = dt_prev_;
+  in.threads = nt;
+  for (auto& g : groups_)
+    g->compute(in, bond_forces_);
+  gather_bond_forces(settings_.shear_form, lattice_, bond_forces_, f_.data(), hstress_.data(), nt);
+  if (settings_.shear_form == ShearForm::conservative)
+    add_multibody_shear_forces(lattice_, hstress_.data(), f_.data(), nt);
+  if (settings_.contact && contact_.enabled()) {
+    if (contact_.update(u_.data())) update_time_step();
+    active_contacts_ = contact_.add_forces(u_.data(), f_.data());
+    if (active_contacts_ > 0 && first_contact_ < 0) first_contact_ = time_;
+  }
+  rollers_.project(f_.data());
+}
+
+void Solver::start(const std::vector<double>& velocity) {
+  if (velocity.size() != v_.size())
+    throw InputError(fmt::format("lattice: initial velocity has {} values for {} particles",
+                                 velocity.size(), lattice_.particle_count()));
+  std::fill(u_.begin(), u_.end(), 0.0);
+  time_ = 0;
+  step_ = 0;
+  if (settings_.contact && contact_.enabled()) {
+    contact_.update(u_.data(), true);
+    update_time_step();
+  }
+  compute_forces();
+  // v_{-1/2} = v_0 - dt/2 a_0, so that the first kick gives v_{1/2} = v_0 + dt/2 a_0.
+  v_ = velocity;
+  rollers_.project(v_.data());
+  const std::size_t n = lattice_.particle_count();
+  for (std::size_t p = 0; p < n; ++p)
+    for (int a = 0; a < 3; ++a)
+      v_[3 * p + a] -= 0.5 * dt_ * f_[3 * p + a] * inv_mass_[p];
+  dt_prev_ = dt_;
+  check_stability();
+}
+
+void Solver::step(bool check) {
+  const long n = static_cast<long>(lattice_.particle_count());
+  const double dt = dt_, kick = 0.5 * (dt_prev_ + dt_);
+  const double c = settings_.damping;
+  double* v = v_.data();
+  double* u = u_.data();
+  const double* f = f_.data();
+  const double* im = inv_mass_.data();
+  const double* m = lattice_.particles.mass.data();
+  // Kick and drift in one pass; roller particles are corrected afterwards (their constrained
+  // velocity components removed, and the drift those components made taken back).
+  if (c > 0) {
+    const double lo = 1.0 - 0.5 * c * kick, hi = 1.0 / (1.0 + 0.5 * c * kick);
+    double loss = 0;
+#pragma omp parallel for num_threads(settings_.threads) schedule(static) reduction(+ : loss)
+    for (long p = 0; p < n; ++p)
+      for (int a = 0; a < 3; ++a) {
+        const double v_old = v[3 * p + a];
+        const double v_new = (lo * v_old + kick * f[3 * p + a] * im[p]) * hi;
+        const double v_mid = 0.5 * (v_old + v_new);
+        loss += c * m[p] * v_mid * v_mid * kick;
+        v[3 * p + a] = v_new;
+        u[3 * p + a] += dt * v_new;
+      }
+    damping_loss_ += loss;
+  } else {
+#pragma omp parallel for num_threads(settings_.threads) schedule(static)
+    for (long p = 0; p < n; ++p)
+      for (int a = 0; a < 3; ++a) {
+        v[3 * p + a] += kick * f[3 * p + a] * im[p];
+        u[3 * p + a] += dt * v[3 * p + a];
+      }
+  }
+  rollers_.project_drift(v, u, dt);
+  dt_prev_ = dt;
+  time_ += dt;
+  ++step_;
+  compute_forces();
+  if (check || step_ % check_interval == 0) check_stability();
+}
+
+EnergyBalance Solver::energy() const {
+  EnergyBalance e;
+  const std::size_t n = lattice_.particle_count();
+  const double c = settings_.damping, dt = dt_;
+  for (std::size_t p = 0; p < n; ++p) {
+    const double m = lattice_.particles.mass[p];
+    for (int a = 0; a < 3; ++a) {
+      const double vm = v_[3 * p + a];
+      double vp = vm + dt * f_[3 * p + a] * inv_mass_[p];
+      if (c > 0) vp = ((1.0 - 0.5 * c * dt) * vm + dt * f_[3 * p + a] * inv_mass_[p]) / (1.0 + 0.5 * c * dt);
+      e.kinetic += 0.5 * m * vm * vp;
+    }
+  }
+  // Rollers zero the constrained components of v_{n+1/2}; so does the step, so the product above
+  // is only exact when f is projected too (it is, in compute_forces).
+  BondSweepInput in;
+  in.bonds = &lattice_.bonds;
+  in.u = u_.data();
+  in.strain = settings_.shear_form != ShearForm::none ? strain_.data() : nullptr;
+  in.time = time_;
+  in.threads = settings_.threads;
+  for (const auto& g : groups_) {
+    e.spring += g->stored_energy(in);
+    e.dissipated += g->dissipated();
+  }
+  if (settings_.contact) e.contact = contact_.energy(u_.data());
+  e.damping = damping_loss_;
+  return e;
+}
+
+void Solver::check_stability() const {
+  const std::size_t n = lattice_.particle_count();
+  const double limit = settings_.velocity_limit;
+  int worst = -1;
+  double worst_v = 0;
+  bool finite = true;
+  for (std::size_t p = 0; p < n && finite; ++p) {
+    double v2 = 0;
+    for (int a = 0; a < 3; ++a) {
+      v2 += v_[3 * p + a] * v_[3 * p + a];
+      if (!std::isfinite(f_[3 * p + a]) || !std::isfinite(v_[3 * p + a])) finite = false;
+    }
+    if (!finite || v2 > worst_v) {
+      worst_v = v2;
+      worst = static_cast<int>(p);
+    }
+  }
+  worst_v = std::sqrt(worst_v);
+  if (finite && (limit <= 0 || worst_v <= limit)) return;
+  double x[3];
+  for (int a = 0; a < 3; ++a)
+    x[a] = lattice_.particles.position[3 * worst + a] + u_[3 * worst + a];
+  const std::string what =
+      finite ? fmt::format("|v| = {:.4g} m/s exceeds the limit {:.4g} m/s", worst_v, limit)
+             : std::string("has a non-finite velocity or force");
+  throw RunError(fmt::format(
+      "lattice: unstable at step {} (t = {:.6g} us): particle {} (mesh node {}), now at "
+      "({:.4g}, {:.4g}, {:.4g}) mm, in body '{}' {}; lower lattice.dt_safety (now {}) or, with nu > 0.25 "
+      "(k_s < 0), check the shear form (now '{}')",
+      step_, time_ * 1e6, worst, lattice_.particles.mesh_node[worst], x[0] * 1e3, x[1] * 1e3,
+      x[2] * 1e3, lattice_.body_names[lattice_.particles.body[worst]], what, settings_.dt_safety,
+      shear_form_name(settings_.shear_form)));
+}
+
+} // namespace sb::lattice

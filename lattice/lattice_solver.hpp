@@ -1,0 +1,105 @@
+// The DLSM time loop: explicit central difference (leapfrog, velocities at half steps) over a
+// built lattice, its bond groups (one law each), roller constraints and flyer/specimen contact.
+//
+// One step:  v_{n+1/2} = v_{n-1/2} + dt a_n  (mass-proportional damping c: the implicit-in-v
+//            form [(1 - c dt/2) v + dt a] / (1 + c dt/2)),  u_{n+1} = u_n + dt v_{n+1/2},
+//            then the forces at u_{n+1}: local strains -> bond groups (f_n, f_s per bond) ->
+//            gather per particle (-> conservative multi-body shear) -> contact -> rollers.
+// The time step is safety x the Gershgorin bound (stable_time_step.hpp), printed at start and
+// lowered (never raised) when contact candidates stiffen a particle's row.
+// No allocation happens inside step().
+#pragma once
+
+#include "lattice/bond_gauge.hpp"
+#include "lattice/bond_group.hpp"
+#include "lattice/force_gather.hpp"
+#include "lattice/lattice.hpp"
+#include "lattice/rollers.hpp"
+#include "lattice/stable_time_step.hpp"
+#include "lattice/surface_contact.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace sb::lattice {
+
+struct SolverSettings {
+  ShearForm shear_form = ShearForm::conservative;
+  double dt_safety = 0.5;
+  double damping = 0.0;                  // 1/s, mass proportional
+  double contact_stiffness_factor = 1.0; // flyer/specimen penalty = factor x k_n (softer side)
+  bool contact = true;
+  int threads = 1;
+  double velocity_limit = 0.0;           // m/s; |v| above it (or non-finite) is an instability
+};
+
+/// Energies at the current step, J. `kinetic` uses the leapfrog form 1/2 m v_{n-1/2}.v_{n+1/2},
+/// which a linear conservative system keeps exactly (the plain 1/2 m v_n^2 + W oscillates by
+/// O((omega dt)^2)).
+struct EnergyBalance {
+  double kinetic = 0;
+  double spring = 0;      // recoverable energy of the bonds (normal + shear)
+  double contact = 0;     // penalty energy of active flyer/specimen contacts
+  double dissipated = 0;  // by the bond laws (breakage, damage, plasticity)
+  double damping = 0;     // by mass-proportional damping
+  double total() const { return kinetic + spring + contact + dissipated + damping; }
+};
+
+class Solver {
+public:
+  Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
+         RollerConstraints rollers, const SolverSettings& settings);
+
+  /// Sets the initial velocity field (3 per particle; rollers are applied) and computes the
+  /// forces at t = 0. Call once before step().
+  void start(const std::vector<double>& velocity);
+  /// One central-difference step. Throws RunError on instability (checked every
+  /// check_interval steps and whenever `check` is set).
+  void step(bool check = false);
+
+  double time() const { return time_; }
+  long steps() const { return step_; }
+  double dt() const { return dt_; }
+  double dt_initial() const { return dt_initial_; }
+  const TimeStepBound& bound() const { return bound_; }
+  double first_contact_time() const { return first_contact_; } // < 0 before any contact
+  std::size_t active_contacts() const { return active_contacts_; }
+
+  const Lattice& lattice() const { return lattice_; }
+  const std::vector<std::unique_ptr<BondGroup>>& groups() const { return groups_; }
+  const BondForces& bond_forces() const { return bond_forces_; }
+  const std::vector<double>& displacement() const { return u_; }
+  const std::vector<double>& velocity() const { return v_; } // v_{n-1/2}
+  const std::vector<double>& force() const { return f_; }
+  const SurfaceContact& contact() const { return contact_; }
+  const RollerConstraints& rollers() const { return rollers_; }
+  const SolverSettings& settings() const { return settings_; }
+
+  EnergyBalance energy() const;
+  /// Throws RunError if any velocity or force is non-finite or |v| > velocity_limit.
+  void check_stability() const;
+
+  static constexpr long check_interval = 50;
+
+private:
+  void compute_forces();
+  void update_time_step();
+
+  Lattice lattice_;
+  std::vector<std::unique_ptr<BondGroup>> groups_;
+  RollerConstraints rollers_;
+  SolverSettings settings_;
+  SurfaceContact contact_;
+  std::vector<double> inv_mass_;
+  std::vector<double> u_, v_, f_, strain_, hstress_;
+  BondForces bond_forces_;
+  std::vector<double> bonded_bound_;
+  TimeStepBound bound_;
+  double dt_ = 0, dt_prev_ = 0, dt_initial_ = 0, time_ = 0;
+  long step_ = 0;
+  double first_contact_ = -1;
+  std::size_t active_contacts_ = 0;
+  double damping_loss_ = 0;
+};
+
+} // namespace sb::lattice

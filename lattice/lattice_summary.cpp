@@ -1,0 +1,108 @@
+#include "lattice/lattice_summary.hpp"
+
+#include "lattice/elasticity_measure.hpp"
+#include "workbench/material.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sb::lattice {
+
+nlohmann::json describe_model(const Scene& scene, const SceneModel& m, int threads) {
+  const Lattice& L = m.lattice;
+  nlohmann::json j;
+  j["particles"] = L.particle_count();
+  j["bonds"] = L.bond_count();
+  j["mesh_nodes"] = m.build.mesh_nodes;
+  j["tets"] = m.build.tets;
+  j["mean_bond_length_m"] = L.mean_bond_length();
+  j["particle_size_m"] = scene.lattice.particle_size;
+  j["alpha_mode"] = scene.lattice.alpha_mode;
+  j["shear_form"] = scene.lattice.shear_form;
+  j["bonded_components"] =
+      L.particle_count() ? *std::max_element(L.particles.component.begin(),
+                                             L.particles.component.end()) + 1
+                         : 0;
+  j["strain_stencil"] = {{"rank_deficient_particles", L.stencil.rank_deficient.size()},
+                         {"min_eigen_ratio", L.stencil.min_eigen_ratio}};
+  j["porosity"] = {{"requested", m.porosity.requested},
+                   {"achieved", m.porosity.achieved},
+                   {"eligible_particles", m.porosity.eligible},
+                   {"removed", m.porosity.removed},
+                   {"orphans_removed", m.porosity.orphans},
+                   {"seed", scene.lattice.seed}};
+  j["rollers"] = {{"surfaces", scene.roller_surfaces}, {"particles", m.rollers.size()}};
+  nlohmann::json bodies = nlohmann::json::array();
+  for (std::size_t b = 0; b < L.body_names.size(); ++b) {
+    const Body& body = scene.bodies[m.scene_body[b]];
+    std::size_t particles = 0, bonds = 0;
+    for (int pb : L.particles.body)
+      particles += pb == static_cast<int>(b);
+    for (int bb : L.bonds.body)
+      bonds += bb == static_cast<int>(b);
+    // Affine constants of the lattice; with "relaxed" alpha the springs are stiffened by
+    // 1 / kappa_M, so the affine figure is divided by it to compare the relaxed one with the card.
+    MeasuredElasticity me =
+        measure_elasticity(L, interior_particles(L, static_cast<int>(b)), threads);
+    const double kappa = m.relaxation_kappa[b];
+    me.E *= kappa;
+    me.M_zz *= kappa;
+    nlohmann::json e;
+    e["name"] = body.name;
+    e["law"] = m.laws[b];
+    e["particles"] = particles;
+    e["bonds"] = bonds;
+    e["alpha_eq7_per_m"] = m.build.body_alpha[b];
+    e["relaxation_kappa_M"] = m.relaxation_kappa[b];
+    e["card"] = {{"E_Pa", body.elastic.E},
+                 {"nu", body.elastic.nu},
+                 {"M_Pa", constrained_modulus(body.elastic)},
+                 {"c_L_m_per_s", longitudinal_wave_speed(body.elastic, body.material.density)}};
+    if (me.particles > 0) {
+      e["measured"] = {{"basis", kappa == 1.0 ? "affine (bond virial)" : "affine x kappa_M"},
+                       {"interior_particles", me.particles},
+                       {"E_Pa", me.E},
+                       {"nu", me.nu},
+                       {"M_zz_Pa", me.M_zz},
+                       {"E_error", me.E / body.elastic.E - 1},
+                       {"nu_error", me.nu - body.elastic.nu},
+                       {"M_zz_error", me.M_zz / constrained_modulus(body.elastic) - 1},
+                       {"c_L_zz_m_per_s", std::sqrt(me.M_zz / me.density)}};
+    } else {
+      e["measured"] = {{"interior_particles", 0}, {"note", "no interior particles"}};
+    }
+    const LawParameters& p = m.parameters[b];
+    const auto finite_or_null = [](double v) {
+      return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+    };
+    e["law_parameters"] = {{"un_star_m", finite_or_null(p.un_star)},
+                           {"us_star_m", finite_or_null(p.us_star)},
+                           {"uc1_m", finite_or_null(p.uc1)},
+                           {"uc2_m", finite_or_null(p.uc2)},
+                           {"beta_c1", p.beta_c1},
+                           {"beta_c2", p.beta_c2},
+                           {"lambda_dp", p.lambda_dp},
+                           {"v_ref_m_per_s", finite_or_null(p.v_ref)},
+                           {"rate_alpha", p.rate_alpha}};
+    bodies.push_back(e);
+  }
+  j["bodies"] = bodies;
+  return j;
+}
+
+nlohmann::json time_step_json(const Solver& s) {
+  return {{"dt_s", s.dt()},
+          {"dt_initial_s", s.dt_initial()},
+          {"dt_critical_bound_s", s.bound().dt_critical},
+          {"omega_max_bound_rad_per_s", s.bound().omega_max},
+          {"dt_safety", s.settings().dt_safety},
+          {"bound", "Gershgorin row sums of M^-1 K (normal, shear coupling, contact candidates)"}};
+}
+
+nlohmann::json energy_json(const EnergyBalance& e) {
+  return {{"kinetic_J", e.kinetic},     {"spring_J", e.spring},
+          {"contact_J", e.contact},     {"dissipated_J", e.dissipated},
+          {"damping_J", e.damping},     {"total_J", e.total()}};
+}
+
+} // namespace sb::lattice

@@ -1,0 +1,206 @@
+#include "lattice/lattice_topology.hpp"
+
+#include "lattice/strain_stencil.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace sb::lattice {
+namespace {
+
+template <class T> std::vector<T> gather(const std::vector<T>& v, const std::vector<int>& order,
+                                         int stride) {
+  std::vector<T> out(order.size() * stride);
+  for (std::size_t a = 0; a < order.size(); ++a)
+    for (int c = 0; c < stride; ++c)
+      out[a * stride + c] = v[static_cast<std::size_t>(order[a]) * stride + c];
+  return out;
+}
+
+void apply_bond_order(Bonds& b, const std::vector<int>& order) {
+  b.i = gather(b.i, order, 1);
+  b.j = gather(b.j, order, 1);
+  b.normal = gather(b.normal, order, 3);
+  b.length = gather(b.length, order, 1);
+  b.kn = gather(b.kn, order, 1);
+  b.ks = gather(b.ks, order, 1);
+  b.body = gather(b.body, order, 1);
+}
+
+int find_root(std::vector<int>& parent, int a) {
+  while (parent[a] != a) {
+    parent[a] = parent[parent[a]];
+    a = parent[a];
+  }
+  return a;
+}
+
+} // namespace
+
+double Lattice::mean_bond_length() const {
+  if (bonds.length.empty()) return 0.0;
+  return std::accumulate(bonds.length.begin(), bonds.length.end(), 0.0) /
+         static_cast<double>(bonds.length.size());
+}
+
+void permute_particles(Lattice& L, const std::vector<int>& order) {
+  auto& P = L.particles;
+  P.position = gather(P.position, order, 3);
+  P.mass = gather(P.mass, order, 1);
+  P.volume = gather(P.volume, order, 1);
+  P.body = gather(P.body, order, 1);
+  P.mesh_node = gather(P.mesh_node, order, 1);
+  if (!P.component.empty()) P.component = gather(P.component, order, 1);
+  if (!P.on_surface.empty()) P.on_surface = gather(P.on_surface, order, 1);
+  std::vector<int> new_index(order.size());
+  for (std::size_t a = 0; a < order.size(); ++a)
+    new_index[order[a]] = static_cast<int>(a);
+  for (auto& v : L.bonds.i)
+    v = new_index[v];
+  for (auto& v : L.bonds.j)
+    v = new_index[v];
+  for (auto& v : L.boundary.vertex)
+    v = new_index[v];
+}
+
+void finalize_topology(Lattice& L) {
+  Bonds& B = L.bonds;
+  const std::size_t nb = B.size();
+  const std::size_t n = L.particles.size();
+  // Orient every bond i < j (flip the normal with it).
+  for (std::size_t b = 0; b < nb; ++b)
+    if (B.i[b] > B.j[b]) {
+      std::swap(B.i[b], B.j[b]);
+      for (int a = 0; a < 3; ++a)
+        B.normal[3 * b + a] = -B.normal[3 * b + a];
+    }
+  std::vector<int> order(nb);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int c) {
+    if (B.body[a] != B.body[c]) return B.body[a] < B.body[c];
+    if (B.i[a] != B.i[c]) return B.i[a] < B.i[c];
+    return B.j[a] < B.j[c];
+  });
+  apply_bond_order(B, order);
+
+  L.groups.clear();
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (L.groups.empty() || L.groups.back().body != B.body[b])
+      L.groups.push_back({B.body[b], b, b});
+    L.groups.back().end = b + 1;
+  }
+
+  // CSR adjacency, each row sorted by neighbour.
+  Adjacency& A = L.adjacency;
+  A.row.assign(n + 1, 0);
+  for (std::size_t b = 0; b < nb; ++b) {
+    ++A.row[B.i[b] + 1];
+    ++A.row[B.j[b] + 1];
+  }
+  for (std::size_t p = 0; p < n; ++p)
+    A.row[p + 1] += A.row[p];
+  A.neighbour.assign(2 * nb, -1);
+  A.bond.assign(2 * nb, -1);
+  std::vector<int> fill(A.row.begin(), A.row.end() - 1);
+  for (std::size_t b = 0; b < nb; ++b) {
+    const int i = B.i[b], j = B.j[b];
+    A.neighbour[fill[i]] = j;
+    A.bond[fill[i]++] = static_cast<int>(b);
+    A.neighbour[fill[j]] = i;
+    A.bond[fill[j]++] = static_cast<int>(b);
+  }
+  for (std::size_t p = 0; p < n; ++p) {
+    const int r0 = A.row[p], r1 = A.row[p + 1];
+    std::vector<std::pair<int, int>> entries;
+    for (int q = r0; q < r1; ++q)
+      entries.emplace_back(A.neighbour[q], A.bond[q]);
+    std::sort(entries.begin(), entries.end());
+    for (int q = r0; q < r1; ++q) {
+      A.neighbour[q] = entries[q - r0].first;
+      A.bond[q] = entries[q - r0].second;
+    }
+  }
+  A.side.assign(2 * nb, 0);
+  for (std::size_t p = 0; p < n; ++p)
+    for (int q = A.row[p]; q < A.row[p + 1]; ++q)
+      A.side[q] = B.i[A.bond[q]] == static_cast<int>(p) ? 1 : -1;
+  B.geometry.resize(4 * nb);
+  for (std::size_t b = 0; b < nb; ++b) {
+    for (int a = 0; a < 3; ++a)
+      B.geometry[4 * b + a] = B.normal[3 * b + a];
+    B.geometry[4 * b + 3] = B.length[b];
+  }
+  A.reverse.assign(2 * nb, -1);
+  for (std::size_t p = 0; p < n; ++p)
+    for (int q = A.row[p]; q < A.row[p + 1]; ++q) {
+      const int k = A.neighbour[q];
+      const auto first = A.neighbour.begin() + A.row[k], last = A.neighbour.begin() + A.row[k + 1];
+      A.reverse[q] = static_cast<int>(std::lower_bound(first, last, static_cast<int>(p)) -
+                                      A.neighbour.begin());
+    }
+
+  // Connected components of the bond graph.
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (std::size_t b = 0; b < nb; ++b) {
+    const int ri = find_root(parent, B.i[b]), rj = find_root(parent, B.j[b]);
+    if (ri != rj) parent[std::max(ri, rj)] = std::min(ri, rj);
+  }
+  std::vector<int> label(n, -1);
+  int next = 0;
+  L.particles.component.assign(n, 0);
+  for (std::size_t p = 0; p < n; ++p) {
+    const int r = find_root(parent, static_cast<int>(p));
+    if (label[r] < 0) label[r] = next++;
+    L.particles.component[p] = label[r];
+  }
+
+  L.particles.on_surface.assign(n, 0);
+  for (int v : L.boundary.vertex)
+    L.particles.on_surface[v] = 1;
+
+  L.stencil = build_strain_stencil(L.particles, L.adjacency);
+}
+
+std::size_t keep_particles(Lattice& L, const std::vector<unsigned char>& keep) {
+  const std::size_t n = L.particles.size();
+  std::vector<int> order, new_index(n, -1);
+  for (std::size_t p = 0; p < n; ++p)
+    if (keep[p]) {
+      new_index[p] = static_cast<int>(order.size());
+      order.push_back(static_cast<int>(p));
+    }
+  const std::size_t removed = n - order.size();
+  // Bonds and faces between kept particles, in the old numbering first.
+  std::vector<int> bond_keep;
+  for (std::size_t b = 0; b < L.bonds.size(); ++b)
+    if (keep[L.bonds.i[b]] && keep[L.bonds.j[b]]) bond_keep.push_back(static_cast<int>(b));
+  apply_bond_order(L.bonds, bond_keep);
+  BoundaryFaces faces;
+  for (std::size_t f = 0; f < L.boundary.size(); ++f) {
+    const int* v = &L.boundary.vertex[3 * f];
+    if (keep[v[0]] && keep[v[1]] && keep[v[2]]) {
+      faces.vertex.insert(faces.vertex.end(), v, v + 3);
+      faces.normal.insert(faces.normal.end(), &L.boundary.normal[3 * f],
+                          &L.boundary.normal[3 * f] + 3);
+    }
+  }
+  L.boundary = std::move(faces);
+  // permute_particles renumbers with a full permutation; use it on the kept subset.
+  auto& P = L.particles;
+  P.position = gather(P.position, order, 3);
+  P.mass = gather(P.mass, order, 1);
+  P.volume = gather(P.volume, order, 1);
+  P.body = gather(P.body, order, 1);
+  P.mesh_node = gather(P.mesh_node, order, 1);
+  for (auto& v : L.bonds.i)
+    v = new_index[v];
+  for (auto& v : L.bonds.j)
+    v = new_index[v];
+  for (auto& v : L.boundary.vertex)
+    v = new_index[v];
+  finalize_topology(L);
+  return removed;
+}
+
+} // namespace sb::lattice

@@ -1,0 +1,23 @@
+// Linear elastic springs: f_n = k_n delta (Eq. 2 without a strength), full shear spring.
+#pragma once
+
+#include "lattice/law_parameters.hpp"
+#include "lattice/spring_response.hpp"
+
+namespace sb::lattice {
+
+struct ElasticLaw {
+  static constexpr const char* name = "elastic";
+  static constexpr bool stateful = false;
+  struct State {};
+
+  static SpringResponse respond(const LawParameters&, State&, const BondDeformation& d) {
+    return {d.kn * d.delta, 1.0, 0.0};
+  }
+  static double stored_energy(const LawParameters&, const State&, const BondDeformation& d) {
+    return 0.5 * d.kn * d.delta * d.delta + 0.5 * d.ks * d.shear_norm * d.shear_norm;
+  }
+  static double damage(const State&) { return 0.0; }
+};
+
+} // namespace sb::lattice

@@ -1,0 +1,132 @@
+// Tri-linear hydro-compressive normal spring with damage-plastic coupling (seed Eq. 10-19).
+//
+// With c = -delta the compression of the spring, the loading envelope (Eq. 10) is
+//   F(c) = k c                                          c <= u_c1
+//        = k u_c1 + b1 k (c - u_c1)                      u_c1 < c <= u_c2
+//        = k u_c1 + b1 k (u_c2 - u_c1) + b2 k (c - u_c2)  c > u_c2       (clamped at F >= 0)
+// read as damage D(c) = 1 - F/(k c) (Eq. 12-14) or as plastic deformation u_p(c) = c - F/k
+// (Eq. 17). The maxima D* and u_p* over the loading history (Eq. 15, 18) give the coupled force
+// (Eq. 19, with signed delta and u_p* taken as a compressive offset):
+//   f_n = (1 - lambda) k (delta + u_p*) + lambda (1 - D*) k delta      (tension > 0)
+// so that unloading follows the secant for lambda = 1 (Fig. 4a) and the elastic slope k from a
+// shifted origin for lambda = 0 (Fig. 4b), and loading beyond the recorded maximum follows the
+// envelope. On top of it the bond breaks in tension (u_n*) or shear (u_s*) like the brittle law.
+// Dissipated energy per update = trapezoidal work of f_n over the step minus the change of the
+// recoverable energy 1/2 lambda (1-D*) k delta^2 + 1/2 (1-lambda) k (delta + u_p*)^2.
+#pragma once
+
+#include "lattice/law_parameters.hpp"
+#include "lattice/spring_response.hpp"
+
+#include <algorithm>
+
+namespace sb::lattice {
+
+/// Eq. 10: compressive force magnitude on the loading envelope at compression c >= 0.
+inline double hydro_envelope(double c, double kn, double uc1, double uc2, double b1, double b2) {
+  double F;
+  if (c <= uc1)
+    F = kn * c;
+  else if (c <= uc2)
+    F = kn * (uc1 + b1 * (c - uc1));
+  else
+    F = kn * (uc1 + b1 * (uc2 - uc1) + b2 * (c - uc2));
+  return std::max(F, 0.0);
+}
+
+/// History of one hydro-compressive spring.
+struct HydroHistory {
+  double damage = 0;      // D*, Eq. 15
+  double plastic = 0;     // u_p* (compression magnitude), Eq. 18, m
+  double delta_prev = 0;  // delta of the previous update, m
+  double fn_prev = 0;     // f_n of the previous update, N
+  double rate_start = 0;  // Eq. 20: time the spring passed 0.99 u_c1 (while rate_active)
+  unsigned char rate_active = 0;
+  unsigned char broken = 0;
+};
+
+inline bool hydro_yielded(const HydroHistory& h) { return h.damage > 0 || h.plastic > 0; }
+
+/// Eq. 19 force for given history.
+inline double hydro_force(double delta, double kn, double lambda, double D, double P) {
+  return (1.0 - lambda) * kn * (delta + P) + lambda * (1.0 - D) * kn * delta;
+}
+
+inline double hydro_recoverable_energy(double delta, double kn, double lambda, double D,
+                                       double P) {
+  return 0.5 * lambda * (1.0 - D) * kn * delta * delta +
+         0.5 * (1.0 - lambda) * kn * (delta + P) * (delta + P);
+}
+
+/// Recoverable energy of a hydro bond: the spring's (Eq. 19) when intact; once broken only its
+/// compressive part remains (a zero-strength contact that keeps the crushed spring's history).
+inline double hydro_bond_energy(const LawParameters& p, const HydroHistory& h, double delta,
+                                double kn) {
+  const double rec = hydro_recoverable_energy(delta, kn, p.lambda_dp, h.damage, h.plastic);
+  if (!h.broken) return rec;
+  return hydro_force(delta, kn, p.lambda_dp, h.damage, h.plastic) < 0 ? rec : 0.0;
+}
+
+/// One update of a hydro-compressive bond with yield deformations uc1, uc2 (static or dynamic).
+/// A bond broken in tension or shear becomes a zero-strength contact that keeps its compressive
+/// history: f_n = min(Eq. 19, 0), no shear (a plastically shortened copper bond must not snap
+/// back to its original length as a contact).
+inline SpringResponse hydro_update(const LawParameters& p, double uc1, double uc2,
+                                   HydroHistory& h, const BondDeformation& d) {
+  SpringResponse r;
+  const double lam = p.lambda_dp;
+  const double stored_before = hydro_bond_energy(p, h, h.delta_prev, d.kn);
+  const bool negative_shear_off = d.ks < 0 && (d.near_yield || hydro_yielded(h));
+  if (!h.broken && (d.delta >= p.un_star || d.shear_norm >= p.us_star)) {
+    h.broken = 1;
+    if (!negative_shear_off) r.dissipated += 0.5 * d.ks * d.shear_norm * d.shear_norm;
+  }
+  const double c = -d.delta;
+  bool yielding = false;
+  if (c > uc1) {
+    const double F = hydro_envelope(c, d.kn, uc1, uc2, p.beta_c1, p.beta_c2);
+    const double D = 1.0 - F / (d.kn * c), P = c - F / d.kn;
+    yielding = D >= h.damage && P >= h.plastic;
+    h.damage = std::max(h.damage, D);
+    h.plastic = std::max(h.plastic, P);
+  }
+  (void)yielding;
+  r.fn = hydro_force(d.delta, d.kn, lam, h.damage, h.plastic);
+  if (h.broken) {
+    r.fn = std::min(r.fn, 0.0);
+    r.shear_factor = 0.0;
+  } else if (d.ks < 0 && (d.near_yield || hydro_yielded(h))) {
+    r.shear_factor = 0.0;
+  }
+  // Normal spring: trapezoidal work over the update minus the change of recoverable energy.
+  const double work = 0.5 * (h.fn_prev + r.fn) * (d.delta - h.delta_prev);
+  r.dissipated += work - (hydro_bond_energy(p, h, d.delta, d.kn) - stored_before);
+  h.delta_prev = d.delta;
+  h.fn_prev = r.fn;
+  return r;
+}
+
+inline double hydro_stored_energy(const LawParameters& p, const HydroHistory& h,
+                                  const BondDeformation& d) {
+  // A negative shear spring switched off near yielding holds no energy.
+  const double shear = h.broken || (d.ks < 0 && (d.near_yield || hydro_yielded(h))) ? 0.0 : 1.0;
+  return hydro_bond_energy(p, h, d.delta, d.kn) + 0.5 * shear * d.ks * d.shear_norm * d.shear_norm;
+}
+
+struct HydroLaw {
+  static constexpr const char* name = "hydro";
+  static constexpr bool stateful = true;
+  static constexpr bool guards_negative_shear = true;
+  using State = HydroHistory;
+  static bool yielded(const State& st) { return hydro_yielded(st); }
+
+  static SpringResponse respond(const LawParameters& p, State& st, const BondDeformation& d) {
+    return hydro_update(p, p.uc1, p.uc2, st, d);
+  }
+  static double stored_energy(const LawParameters& p, const State& st, const BondDeformation& d) {
+    return hydro_stored_energy(p, st, d);
+  }
+  static double damage(const State& st) { return st.broken ? 1.0 : st.damage; }
+};
+
+} // namespace sb::lattice

@@ -1,0 +1,52 @@
+// Rate-dependent hydro-compressive spring (seed Eq. 20-22): the tri-linear law of law_hydro.hpp
+// whose yield deformations grow with the time-non-local average deformation rate
+//   v(t) = (c(t) - 0.99 u_c1) / (t - t_0.99)                                        (Eq. 20)
+// measured from the moment t_0.99 the compression c passed 0.99 u_c1 (found by linear
+// interpolation within the step), and only while it stays beyond it:
+//   u_c1,dyn = u_c1 alpha v / v_ref,  u_c2,dyn = u_c2 alpha v / v_ref   if alpha v > v_ref
+//   u_c1,dyn = u_c1,                  u_c2,dyn = u_c2                   else   (Eq. 21-22)
+// (Eq. 22 prints v_ref^0 in the numerator; it is read as the same v_ref as in Eq. 21.)
+// When the spring unloads below 0.99 u_c1 the average restarts on the next loading.
+#pragma once
+
+#include "lattice/law_hydro.hpp"
+
+namespace sb::lattice {
+
+/// Eq. 21-22 factor on u_c1 and u_c2 for average rate v.
+inline double rate_factor(double v, double v_ref, double alpha) {
+  return alpha * v > v_ref ? alpha * v / v_ref : 1.0;
+}
+
+struct HydroRateLaw {
+  static constexpr const char* name = "hydro_rate";
+  static constexpr bool stateful = true;
+  static constexpr bool guards_negative_shear = true;
+  using State = HydroHistory;
+  static bool yielded(const State& st) { return hydro_yielded(st); }
+
+  static SpringResponse respond(const LawParameters& p, State& st, const BondDeformation& d) {
+    const double c = -d.delta, c_prev = -st.delta_prev, threshold = 0.99 * p.uc1;
+    double factor = 1.0;
+    if (c >= threshold) {
+      if (!st.rate_active) {
+        // Passed 0.99 u_c1 since the previous update (at time - dt, compression c_prev): the
+        // crossing time by linear interpolation within the step.
+        const double frac = c > c_prev ? (c - threshold) / (c - c_prev) : 0.0;
+        st.rate_start = d.time - std::min(frac, 1.0) * d.dt;
+        st.rate_active = 1;
+      }
+      const double elapsed = d.time - st.rate_start;
+      if (elapsed > 0) factor = rate_factor((c - threshold) / elapsed, p.v_ref, p.rate_alpha);
+    } else {
+      st.rate_active = 0;
+    }
+    return hydro_update(p, p.uc1 * factor, p.uc2 * factor, st, d);
+  }
+  static double stored_energy(const LawParameters& p, const State& st, const BondDeformation& d) {
+    return hydro_stored_energy(p, st, d);
+  }
+  static double damage(const State& st) { return st.broken ? 1.0 : st.damage; }
+};
+
+} // namespace sb::lattice

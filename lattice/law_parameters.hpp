@@ -1,0 +1,36 @@
+// Parameters of the bond laws of one body, resolved from its material card: the seed's raw
+// lattice parameters where the card gives them, else strengths mapped to ultimate deformations
+// u* = sigma d / E (d = mean bond length; DESIGN.md "Material cards"), else "never".
+#pragma once
+
+#include "workbench/scene.hpp"
+
+#include <limits>
+#include <string>
+
+namespace sb::lattice {
+
+struct LawParameters {
+  static constexpr double never = std::numeric_limits<double>::infinity();
+  double un_star = never;  // Eq. 2: tensile break at delta >= un*, m
+  double us_star = never;  // Eq. 4: shear break at |s| >= us*, m
+  double uc1 = never;      // Eq. 10: first hydro-compressive yield (compression magnitude), m
+  double uc2 = never;      // Eq. 10: second yield, m
+  double beta_c1 = 0.0;    // Eq. 10: stiffness factor after the first yield
+  double beta_c2 = 0.0;    // Eq. 10: stiffness factor after the second yield
+  double lambda_dp = 1.0;  // Eq. 19: 1 pure damage, 0 pure plastic
+  double v_ref = never;    // Eq. 21-22: reference deformation rate, m/s
+  double rate_alpha = 0.0; // Eq. 21-22: rate coefficient alpha
+};
+
+/// The laws a body may name in lattice_law.
+bool is_known_law(const std::string& law);
+std::string known_laws(); // "elastic, brittle, hydro, hydro_rate"
+
+/// Resolves the parameters `law` needs for `body`. Throws InputError (naming the body, the card
+/// and the missing key) when the law needs a parameter the card gives neither raw nor as a
+/// strength (hydro: uc1 or strength.compressive; hydro_rate: also v_ref and alpha).
+LawParameters resolve_law_parameters(const Body& body, const std::string& law,
+                                     double mean_bond_length);
+
+} // namespace sb::lattice

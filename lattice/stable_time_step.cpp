@@ -1,0 +1,110 @@
+#include "lattice/stable_time_step.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace sb::lattice {
+namespace {
+
+using Block = std::array<double, 9>; // row-major 3x3
+
+// (l/2) P M with M = 1/2 [(g.n) I + g (x) n], P = I - n (x) n.
+Block strain_block(const StencilScalar* g, const double* n, double l) {
+  const double gn = g[0] * n[0] + g[1] * n[1] + g[2] * n[2];
+  double Pg[3];
+  for (int a = 0; a < 3; ++a)
+    Pg[a] = g[a] - gn * n[a];
+  Block B;
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c) {
+      const double P = (a == c ? 1.0 : 0.0) - n[a] * n[c];
+      B[3 * a + c] = 0.25 * l * (gn * P + Pg[a] * n[c]);
+    }
+  return B;
+}
+
+} // namespace
+
+std::vector<double> bonded_stiffness_bound(const Lattice& L, ShearForm form,
+                                           const std::vector<double>& tangent_factor) {
+  const std::size_t n = L.particle_count();
+  std::vector<double> rows(3 * n, 0.0);
+  const auto& B = L.bonds;
+  const auto& A = L.adjacency;
+  const StencilScalar* g = L.stencil.grad.data();
+  std::vector<int> slot(n, -1);
+  std::vector<int> support;
+  std::vector<Block> blocks;
+  for (std::size_t b = 0; b < B.size(); ++b) {
+    const double* nb = &B.normal[3 * b];
+    const double t = tangent_factor.empty() ? 1.0 : tangent_factor[B.body[b]];
+    const double n1 = std::abs(nb[0]) + std::abs(nb[1]) + std::abs(nb[2]);
+    for (int a = 0; a < 3; ++a) {
+      const double r = 2.0 * t * B.kn[b] * std::abs(nb[a]) * n1;
+      rows[3 * B.i[b] + a] += r;
+      rows[3 * B.j[b] + a] += r;
+    }
+    const double ks = std::abs(B.ks[b]);
+    if (ks == 0 || form == ShearForm::none) continue;
+    // Blocks of S_b over its support (both ends' stencils), merged per particle.
+    support.clear();
+    blocks.clear();
+    const auto add = [&](int p, const Block& blk, double sign) {
+      if (slot[p] < 0) {
+        slot[p] = static_cast<int>(support.size());
+        support.push_back(p);
+        blocks.push_back(Block{});
+      }
+      Block& dst = blocks[slot[p]];
+      for (int k = 0; k < 9; ++k)
+        dst[k] += sign * blk[k];
+    };
+    for (int end : {B.i[b], B.j[b]})
+      for (int q = A.row[end]; q < A.row[end + 1]; ++q) {
+        const Block blk = strain_block(g + 3 * q, nb, B.length[b]);
+        add(A.neighbour[q], blk, 1.0);
+        add(end, blk, -1.0);
+      }
+    double w[3] = {0, 0, 0}; // |S_b| 1
+    for (const Block& blk : blocks)
+      for (int a = 0; a < 3; ++a)
+        w[a] += std::abs(blk[3 * a]) + std::abs(blk[3 * a + 1]) + std::abs(blk[3 * a + 2]);
+    if (form == ShearForm::conservative) {
+      for (std::size_t s = 0; s < support.size(); ++s)
+        for (int c = 0; c < 3; ++c) {
+          double r = 0;
+          for (int a = 0; a < 3; ++a)
+            r += std::abs(blocks[s][3 * a + c]) * w[a];
+          rows[3 * support[s] + c] += ks * r;
+        }
+    } else {
+      for (int a = 0; a < 3; ++a) {
+        rows[3 * B.i[b] + a] += ks * w[a];
+        rows[3 * B.j[b] + a] += ks * w[a];
+      }
+    }
+    for (int p : support)
+      slot[p] = -1;
+  }
+  return rows;
+}
+
+TimeStepBound time_step_bound(const std::vector<double>& bonded, const std::vector<double>& extra,
+                              const std::vector<double>& mass) {
+  TimeStepBound t;
+  double worst = 0;
+  for (std::size_t p = 0; p < mass.size(); ++p)
+    for (int a = 0; a < 3; ++a) {
+      const double r = (bonded[3 * p + a] + (extra.empty() ? 0.0 : extra[3 * p + a])) / mass[p];
+      if (r > worst) {
+        worst = r;
+        t.critical_particle = static_cast<int>(p);
+      }
+    }
+  t.omega_max = std::sqrt(worst);
+  t.dt_critical = worst > 0 ? 2.0 / t.omega_max : 0.0;
+  return t;
+}
+
+} // namespace sb::lattice

@@ -1,0 +1,36 @@
+// A rigorous bound on the highest frequency of the lattice and the central-difference time step
+// from it: omega_max^2 <= max_r sum_c |K_rc| / m_r (Gershgorin over the rows of M^-1 K, which
+// holds for the non-symmetric `paper` stiffness too), and dt = safety x 2 / omega_max.
+//
+// Row sums, three per particle, N/m:
+//  - normal springs: 2 t k_n |n_a| |n|_1 per bond end (t = the law's largest tangent factor);
+//  - shear springs: s_b = S_b u with S_b the 3 x 3N map through the least-squares strains of both
+//    ends (blocks (l/2) P M_pk, M_pk = 1/2 [(g_pk . n) I + g_pk (x) n], P = I - n n). Conservative:
+//    K_s = sum_b k_s S_b^T S_b, |K_s| <= sum_b |k_s| |S_b|^T |S_b|; paper: rows of i and j get
+//    |k_s| |S_b| 1;
+//  - contact: SurfaceContact::stiffness_bound() on top.
+#pragma once
+
+#include "lattice/force_gather.hpp"
+#include "lattice/lattice.hpp"
+
+#include <vector>
+
+namespace sb::lattice {
+
+/// Gershgorin row sums of the bonded stiffness, 3 rows per particle. `tangent_factor[body]` bounds the
+/// tangent stiffness of that body's normal springs relative to k_n (1 for every law here).
+std::vector<double> bonded_stiffness_bound(const Lattice& lattice, ShearForm form,
+                                           const std::vector<double>& tangent_factor);
+
+struct TimeStepBound {
+  double omega_max = 0; // rad/s (upper bound)
+  double dt_critical = 0; // 2 / omega_max, s
+  int critical_particle = -1;
+};
+
+/// max over rows of (bonded[r] + extra[r]) / m_p, 3 rows per particle (extra may be empty).
+TimeStepBound time_step_bound(const std::vector<double>& bonded, const std::vector<double>& extra,
+                              const std::vector<double>& mass);
+
+} // namespace sb::lattice

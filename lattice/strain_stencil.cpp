@@ -1,0 +1,55 @@
+#include "lattice/strain_stencil.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+
+namespace sb::lattice {
+
+StrainStencil build_strain_stencil(const Particles& particles, const Adjacency& adjacency,
+                                   double rank_tolerance) {
+  const std::size_t n = particles.size();
+  const auto& X = particles.position;
+  StrainStencil s;
+  s.grad.assign(3 * adjacency.neighbour.size(), 0.0);
+  for (std::size_t p = 0; p < n; ++p) {
+    const int b = adjacency.row[p], e = adjacency.row[p + 1];
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    for (int q = b; q < e; ++q) {
+      const int k = adjacency.neighbour[q];
+      const Eigen::Vector3d d(X[3 * k] - X[3 * p], X[3 * k + 1] - X[3 * p + 1],
+                              X[3 * k + 2] - X[3 * p + 2]);
+      A += d * d.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(A);
+    const Eigen::Vector3d lambda = eig.eigenvalues(); // ascending
+    const double lmax = lambda(2);
+    Eigen::Matrix3d Ainv = Eigen::Matrix3d::Zero();
+    int rank = 0;
+    for (int a = 0; a < 3; ++a) {
+      if (lmax > 0 && lambda(a) > rank_tolerance * lmax) {
+        const Eigen::Vector3d v = eig.eigenvectors().col(a);
+        Ainv += v * v.transpose() / lambda(a);
+        ++rank;
+      }
+    }
+    if (rank < 3) s.rank_deficient.push_back(static_cast<int>(p));
+    s.min_eigen_ratio = std::min(s.min_eigen_ratio, lmax > 0 ? std::max(lambda(0), 0.0) / lmax : 0.0);
+    for (int q = b; q < e; ++q) {
+      const int k = adjacency.neighbour[q];
+      const Eigen::Vector3d d(X[3 * k] - X[3 * p], X[3 * k + 1] - X[3 * p + 1],
+                              X[3 * k + 2] - X[3 * p + 2]);
+      const Eigen::Vector3d g = Ainv * d;
+      for (int a = 0; a < 3; ++a)
+        s.grad[3 * q + a] = static_cast<StencilScalar>(g(a));
+    }
+  }
+  // The reverse gradients stored next to the forward ones: the conservative shear force needs
+  // g_kp at particle p, and fetching it through adjacency.reverse misses the cache.
+  s.grad_reverse.resize(s.grad.size());
+  for (std::size_t q = 0; q < adjacency.neighbour.size(); ++q)
+    for (int a = 0; a < 3; ++a)
+      s.grad_reverse[3 * q + a] = s.grad[3 * adjacency.reverse[q] + a];
+  return s;
+}
+
+} // namespace sb::lattice

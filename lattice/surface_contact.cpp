@@ -1,0 +1,405 @@
+#include "lattice/surface_contact.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sb::lattice {
+namespace {
+
+constexpr double kFacing = -0.3;         // n_slave . n_face below this: the surfaces face
+constexpr double kBarycentricTol = 5e-2; // projection on an edge counts for both faces
+constexpr double kFaceTurn = 0.5;        // cos 60 degrees
+
+std::uint64_t cell_key(long ix, long iy, long iz) {
+  const auto m = [](long v) { return static_cast<std::uint64_t>(v + (1L << 20)) & 0x1fffff; };
+  return m(ix) | m(iy) << 21 | m(iz) << 42;
+}
+
+void current(const Lattice& L, const double* u, int p, double* x) {
+  for (int a = 0; a < 3; ++a)
+    x[a] = L.particles.position[3 * p + a] + u[3 * p + a];
+}
+
+} // namespace
+
+SurfaceContact::SurfaceContact(const Lattice& L, double factor) : L_(L), factor_(factor) {
+  const std::size_t n = L.particle_count();
+  const double d = L.mean_bond_length();
+  depth_ = d;
+  skin_ = 0.25 * d;
+  entry_ = 0.25 * d;
+  cell_size_ = 2.0 * d;
+  mean_kn_.assign(n, 0.0);
+  for (std::size_t p = 0; p < n; ++p) {
+    const int r0 = L.adjacency.row[p], r1 = L.adjacency.row[p + 1];
+    for (int q = r0; q < r1; ++q)
+      mean_kn_[p] += L.bonds.kn[L.adjacency.bond[q]];
+    if (r1 > r0) mean_kn_[p] /= (r1 - r0);
+  }
+  // Faces oriented outward; per-particle outward normals (area weighted).
+  std::vector<double> pn(3 * n, 0.0);
+  const auto& X = L.particles.position;
+  for (std::size_t f = 0; f < L.boundary.size(); ++f) {
+    int v[3] = {L.boundary.vertex[3 * f], L.boundary.vertex[3 * f + 1],
+                L.boundary.vertex[3 * f + 2]};
+    const double* nr = &L.boundary.normal[3 * f];
+    double e1[3], e2[3], c[3];
+    for (int a = 0; a < 3; ++a) {
+      e1[a] = X[3 * v[1] + a] - X[3 * v[0] + a];
+      e2[a] = X[3 * v[2] + a] - X[3 * v[0] + a];
+    }
+    c[0] = e1[1] * e2[2] - e1[2] * e2[1];
+    c[1] = e1[2] * e2[0] - e1[0] * e2[2];
+    c[2] = e1[0] * e2[1] - e1[1] * e2[0];
+    if (c[0] * nr[0] + c[1] * nr[1] + c[2] * nr[2] < 0) std::swap(v[1], v[2]);
+    const double area2 = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    for (int k = 0; k < 3; ++k) {
+      face_vertex_.push_back(v[k]);
+      face_normal_.push_back(nr[k]);
+      for (int a = 0; a < 3; ++a)
+        pn[3 * v[k] + a] += area2 * nr[a];
+    }
+    face_component_.push_back(L.particles.component[v[0]]);
+  }
+  std::vector<int> components;
+  for (std::size_t p = 0; p < n; ++p) {
+    if (!L.particles.on_surface[p]) continue;
+    const double len = std::sqrt(pn[3 * p] * pn[3 * p] + pn[3 * p + 1] * pn[3 * p + 1] +
+                                 pn[3 * p + 2] * pn[3 * p + 2]);
+    if (!(len > 0)) continue;
+    slave_.push_back(static_cast<int>(p));
+    for (int a = 0; a < 3; ++a)
+      slave_normal_.push_back(pn[3 * p + a] / len);
+    components.push_back(L.particles.component[p]);
+  }
+  std::sort(components.begin(), components.end());
+  enabled_ = std::unique(components.begin(), components.end()) - components.begin() > 1;
+  u_at_build_.assign(3 * slave_.size(), 0.0);
+  int ncomp = 0;
+  for (int c : L.particles.component)
+    ncomp = std::max(ncomp, c + 1);
+  comp_lo_.assign(3 * ncomp, 0.0);
+  comp_hi_.assign(3 * ncomp, 0.0);
+  last_gap_.assign(slave_.size(), 0.0);
+  last_face_.assign(slave_.size(), -1);
+  cand_row_.assign(slave_.size() + 1, 0);
+  bound_.assign(3 * n, 0.0);
+  vertex_rows_.assign(3 * n, 0.0);
+  mark_.assign(n, -1);
+}
+
+double SurfaceContact::pair_stiffness(std::size_t s, int f) const {
+  const int* v = &face_vertex_[3 * f];
+  const double k_face = (mean_kn_[v[0]] + mean_kn_[v[1]] + mean_kn_[v[2]]) / 3.0;
+  return 0.5 * factor_ * std::min(mean_kn_[slave_[s]], k_face);
+}
+
+bool SurfaceContact::update(const double* u, bool force) {
+  if (!enabled_) return false;
+  if (!force && rebuilds_ > 0) {
+    double max2 = 0;
+    for (std::size_t s = 0; s < slave_.size(); ++s) {
+      const int p = slave_[s];
+      double d2 = 0;
+      for (int a = 0; a < 3; ++a) {
+        const double d = u[3 * p + a] - u_at_build_[3 * s + a];
+        d2 += d * d;
+      }
+      max2 = std::max(max2, d2);
+    }
+    if (max2 < 0.25 * skin_ * skin_) return false;
+  }
+  ++rebuilds_;
+  for (std::size_t s = 0; s < slave_.size(); ++s)
+    for (int a = 0; a < 3; ++a)
+      u_at_build_[3 * s + a] = u[3 * slave_[s] + a];
+
+  // Bounding boxes of the components (current positions of their slaves): a face or slave far
+  // from every other component cannot touch one before the next rebuild, so it is left out.
+  const double grow = depth_ + skin_, h = cell_size_;
+  const int ncomp = static_cast<int>(comp_lo_.size() / 3);
+  std::fill(comp_lo_.begin(), comp_lo_.end(), std::numeric_limits<double>::max());
+  std::fill(comp_hi_.begin(), comp_hi_.end(), std::numeric_limits<double>::lowest());
+  for (std::size_t s = 0; s < slave_.size(); ++s) {
+    const int c = L_.particles.component[slave_[s]];
+    double x[3];
+    current(L_, u, slave_[s], x);
+    for (int a = 0; a < 3; ++a) {
+      comp_lo_[3 * c + a] = std::min(comp_lo_[3 * c + a], x[a] - grow);
+      comp_hi_[3 * c + a] = std::max(comp_hi_[3 * c + a], x[a] + grow);
+    }
+  }
+  // Does the box [lo, hi] meet the box of a component other than `own`?
+  const auto near_other = [&](const double* lo3, const double* hi3, int own) {
+    for (int c = 0; c < ncomp; ++c) {
+      if (c == own) continue;
+      bool overlap = true;
+      for (int a = 0; a < 3; ++a)
+        overlap = overlap && lo3[a] <= comp_hi_[3 * c + a] && hi3[a] >= comp_lo_[3 * c + a];
+      if (overlap) return true;
+    }
+    return false;
+  };
+  cells_.clear();
+  double half_extent = 0;
+  std::vector<double>& lo = box_lo_;
+  std::vector<double>& hi = box_hi_;
+  lo.resize(face_vertex_.size());
+  hi.resize(face_vertex_.size());
+  for (std::size_t f = 0; f < face_vertex_.size() / 3; ++f) {
+    for (int a = 0; a < 3; ++a) {
+      lo[3 * f + a] = std::numeric_limits<double>::max();
+      hi[3 * f + a] = std::numeric_limits<double>::lowest();
+    }
+    for (int k = 0; k < 3; ++k) {
+      double x[3];
+      current(L_, u, face_vertex_[3 * f + k], x);
+      for (int a = 0; a < 3; ++a) {
+        lo[3 * f + a] = std::min(lo[3 * f + a], x[a] - grow);
+        hi[3 * f + a] = std::max(hi[3 * f + a], x[a] + grow);
+      }
+    }
+    if (!near_other(&lo[3 * f], &hi[3 * f], face_component_[f])) continue;
+    // One entry per face, in the cell of its box centre; slaves look at the 27 cells around
+    // theirs, which covers every grown box as long as its half-extent is below the cell size.
+    long key[3];
+    for (int a = 0; a < 3; ++a) {
+      key[a] = static_cast<long>(std::floor(0.5 * (lo[3 * f + a] + hi[3 * f + a]) / h));
+      half_extent = std::max(half_extent, 0.5 * (hi[3 * f + a] - lo[3 * f + a]));
+    }
+    cells_.emplace_back(cell_key(key[0], key[1], key[2]), static_cast<int>(f));
+  }
+  std::sort(cells_.begin(), cells_.end());
+  if (half_extent > h) {
+    // A face larger than the cells (a coarse region): grow the cells and start again.
+    cell_size_ = 1.01 * half_extent;
+    --rebuilds_;
+    return update(u, true);
+  }
+
+  cand_face_.clear();
+  std::fill(bound_.begin(), bound_.end(), 0.0);
+  for (std::size_t s = 0; s < slave_.size(); ++s) {
+    cand_row_[s] = static_cast<int>(cand_face_.size());
+    const int p = slave_[s];
+    double x[3];
+    current(L_, u, p, x);
+    if (!near_other(x, x, L_.particles.component[p])) continue;
+    const long ci = std::floor(x[0] / h), cj = std::floor(x[1] / h), ck = std::floor(x[2] / h);
+    double slave_rows[3] = {0, 0, 0};
+    touched_.clear();
+    for (int cell = 0; cell < 27; ++cell) {
+      const std::uint64_t key =
+          cell_key(ci + cell % 3 - 1, cj + (cell / 3) % 3 - 1, ck + cell / 9 - 1);
+      auto it = std::lower_bound(cells_.begin(), cells_.end(), std::make_pair(key, -1));
+      for (; it != cells_.end() && it->first == key; ++it) {
+        const int f = it->second;
+        if (face_component_[f] == L_.particles.component[p]) continue;
+        const double* nf = &face_normal_[3 * f];
+        const double* ns = &slave_normal_[3 * s];
+        if (nf[0] * ns[0] + nf[1] * ns[1] + nf[2] * ns[2] > kFacing) continue;
+        bool inside = true;
+        for (int a = 0; a < 3; ++a)
+          inside = inside && x[a] >= lo[3 * f + a] && x[a] <= hi[3 * f + a];
+        if (!inside) continue;
+        // Only faces the slave can reach before the next rebuild become candidates.
+        if (add_to_bound(s, f, x, u, slave_rows)) cand_face_.push_back(f);
+      }
+    }
+    for (int a = 0; a < 3; ++a)
+      bound_[3 * p + a] += slave_rows[a];
+    for (int v : touched_) {
+      for (int a = 0; a < 3; ++a) {
+        bound_[3 * v + a] += vertex_rows_[3 * v + a];
+        vertex_rows_[3 * v + a] = 0.0;
+      }
+      mark_[v] = -1;
+    }
+  }
+  cand_row_[slave_.size()] = static_cast<int>(cand_face_.size());
+  return true;
+}
+
+// Gershgorin rows of slave s touching face f at some moment before the next rebuild. Within a
+// rebuild interval the slave moves at most skin relative to the face, so it can only touch f if
+// its gap now is within (-depth - skin, skin) and its barycentric coordinates are not below
+// -(tolerance + skin / altitude). Touching f it gives its own rows 2 k |n_a| |n|_1 and vertex v
+// the rows 2 k w_v |n_a| |n|_1 (w_v <= its coordinate now + skin / altitude_v); the normal may
+// rotate a little from the face's current normal (allowance 0.15 per component).
+bool SurfaceContact::add_to_bound(std::size_t s, int f, const double* x, const double* u,
+                                  double* slave_rows) {
+  double a[3], b[3], c[3];
+  current(L_, u, face_vertex_[3 * f], a);
+  current(L_, u, face_vertex_[3 * f + 1], b);
+  current(L_, u, face_vertex_[3 * f + 2], c);
+  double e1[3], e2[3], e3[3], r[3];
+  for (int k = 0; k < 3; ++k) {
+    e1[k] = b[k] - a[k];
+    e2[k] = c[k] - a[k];
+    e3[k] = c[k] - b[k];
+    r[k] = x[k] - a[k];
+  }
+  double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                 e1[0] * e2[1] - e1[1] * e2[0]};
+  const double area2 = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (!(area2 > 0)) return false;
+  for (double& v : n)
+    v /= area2;
+  const double g = r[0] * n[0] + r[1] * n[1] + r[2] * n[2];
+  if (g > skin_ || g < -depth_ - skin_) return false;
+  const double d00 = e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2];
+  const double d01 = e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2];
+  const double d11 = e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2];
+  const double d20 = r[0] * e1[0] + r[1] * e1[1] + r[2] * e1[2];
+  const double d21 = r[0] * e2[0] + r[1] * e2[1] + r[2] * e2[2];
+  const double den = d00 * d11 - d01 * d01;
+  const double wb = (d11 * d20 - d01 * d21) / den, wc = (d00 * d21 - d01 * d20) / den;
+  const double w[3] = {1.0 - wb - wc, wb, wc};
+  // Altitude of vertex v = 2 area / |opposite edge|.
+  const double opposite[3] = {std::sqrt(e3[0] * e3[0] + e3[1] * e3[1] + e3[2] * e3[2]),
+                              std::sqrt(d11), std::sqrt(d00)};
+  double reach[3];
+  for (int v = 0; v < 3; ++v) {
+    reach[v] = skin_ * opposite[v] / area2;
+    if (w[v] < -(kBarycentricTol + reach[v])) return false;
+  }
+  const double k = pair_stiffness(s, f);
+  const double n1 =
+      std::min(std::sqrt(3.0), std::abs(n[0]) + std::abs(n[1]) + std::abs(n[2]) + 0.3);
+  double rows[3];
+  for (int a2 = 0; a2 < 3; ++a2) {
+    rows[a2] = 2.0 * k * std::min(1.0, std::abs(n[a2]) + 0.15) * n1;
+    slave_rows[a2] = std::max(slave_rows[a2], rows[a2]);
+  }
+  for (int v = 0; v < 3; ++v) {
+    const int q = face_vertex_[3 * f + v];
+    const double wmax = std::min(1.0, std::max(0.0, w[v]) + reach[v] + kBarycentricTol);
+    if (mark_[q] != static_cast<int>(s)) {
+      mark_[q] = static_cast<int>(s);
+      touched_.push_back(q);
+    }
+    for (int a2 = 0; a2 < 3; ++a2)
+      vertex_rows_[3 * q + a2] = std::max(vertex_rows_[3 * q + a2], wmax * rows[a2]);
+  }
+  return true;
+}
+
+bool SurfaceContact::test_face(const double* u, const double* x, int f, double last,
+                               bool was_in_contact, Hit& hit, double& jump) const {
+  double a[3], b[3], c[3];
+  current(L_, u, face_vertex_[3 * f], a);
+  current(L_, u, face_vertex_[3 * f + 1], b);
+  current(L_, u, face_vertex_[3 * f + 2], c);
+  double e1[3], e2[3], r[3];
+  for (int k = 0; k < 3; ++k) {
+    e1[k] = b[k] - a[k];
+    e2[k] = c[k] - a[k];
+    r[k] = x[k] - a[k];
+  }
+  double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                 e1[0] * e2[1] - e1[1] * e2[0]};
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (!(len > 0)) return false;
+  for (double& v : n)
+    v /= len;
+  // A face turned by more than 60 degrees (crushed or inverted by a flowing body) is no surface
+  // any more.
+  const double* nr = &face_normal_[3 * f];
+  if (n[0] * nr[0] + n[1] * nr[1] + n[2] * nr[2] < kFaceTurn) return false;
+  const double g = r[0] * n[0] + r[1] * n[1] + r[2] * n[2];
+  if (g >= 0 || g <= -depth_) return false;
+  jump = was_in_contact ? std::abs(g - last) : -g;
+  if (jump > entry_) return false;
+  // Barycentric coordinates of the projection (in-plane least squares).
+  const double d00 = e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2];
+  const double d01 = e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2];
+  const double d11 = e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2];
+  const double d20 = r[0] * e1[0] + r[1] * e1[1] + r[2] * e1[2];
+  const double d21 = r[0] * e2[0] + r[1] * e2[1] + r[2] * e2[2];
+  const double den = d00 * d11 - d01 * d01;
+  const double wb = (d11 * d20 - d01 * d21) / den, wc = (d00 * d21 - d01 * d20) / den;
+  const double wa = 1.0 - wb - wc;
+  if (wa < -kBarycentricTol || wb < -kBarycentricTol || wc < -kBarycentricTol) return false;
+  // Clamp and renormalise so the reaction weights are a partition of unity in [0, 1].
+  const double w[3] = {std::max(wa, 0.0), std::max(wb, 0.0), std::max(wc, 0.0)};
+  const double ws = w[0] + w[1] + w[2];
+  hit.face = f;
+  hit.g = g;
+  for (int k = 0; k < 3; ++k) {
+    hit.w[k] = w[k] / ws;
+    hit.n[k] = n[k];
+  }
+  return true;
+}
+
+bool SurfaceContact::find_contact(const double* u, std::size_t s, Hit& hit) const {
+  // Continuity: a slave that was not in contact may only start one near the surface (gap above
+  // -entry_); one in contact only continues on a face whose gap is within entry_ of the last one
+  // (a slave sliding under a neighbouring face deep inside a crushed body would otherwise get a
+  // sudden large penalty force, i.e. energy from nowhere). A slave in contact keeps its face as
+  // long as it can (the overlap of neighbouring faces by the barycentric tolerance gives the
+  // switch some hysteresis), which also spares the search.
+  const double last = last_gap_[s];
+  const bool was_in_contact = last < 0;
+  double x[3];
+  current(L_, u, slave_[s], x);
+  double jump = 0;
+  if (was_in_contact && last_face_[s] >= 0 &&
+      test_face(u, x, last_face_[s], last, was_in_contact, hit, jump))
+    return true;
+  bool found = false;
+  double best_jump = 0;
+  Hit trial;
+  for (int q = cand_row_[s]; q < cand_row_[s + 1]; ++q) {
+    if (!test_face(u, x, cand_face_[q], last, was_in_contact, trial, jump)) continue;
+    if (found && jump >= best_jump) continue;
+    hit = trial;
+    best_jump = jump;
+    found = true;
+  }
+  return found;
+}
+
+std::size_t SurfaceContact::add_forces(const double* u, double* force) {
+  if (!enabled_) return 0;
+  std::size_t active = 0;
+  for (std::size_t s = 0; s < slave_.size(); ++s) {
+    if (cand_row_[s] == cand_row_[s + 1]) {
+      last_gap_[s] = 0;
+      last_face_[s] = -1;
+      continue;
+    }
+    Hit hit;
+    if (!find_contact(u, s, hit)) {
+      last_gap_[s] = 0;
+      last_face_[s] = -1;
+      continue;
+    }
+    last_gap_[s] = hit.g;
+    last_face_[s] = hit.face;
+    ++active;
+    const double k = pair_stiffness(s, hit.face);
+    const int p = slave_[s];
+    for (int a = 0; a < 3; ++a) {
+      const double F = -k * hit.g * hit.n[a];
+      force[3 * p + a] += F;
+      for (int v = 0; v < 3; ++v)
+        force[3 * face_vertex_[3 * hit.face + v] + a] -= hit.w[v] * F;
+    }
+  }
+  return active;
+}
+
+double SurfaceContact::energy(const double* u) const {
+  if (!enabled_) return 0.0;
+  double e = 0;
+  for (std::size_t s = 0; s < slave_.size(); ++s) {
+    if (cand_row_[s] == cand_row_[s + 1]) continue;
+    Hit hit;
+    if (find_contact(u, s, hit)) e += 0.5 * pair_stiffness(s, hit.face) * hit.g * hit.g;
+  }
+  return e;
+}
+
+} // namespace sb::lattice

@@ -1,0 +1,93 @@
+// Penalty contact between bodies that are not bonded to each other (the flyer and the
+// specimen): every surface particle of one bonded component against the boundary triangles of
+// the others, node-to-face, so that contact starts when the geometric surfaces meet (the
+// scene's gap / v) whatever the particle spacing. Bonded particles whose bond broke are handled
+// by the bond itself (a zero-strength contact, spring_response.hpp).
+//
+// A slave particle p and a master face f (vertices a, b, c, current outward unit normal n) are
+// in contact when the projection of x_p falls inside f and the gap g = (x_p - x_a).n is
+// negative but deeper than -depth; the penalty force -k g n acts on p and its reaction is shared
+// by a, b, c by the barycentric weights of the projection, energy 1/2 k g^2. Only faces facing
+// the slave (n_p . n_f < -0.3 with n_p the particle's outward surface normal) are considered, so a
+// flyer rim particle is not caught by the specimen's lateral faces. Both sides are slaves in
+// turn (symmetric), each with half the pair stiffness k = factor x min(mean k_n of the two
+// sides), so a flush contact carries factor x k_n per particle pair.
+//
+// Contact is continuous in time: a slave starts a contact only within entry = d/4 of the
+// surface and keeps it on faces whose gap differs from its last one by less than that.
+//
+// Candidates (slave, face) come from a cell list over the faces' bounding boxes grown by
+// depth + skin, rebuilt when a surface particle has moved more than skin / 2 since the last
+// build (skin = d / 4, depth = d); between rebuilds no other pair can come into contact.
+#pragma once
+
+#include "lattice/lattice.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace sb::lattice {
+
+class SurfaceContact {
+public:
+  SurfaceContact(const Lattice& lattice, double stiffness_factor);
+
+  /// True when at least two bonded components have surfaces (else the contact does nothing).
+  bool enabled() const { return enabled_; }
+  /// Rebuilds the candidate list if needed (or when `force` is set); true when it rebuilt.
+  bool update(const double* u, bool force = false);
+  /// Adds the penalty forces; returns the number of active contacts.
+  std::size_t add_forces(const double* u, double* force);
+  /// Penalty energy of the active contacts, J.
+  double energy(const double* u) const;
+  /// Gershgorin row sums of the contact stiffness, 3 rows per particle, N/m, valid until the
+  /// next rebuild (each slave touches at most one face at a time; see add_to_bound).
+  const std::vector<double>& stiffness_bound() const { return bound_; }
+
+  std::size_t candidates() const { return cand_face_.size(); }
+  std::size_t rebuilds() const { return rebuilds_; }
+  double depth() const { return depth_; }
+  double skin() const { return skin_; }
+
+private:
+  struct Hit {
+    int face = -1;
+    double g = 0;
+    double w[3] = {0, 0, 0};
+    double n[3] = {0, 0, 0};
+  };
+  bool find_contact(const double* u, std::size_t slave, Hit& hit) const;
+  bool test_face(const double* u, const double* x, int face, double last_gap, bool was_in_contact,
+                 Hit& hit, double& jump) const;
+  /// Adds what slave s touching face f could contribute to the bound; false when it cannot
+  /// touch f before the next rebuild (then f is no candidate).
+  bool add_to_bound(std::size_t slave, int face, const double* x, const double* u,
+                    double* slave_rows);
+  double pair_stiffness(std::size_t slave, int face) const;
+
+  const Lattice& L_;
+  bool enabled_ = false;
+  double factor_ = 1, depth_ = 0, skin_ = 0, entry_ = 0;
+  std::vector<double> last_gap_; // per slave: gap of its contact at the last add_forces (0: none)
+  std::vector<int> last_face_;   // per slave: its face then (-1: none)
+  std::vector<int> slave_;            // surface particles
+  std::vector<double> slave_normal_;  // outward, 3 per slave
+  std::vector<int> face_vertex_;      // 3 per face, ordered so (b-a)x(c-a) is outward
+  std::vector<double> face_normal_;   // reference outward normals
+  std::vector<int> face_component_;
+  std::vector<double> mean_kn_;       // per particle: mean k_n of its bonds
+  std::vector<double> u_at_build_;    // 3 per slave
+  // Candidate list, CSR over slaves.
+  std::vector<int> cand_row_, cand_face_;
+  // Cell list scratch (kept to avoid allocating in the time loop).
+  std::vector<std::pair<std::uint64_t, int>> cells_;
+  std::vector<double> box_lo_, box_hi_;   // grown face bounding boxes, 3 per face
+  std::vector<double> comp_lo_, comp_hi_; // grown bounding boxes of the components
+  std::vector<double> bound_;       // 3 rows per particle
+  std::vector<double> vertex_rows_; // scratch: rows one slave gives each vertex
+  std::vector<int> mark_, touched_;
+  std::size_t rebuilds_ = 0;
+  double cell_size_ = 0;
+};
+
+} // namespace sb::lattice

@@ -1,0 +1,39 @@
+// A square bar (width w, mm) of a "flyer" layer [-lf, 0] bonded (conforming) to a "target"
+// [0, lt] along z, with a gauge plane inside the target at z = zg; lateral faces "lateral".
+DefineConstant[
+  w = {6, Name "Parameters/w"},
+  lf = {5, Name "Parameters/lf"},
+  lt = {10, Name "Parameters/lt"},
+  zg = {2, Name "Parameters/zg"},
+  h = {1, Name "Parameters/h"},
+  kind = {0, Name "Parameters/kind"}
+];
+Mesh.MeshSizeMin = 0;
+Mesh.MeshSizeMax = h;
+Mesh.MeshSizeFactor = 1;
+Mesh.MeshSizeFromCurvature = 0;
+Mesh.MeshSizeFromPoints = 1;
+Mesh.MeshSizeExtendFromBoundary = 1;
+Mesh.Algorithm = 6;
+Mesh.Algorithm3D = 1;
+Mesh.ElementOrder = 1;
+Mesh.RecombineAll = 0;
+a = w / 2;
+Point(1) = {-a, -a, -lf, h};
+Point(2) = {a, -a, -lf, h};
+Point(3) = {a, a, -lf, h};
+Point(4) = {-a, a, -lf, h};
+Line(1) = {1, 2};
+Line(2) = {2, 3};
+Line(3) = {3, 4};
+Line(4) = {4, 1};
+Curve Loop(1) = {1, 2, 3, 4};
+Plane Surface(1) = {1};
+f[] = Extrude {0, 0, lf} { Surface{1}; };
+t1[] = Extrude {0, 0, zg} { Surface{f[0]}; };
+t2[] = Extrude {0, 0, lt - zg} { Surface{t1[0]}; };
+Physical Volume("flyer") = {f[1]};
+Physical Volume("target") = {t1[1], t2[1]};
+Physical Surface("contact") = {f[0]};
+Physical Surface("gauge") = {t1[0]};
+Physical Surface("lateral") = {f[{2 : 5}], t1[{2 : 5}], t2[{2 : 5}]};

@@ -1,0 +1,43 @@
+#include "lattice_test_support.hpp"
+
+#include "workbench/geometry.hpp"
+
+namespace sb::lattice::test {
+
+std::filesystem::path source_dir() { return SB_SOURCE_DIR; }
+
+Mesh box_mesh(double lx, double ly, double lz, double h) {
+  return generate_mesh(source_dir() / "tests/lattice/data/box.geo",
+                       {{"lx", lx}, {"ly", ly}, {"lz", lz}}, h * 1e-3, MeshKind::tetrahedral, {});
+}
+
+Mesh two_box_mesh(double side_a, double side_b, double h, const Vec3& shift) {
+  Mesh a = box_mesh(side_a, side_a, side_a, h);
+  const Mesh b = box_mesh(side_b, side_b, side_b, h);
+  const int offset = static_cast<int>(a.nodes.size());
+  for (Vec3 x : b.nodes) {
+    for (int k = 0; k < 3; ++k)
+      x[k] += shift[k] * 1e-3;
+    a.nodes.push_back(x);
+  }
+  for (int v : b.cells)
+    a.cells.push_back(v + offset);
+  for (std::size_t c = 0; c < b.n_cells(); ++c)
+    a.cell_body.push_back(1);
+  a.bodies[0].name = "a";
+  a.bodies.push_back(b.bodies[0]);
+  a.bodies[1].name = "b";
+  a.faces.clear();
+  a.face_surface.clear();
+  a.surfaces.clear();
+  a.planes.clear();
+  return a;
+}
+
+Lattice box_lattice(double lx, double ly, double lz, double h, double E, double nu,
+                    double density, AlphaMode alpha) {
+  const Mesh mesh = box_mesh(lx, ly, lz, h);
+  return build_lattice(mesh, {{"block", density, E, nu}}, alpha);
+}
+
+} // namespace sb::lattice::test

@@ -1,0 +1,25 @@
+// Shared helpers of the lattice tests: small gmsh tet meshes and lattices built from them.
+#pragma once
+
+#include "lattice/lattice.hpp"
+#include "lattice/lattice_build.hpp"
+#include "workbench/mesh.hpp"
+
+#include <filesystem>
+
+namespace sb::lattice::test {
+
+/// The repository's source folder (for meshes/, cases/, tests/lattice/data/).
+std::filesystem::path source_dir();
+
+/// A box [0, lx] x [0, ly] x [0, lz] (mm) meshed with tets of size h (mm); one body "block".
+Mesh box_mesh(double lx_mm, double ly_mm, double lz_mm, double h_mm);
+
+/// Two box meshes as one mesh with bodies "a" and "b"; b is shifted by (dx, dy, dz) mm.
+Mesh two_box_mesh(double side_a_mm, double side_b_mm, double h_mm, const Vec3& shift_b_mm);
+
+/// The lattice of box_mesh for one material.
+Lattice box_lattice(double lx_mm, double ly_mm, double lz_mm, double h_mm, double E, double nu,
+                    double density, AlphaMode alpha = AlphaMode::local);
+
+} // namespace sb::lattice::test

@@ -1,0 +1,76 @@
+// Energy (issue 3, "Verification"): an undamped elastic lattice without contact, started from
+// random velocities, under the `conservative` shear form keeps its energy; the `paper` form,
+// whose stiffness is not symmetric, gains energy. Both at nu = 0.2 and with k_s < 0.
+#include "lattice/lattice_solver.hpp"
+#include "lattice_test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+namespace sb::lattice {
+namespace {
+
+struct Drift {
+  double growth = 0;  // E(end) / E(0) - 1
+  double max_dev = 0; // max |E(t) / E(0) - 1|
+  double max_kinetic = 0; // max kinetic / E(0): <= 1 while the stiffness is positive definite
+};
+
+Drift run_energy(double nu, ShearForm form, double safety, long steps) {
+  Lattice L = test::box_lattice(6, 6, 6, 1.0, 40e9, nu, 2680);
+  const std::size_t n = L.particle_count();
+  SolverSettings s;
+  s.shear_form = form;
+  s.dt_safety = safety;
+  auto groups = make_bond_groups(L, {"elastic"}, {LawParameters{}});
+  Solver solver(std::move(L), std::move(groups), {}, s);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  std::vector<double> v(3 * n);
+  for (double& x : v)
+    x = U(rng);
+  solver.start(v);
+  const double e0 = solver.energy().total();
+  Drift d;
+  for (long k = 1; k <= steps; ++k) {
+    solver.step();
+    if (k % 500 == 0 || k == steps) {
+      const EnergyBalance e = solver.energy();
+      const double rel = e.total() / e0 - 1;
+      d.max_kinetic = std::max(d.max_kinetic, e.kinetic / e0);
+      d.max_dev = std::max(d.max_dev, std::abs(rel));
+      d.growth = rel;
+    }
+  }
+  std::printf("[energy %s nu=%.2f safety=%.2f] %zu particles, %ld steps, dt %.3g s: growth %+.3e, "
+              "max |dev| %.3e, max kinetic/E0 %.3f\n",
+              shear_form_name(form), nu, safety, n, steps, solver.dt(), d.growth, d.max_dev,
+              d.max_kinetic);
+  return d;
+}
+
+// Issue: within 0.1 % over 10^4 steps. For a linear conservative system the leapfrog energy
+// (kinetic as 1/2 m v_{n-1/2}.v_{n+1/2}) is an exact invariant, so what is left is round-off.
+// Conserved energy alone does not mean bounded motion (an indefinite stiffness conserves it
+// too, with growing kinetic and negative spring energy): the runs with k_s < 0 (nu = 0.31,
+// 0.33) must also keep the kinetic energy below the total (positive spring energy).
+TEST(Energy, ConservativeShearConservesEnergyAndStaysBounded) {
+  for (double nu : {0.2, 0.31, 0.33}) {
+    const Drift d = run_energy(nu, ShearForm::conservative, 0.5, 10000);
+    EXPECT_LT(d.max_dev, 1e-3) << "nu = " << nu;
+    EXPECT_LT(d.max_kinetic, 1.0 + 1e-3) << "nu = " << nu;
+  }
+}
+
+// The paper form gains energy (issue: +60 % over 10^4 steps at nu = 0.2 at a third of the
+// stable dt). Asserted: it grows by far more than the conservative form's bound above.
+TEST(Energy, PaperShearGainsEnergy) {
+  const Drift d = run_energy(0.2, ShearForm::paper, 1.0 / 3.0, 10000);
+  EXPECT_GT(d.growth, 0.01);
+}
+
+} // namespace
+} // namespace sb::lattice

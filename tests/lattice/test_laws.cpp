@@ -1,0 +1,167 @@
+// Force-deformation paths of each bond law against the seed's equations, point by point
+// (Eq. 2 and 4 brittle; Eq. 10-19 tri-linear hydro-compressive with damage-plastic coupling;
+// Eq. 20-22 rate dependence). The expected values are computed here by hand from the equations.
+#include "lattice/law_brittle.hpp"
+#include "lattice/law_elastic.hpp"
+#include "lattice/law_hydro.hpp"
+#include "lattice/law_hydro_rate.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace sb::lattice {
+namespace {
+
+constexpr double k = 2e7; // N/m
+constexpr double tight = 1e-9;
+
+BondDeformation at(double delta, double shear = 0.0, double t = 0.0, double dt = 1e-9) {
+  BondDeformation d;
+  d.delta = delta;
+  d.shear_norm = shear;
+  d.kn = k;
+  d.ks = 0.5 * k;
+  d.time = t;
+  d.dt = dt;
+  return d;
+}
+
+TEST(BrittleLaw, BreaksInTensionAndBecomesACompressionOnlyContact) {
+  LawParameters p;
+  p.un_star = 1e-6;
+  p.us_star = 2e-6;
+  BrittleLaw::State st;
+  EXPECT_NEAR(BrittleLaw::respond(p, st, at(0.5e-6)).fn, k * 0.5e-6, tight);
+  EXPECT_EQ(BrittleLaw::respond(p, st, at(0.9e-6)).shear_factor, 1.0);
+  // Eq. 2: at u_n* the spring breaks; the stored energy 1/2 k u^2 + 1/2 k_s s^2 is dissipated.
+  const SpringResponse br = BrittleLaw::respond(p, st, at(1.0e-6, 1e-7));
+  EXPECT_EQ(br.fn, 0.0);
+  EXPECT_EQ(br.shear_factor, 0.0);
+  EXPECT_NEAR(br.dissipated, 0.5 * k * 1e-12 + 0.25 * k * 1e-14, 1e-15);
+  EXPECT_EQ(BrittleLaw::respond(p, st, at(0.3e-6)).fn, 0.0);           // no tension any more
+  EXPECT_NEAR(BrittleLaw::respond(p, st, at(-0.4e-6)).fn, -k * 0.4e-6, tight); // contact
+  EXPECT_EQ(BrittleLaw::damage(st), 1.0);
+}
+
+TEST(BrittleLaw, BreaksInShear) {
+  LawParameters p;
+  p.us_star = 2e-6;
+  BrittleLaw::State st;
+  EXPECT_EQ(BrittleLaw::respond(p, st, at(0, 1.9e-6)).shear_factor, 1.0);
+  EXPECT_EQ(BrittleLaw::respond(p, st, at(-1e-6, 2.0e-6)).shear_factor, 0.0); // Eq. 4
+  EXPECT_NEAR(BrittleLaw::respond(p, st, at(-1e-6)).fn, -k * 1e-6, tight);   // still a contact
+}
+
+// Eq. 10 envelope for u_c1 = 1, u_c2 = 3 (um), beta_c1 = 0.25, beta_c2 = 0.
+TEST(HydroLaw, EnvelopeIsTheTriLinearEq10) {
+  const double u1 = 1e-6, u2 = 3e-6, b1 = 0.25, b2 = 0.0;
+  EXPECT_NEAR(hydro_envelope(0.5e-6, k, u1, u2, b1, b2), k * 0.5e-6, tight);
+  EXPECT_NEAR(hydro_envelope(2e-6, k, u1, u2, b1, b2), k * (1e-6 + 0.25e-6), tight);
+  EXPECT_NEAR(hydro_envelope(5e-6, k, u1, u2, b1, b2), k * (1e-6 + 0.5e-6), tight);
+  // Softening never pushes the force through zero.
+  EXPECT_EQ(hydro_envelope(10e-6, k, u1, u2, -1.0, -1.0), 0.0);
+}
+
+LawParameters hydro(double lambda) {
+  LawParameters p;
+  p.uc1 = 1e-6;
+  p.uc2 = 3e-6;
+  p.beta_c1 = 0.25;
+  p.beta_c2 = 0.0;
+  p.lambda_dp = lambda;
+  return p;
+}
+
+// Load to c = 2 um (envelope: F = k (1 + 0.25) um = 1.25 k um), unload to c = 1 um, reload to
+// 2.5 um. Hand values from Eq. 12-19 at c_max = 2 um: S = 1.25 / 2 = 0.625, D* = 0.375,
+// u_p* = 2 - 1.25 = 0.75 um.
+TEST(HydroLaw, PureDamageUnloadsAlongTheSecant) {
+  const LawParameters p = hydro(1.0);
+  HydroHistory h;
+  EXPECT_NEAR(HydroLaw::respond(p, h, at(-0.5e-6)).fn, -k * 0.5e-6, tight); // elastic
+  EXPECT_NEAR(HydroLaw::respond(p, h, at(-2e-6)).fn, -k * 1.25e-6, tight);  // envelope
+  EXPECT_NEAR(h.damage, 0.375, 1e-12);
+  // Eq. 15: F = (1 - D*) k u on unloading.
+  EXPECT_NEAR(HydroLaw::respond(p, h, at(-1e-6)).fn, -(1 - 0.375) * k * 1e-6, tight);
+  EXPECT_NEAR(HydroLaw::respond(p, h, at(0.5e-6)).fn, (1 - 0.375) * k * 0.5e-6, tight);
+  // Reload past c_max joins the envelope again: F(2.5 um) = k (1 + 0.25 x 1.5) um.
+  EXPECT_NEAR(HydroLaw::respond(p, h, at(-2.5e-6)).fn, -k * 1.375e-6, tight);
+}
+
+TEST(HydroLaw, PurePlasticUnloadsWithTheElasticSlope) {
+  const LawParameters p = hydro(0.0);
+  HydroHistory h;
+  HydroLaw::respond(p, h, at(-2e-6));
+  EXPECT_NEAR(h.plastic, 0.75e-6, 1e-18);
+  // Eq. 18: F = (u - u_p*) k, i.e. a compressive force k (c - u_p*) until c = u_p*.
+  EXPECT_NEAR(HydroLaw::respond(p, h, at(-1e-6)).fn, -k * (1e-6 - 0.75e-6), tight);
+  EXPECT_NEAR(HydroLaw::respond(p, h, at(-0.75e-6)).fn, 0.0, tight);
+  EXPECT_NEAR(HydroLaw::respond(p, h, at(-0.5e-6)).fn, k * 0.25e-6, tight); // shifted origin
+}
+
+TEST(HydroLaw, CoupledDamagePlasticMixesBothByLambda) {
+  const LawParameters p = hydro(0.4);
+  HydroHistory h;
+  HydroLaw::respond(p, h, at(-2e-6));
+  // Eq. 19 at c = 1 um after c_max = 2 um.
+  const double expected = 0.6 * k * (-1e-6 + 0.75e-6) + 0.4 * (1 - 0.375) * k * (-1e-6);
+  EXPECT_NEAR(HydroLaw::respond(p, h, at(-1e-6)).fn, expected, tight);
+}
+
+// A closed loop 0 -> c_max -> 0 dissipates the area between the envelope and the unloading
+// path: damage: int_0^cmax F dc - 1/2 (1 - D*) k cmax^2 (the secant triangle).
+TEST(HydroLaw, DissipationOfALoopIsTheEnclosedArea) {
+  const LawParameters p = hydro(1.0);
+  HydroHistory h;
+  double dissipated = 0;
+  const int n = 20000;
+  for (int i = 1; i <= n; ++i)
+    dissipated += HydroLaw::respond(p, h, at(-2e-6 * i / n)).dissipated;
+  for (int i = n - 1; i >= 0; --i)
+    dissipated += HydroLaw::respond(p, h, at(-2e-6 * i / n)).dissipated;
+  const double area = 0.5 * k * 1e-12 + k * (1e-6 * 1e-6 + 0.5 * 0.25 * 1e-12) -
+                      0.5 * (1 - 0.375) * k * 4e-12;
+  EXPECT_NEAR(dissipated / area, 1.0, 1e-3); // trapezoidal work over 2 x 20000 steps
+}
+
+// Eq. 20-22: constant-rate compression c = r t passes 0.99 u_c1 at t0 = 0.99 u_c1 / r, so the
+// average rate is r exactly, and the first yield moves to u_c1 alpha r / v_ref when
+// alpha r > v_ref. Two rates: one below the threshold (static yield), one above.
+double yield_point(double rate) {
+  LawParameters p = hydro(1.0);
+  p.beta_c1 = 0.0; // flat after yield: the yield is where the force stops growing
+  p.uc2 = 1.0;
+  p.v_ref = 0.255;
+  p.rate_alpha = 0.43;
+  HydroHistory h;
+  const double dt = 1e-11;
+  double last = 0;
+  for (int i = 1; i < 2000000; ++i) {
+    const double t = i * dt, c = rate * t;
+    const double f = -HydroRateLaw::respond(p, h, at(-c, 0.0, t, dt)).fn;
+    if (f < k * c * (1 - 1e-9)) return last; // left the elastic line at the previous step
+    last = c;
+  }
+  return last;
+}
+
+TEST(HydroRateLaw, YieldMovesWithTheAverageRateAsEq21Predicts) {
+  const double uc1 = 1e-6, v_ref = 0.255, alpha = 0.43;
+  const double slow = 0.3; // alpha r = 0.129 < v_ref: static yield
+  EXPECT_NEAR(yield_point(slow) / uc1, 1.0, 1e-3);
+  const double fast = 3.0; // alpha r = 1.29 > v_ref
+  EXPECT_NEAR(yield_point(fast) / (uc1 * alpha * fast / v_ref), 1.0, 1e-3);
+  EXPECT_NEAR(rate_factor(fast, v_ref, alpha), alpha * fast / v_ref, 1e-12);
+  EXPECT_EQ(rate_factor(slow, v_ref, alpha), 1.0);
+}
+
+TEST(ElasticLaw, IsLinear) {
+  ElasticLaw::State st;
+  EXPECT_NEAR(ElasticLaw::respond({}, st, at(-3e-6)).fn, -3e-6 * k, tight);
+  EXPECT_NEAR(ElasticLaw::stored_energy({}, st, at(2e-6, 1e-6)),
+              0.5 * k * 4e-12 + 0.25 * k * 1e-12, 1e-20);
+}
+
+} // namespace
+} // namespace sb::lattice
