@@ -97,6 +97,11 @@ pmma = layer[1];
 // Flyer: its own disk, a gap upstream of the specimen front.
 disk_z = -gap - flyer_thickness; disk_radius = flyer_diameter / 2;
 Call MakeDisk;
+// Same disk mesh as the specimen front, so the extruded flyer front faces the specimen node for
+// node (the continuum's contact pairs nodes).
+If (flyer_diameter == diameter)
+  Periodic Surface{disk_surface} = {front} Translate{0, 0, disk_z};
+EndIf
 layer_base = disk_surface; layer_thickness = flyer_thickness;
 Call ExtrudeLayer;
 flyer_front = layer[0]; flyer = layer[1];

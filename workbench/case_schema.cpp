@@ -24,7 +24,7 @@ const Schema& case_schema() {
         .choices = {"elastic", "brittle", "hydro", "hydro_rate"};
     s.declare("bodies.*.continuum_law", T::string, dim::none, "continuum constitutive law",
               "\"elastic\"")
-        .choices = {"elastic", "eos_j2", "rock"};
+        .choices = {"elastic", "eos_j2", "rock", "rock_rate"};
     for (const char* k : {"un_star", "us_star", "uc1", "uc2"})
       non_negative(s.declare(std::string("bodies.*.lattice.") + k, T::number, dim::length,
                              std::string("override of the card's lattice.") + k));

@@ -18,7 +18,7 @@ struct Body {
   std::string elastic_set;   // key into material.elastic
   ElasticSet elastic;        // the chosen set
   std::string lattice_law;   // "elastic" | "brittle" | "hydro" | "hydro_rate"
-  std::string continuum_law; // "elastic" | "eos_j2" | "rock"
+  std::string continuum_law; // "elastic" | "eos_j2" | "rock" | "rock_rate"
   Vec3 initial_velocity{0, 0, 0};
   // Extent in the geometry (filled by load_scene from the mesh), m.
   double z_min = 0, z_max = 0;
