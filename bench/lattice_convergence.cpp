@@ -88,8 +88,8 @@ int main(int argc, char** argv) {
   }
   if (dvals.size() >= 2) {
     const auto o1 = sb::convergence_order(dvals, err1), o2 = sb::convergence_order(dvals, err2);
-    std::printf("observed order of the L2 history error in d: gauge1 %.2f, gauge2 %.2f\n",
-                o1.slope, o2.slope);
+    std::printf("observed order of the L2 history error in d: gauge1 %.2f, gauge2 %.2f\n", o1.slope,
+                o2.slope);
   }
   return 0;
 }

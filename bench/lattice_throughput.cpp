@@ -15,10 +15,10 @@
 #include "lattice/lattice_solver.hpp"
 #include "workbench/geometry.hpp"
 
-#include <ctime>
-#include <cstdio>
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <random>
 #include <string>
 
@@ -88,26 +88,34 @@ int main(int argc, char** argv) {
       r = std::max(r, f());
     return r;
   };
-  const Mesh mesh =
-      generate_mesh(std::filesystem::path(SB_SOURCE_DIR) / "tests/lattice/data/box.geo",
-                    {{"lx", side}, {"ly", side}, {"lz", side}}, d * 1e-3, MeshKind::tetrahedral,
-                    {});
+  const Mesh mesh = generate_mesh(
+      std::filesystem::path(SB_SOURCE_DIR) / "tests/lattice/data/box.geo",
+      {{"lx", side}, {"ly", side}, {"lz", side}}, d * 1e-3, MeshKind::tetrahedral, {});
   const Lattice L = build_lattice(mesh, {{"block", 2680, 40e9, 0.2}}, AlphaMode::local);
   std::printf("lattice: %zu particles, %zu bonds (%.1f per particle), %d steps, %d thread(s)\n",
-              L.particle_count(), L.bond_count(),
-              double(L.bond_count()) / L.particle_count(), steps, threads);
+              L.particle_count(), L.bond_count(), double(L.bond_count()) / L.particle_count(),
+              steps, threads);
   const double base = best([&] { return run_kernel(L, ShearForm::conservative, steps, threads); });
-  std::printf("%-44s %12.4g bond-updates/cpu-s  (baseline)\n", "bare kernel, conservative shear", base);
+  std::printf("%-44s %12.4g bond-updates/cpu-s  (baseline)\n", "bare kernel, conservative shear",
+              base);
   const auto line = [&](const char* what, double rate) {
     std::printf("%-44s %12.4g bond-updates/cpu-s  %.3fx baseline\n", what, rate, rate / base);
   };
-  line("bare kernel, normal springs only", best([&] { return run_kernel(L, ShearForm::none, steps, threads); }));
-  line("bare kernel, paper shear", best([&] { return run_kernel(L, ShearForm::paper, steps, threads); }));
-  line("step, elastic, conservative", best([&] { return run_solver(L, ShearForm::conservative, "elastic", steps, threads); }));
-  line("step, elastic, paper", best([&] { return run_solver(L, ShearForm::paper, "elastic", steps, threads); }));
-  line("step, elastic, normal springs only", best([&] { return run_solver(L, ShearForm::none, "elastic", steps, threads); }));
-  line("step, brittle, conservative", best([&] { return run_solver(L, ShearForm::conservative, "brittle", steps, threads); }));
-  line("step, hydro, conservative", best([&] { return run_solver(L, ShearForm::conservative, "hydro", steps, threads); }));
-  line("step, hydro_rate, conservative", best([&] { return run_solver(L, ShearForm::conservative, "hydro_rate", steps, threads); }));
+  line("bare kernel, normal springs only",
+       best([&] { return run_kernel(L, ShearForm::none, steps, threads); }));
+  line("bare kernel, paper shear",
+       best([&] { return run_kernel(L, ShearForm::paper, steps, threads); }));
+  line("step, elastic, conservative",
+       best([&] { return run_solver(L, ShearForm::conservative, "elastic", steps, threads); }));
+  line("step, elastic, paper",
+       best([&] { return run_solver(L, ShearForm::paper, "elastic", steps, threads); }));
+  line("step, elastic, normal springs only",
+       best([&] { return run_solver(L, ShearForm::none, "elastic", steps, threads); }));
+  line("step, brittle, conservative",
+       best([&] { return run_solver(L, ShearForm::conservative, "brittle", steps, threads); }));
+  line("step, hydro, conservative",
+       best([&] { return run_solver(L, ShearForm::conservative, "hydro", steps, threads); }));
+  line("step, hydro_rate, conservative",
+       best([&] { return run_solver(L, ShearForm::conservative, "hydro_rate", steps, threads); }));
   return 0;
 }

@@ -9,9 +9,9 @@
 #include "lattice/law_parameters.hpp"
 #include "lattice/spring_response.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
-#include <algorithm>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -152,7 +152,9 @@ public:
     return count;
   }
 
-  const std::vector<typename Law::State>& states() const { return state_; }
+  const std::vector<typename Law::State>& states() const {
+    return state_;
+  }
 
 private:
   template <bool WithShear> void sweep(const BondSweepInput& in, BondForces& out) {

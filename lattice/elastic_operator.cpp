@@ -25,7 +25,8 @@ void ElasticOperator::apply(const double* u, double* f) {
   LawBondGroup<ElasticLaw> all(0, L_.bond_count(), LawParameters{});
   all.compute(in, forces_);
   gather_bond_forces(form_, L_, forces_, f, hstress_.data(), threads_);
-  if (form_ == ShearForm::conservative) add_multibody_shear_forces(L_, hstress_.data(), f, threads_);
+  if (form_ == ShearForm::conservative)
+    add_multibody_shear_forces(L_, hstress_.data(), f, threads_);
 }
 
 } // namespace sb::lattice

@@ -32,7 +32,7 @@ struct MeasuredElasticity {
   double density = 0;   // sum m / sum V of the set, kg/m^3
   double K = 0, mu = 0; // isotropic part, Pa
   double lambda = 0, E = 0, nu = 0;
-  double M_zz = 0;      // C_zzzz, Pa
+  double M_zz = 0;                          // C_zzzz, Pa
   std::array<std::array<double, 6>, 6> C{}; // sigma_I = C_IJ eps_J, eps_J with tensor shear
 };
 

@@ -16,9 +16,12 @@ ShearForm parse_shear_form(const std::string& text) {
 
 const char* shear_form_name(ShearForm form) {
   switch (form) {
-  case ShearForm::conservative: return "conservative";
-  case ShearForm::paper: return "paper";
-  default: return "none";
+  case ShearForm::conservative:
+    return "conservative";
+  case ShearForm::paper:
+    return "paper";
+  default:
+    return "none";
   }
 }
 

@@ -16,23 +16,23 @@
 namespace sb::lattice {
 
 struct Particles {
-  std::vector<double> position; // reference position X, 3 per particle, m
-  std::vector<double> mass;     // rho x nodal share (1/4) of the adjacent tet volumes, kg
-  std::vector<double> volume;   // nodal share of the adjacent tet volumes, m^3
-  std::vector<int> body;        // governing body (largest share of the nodal volume)
-  std::vector<int> component;   // connected component of the bond graph (contact groups)
-  std::vector<int> mesh_node;   // the mesh node it was made from
+  std::vector<double> position;          // reference position X, 3 per particle, m
+  std::vector<double> mass;              // rho x nodal share (1/4) of the adjacent tet volumes, kg
+  std::vector<double> volume;            // nodal share of the adjacent tet volumes, m^3
+  std::vector<int> body;                 // governing body (largest share of the nodal volume)
+  std::vector<int> component;            // connected component of the bond graph (contact groups)
+  std::vector<int> mesh_node;            // the mesh node it was made from
   std::vector<unsigned char> on_surface; // 1 on a boundary face of the tet mesh
 
   std::size_t size() const { return mass.size(); }
 };
 
 struct Bonds {
-  std::vector<int> i, j;       // particles, i < j
-  std::vector<double> normal;  // unit vector from i to j in the reference configuration, 3 each
-  std::vector<double> length;  // reference length l, m
-  std::vector<double> kn, ks;  // normal and shear spring stiffness (Eq. 5-6), N/m
-  std::vector<int> body;       // body whose law governs the bond
+  std::vector<int> i, j;        // particles, i < j
+  std::vector<double> normal;   // unit vector from i to j in the reference configuration, 3 each
+  std::vector<double> length;   // reference length l, m
+  std::vector<double> kn, ks;   // normal and shear spring stiffness (Eq. 5-6), N/m
+  std::vector<int> body;        // body whose law governs the bond
   std::vector<double> geometry; // n and l packed, 4 per bond, for the gathers (finalize_topology)
 
   std::size_t size() const { return i.size(); }
@@ -40,10 +40,10 @@ struct Bonds {
 
 /// Bonded neighbours of every particle in CSR form (each bond appears twice, once per end).
 struct Adjacency {
-  std::vector<int> row;       // entries of particle p: row[p] .. row[p+1]-1
-  std::vector<int> neighbour; // the other particle
-  std::vector<int> bond;      // bond index
-  std::vector<int> reverse;   // the entry (neighbour -> p)
+  std::vector<int> row;          // entries of particle p: row[p] .. row[p+1]-1
+  std::vector<int> neighbour;    // the other particle
+  std::vector<int> bond;         // bond index
+  std::vector<int> reverse;      // the entry (neighbour -> p)
   std::vector<signed char> side; // +1 when p is the bond's first particle i, -1 when it is j
 };
 
@@ -61,14 +61,14 @@ using StencilScalar = float;
 struct StrainStencil {
   std::vector<StencilScalar> grad;         // g_pk, 3 per adjacency entry, 1/m
   std::vector<StencilScalar> grad_reverse; // g_kp at entry (p -> k), i.e. grad of entry (k -> p)
-  std::vector<int> rank_deficient;      // particles that got a pseudo-inverse
-  double min_eigen_ratio = 1.0;         // smallest lambda_min / lambda_max of A_p over particles
+  std::vector<int> rank_deficient;         // particles that got a pseudo-inverse
+  double min_eigen_ratio = 1.0;            // smallest lambda_min / lambda_max of A_p over particles
 };
 
 /// A boundary triangle of the tet mesh (a face of exactly one tet), for contact.
 struct BoundaryFaces {
-  std::vector<int> vertex;     // 3 particles per face
-  std::vector<double> normal;  // outward unit normal in the reference configuration, 3 per face
+  std::vector<int> vertex;    // 3 particles per face
+  std::vector<double> normal; // outward unit normal in the reference configuration, 3 per face
   std::size_t size() const { return vertex.size() / 3; }
 };
 

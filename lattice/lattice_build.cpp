@@ -87,9 +87,9 @@ Lattice build_lattice(const Mesh& mesh, const std::vector<BodyElastic>& bodies, 
     int v[4];
     for (int k = 0; k < 4; ++k)
       v[k] = particle_of[mesh.cells[4 * c + k]];
-    double vol = tet_signed_volume(mesh.nodes[mesh.cells[4 * c]], mesh.nodes[mesh.cells[4 * c + 1]],
-                                   mesh.nodes[mesh.cells[4 * c + 2]],
-                                   mesh.nodes[mesh.cells[4 * c + 3]]);
+    double vol =
+        tet_signed_volume(mesh.nodes[mesh.cells[4 * c]], mesh.nodes[mesh.cells[4 * c + 1]],
+                          mesh.nodes[mesh.cells[4 * c + 2]], mesh.nodes[mesh.cells[4 * c + 3]]);
     if (vol < 0) ++rep.inverted_tets;
     vol = std::abs(vol);
     if (!(vol > 0))
@@ -140,7 +140,8 @@ Lattice build_lattice(const Mesh& mesh, const std::vector<BodyElastic>& bodies, 
     double nrm[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
                      e1[0] * e2[1] - e1[1] * e2[0]};
     const double len = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
-    const double side = nrm[0] * (xo[0] - x0[0]) + nrm[1] * (xo[1] - x0[1]) + nrm[2] * (xo[2] - x0[2]);
+    const double side =
+        nrm[0] * (xo[0] - x0[0]) + nrm[1] * (xo[1] - x0[1]) + nrm[2] * (xo[2] - x0[2]);
     const double s = (side > 0 ? -1.0 : 1.0) / len;
     L.boundary.vertex.insert(L.boundary.vertex.end(), f.begin(), f.begin() + 3);
     for (int a = 0; a < 3; ++a)
@@ -172,7 +173,8 @@ Lattice build_lattice(const Mesh& mesh, const std::vector<BodyElastic>& bodies, 
     for (int a = 0; a < 3; ++a)
       B.normal.push_back(d[a] / l);
     B.length.push_back(l);
-    B.body.push_back(static_cast<int>(std::max_element(share.begin(), share.end()) - share.begin()));
+    B.body.push_back(
+        static_cast<int>(std::max_element(share.begin(), share.end()) - share.begin()));
     double total = 0;
     for (double s : share)
       total += s;
@@ -195,7 +197,8 @@ Lattice build_lattice(const Mesh& mesh, const std::vector<BodyElastic>& bodies, 
     alpha_particle[p] /= P.volume[p];
   rep.body_alpha.assign(nbody, 0.0);
   for (int b = 0; b < nbody; ++b)
-    rep.body_alpha[b] = rep.body_volume[b] > 0 ? lattice_coefficient(body_l2[b], rep.body_volume[b]) : 0.0;
+    rep.body_alpha[b] =
+        rep.body_volume[b] > 0 ? lattice_coefficient(body_l2[b], rep.body_volume[b]) : 0.0;
 
   B.kn.assign(nb, 0.0);
   B.ks.assign(nb, 0.0);

@@ -38,9 +38,9 @@ struct BodyElastic {
 struct BuildReport {
   std::size_t mesh_nodes = 0;
   std::size_t tets = 0;
-  std::size_t inverted_tets = 0;    // negative orientation in the mesh (volume taken as |V|)
-  std::vector<double> body_alpha;   // Eq. 7 per body (always reported), 1/m
-  std::vector<double> body_volume;  // m^3
+  std::size_t inverted_tets = 0;   // negative orientation in the mesh (volume taken as |V|)
+  std::vector<double> body_alpha;  // Eq. 7 per body (always reported), 1/m
+  std::vector<double> body_volume; // m^3
 };
 
 /// `bodies` is indexed like mesh.bodies. Throws InputError for a mesh that is not tetrahedral,

@@ -74,8 +74,8 @@ MethodResult run(const Scene& scene, const RunContext& ctx) {
                "Gershgorin bound {:.4g} ns; shear '{}', alpha '{}'\n",
                solver.lattice().particle_count(), solver.lattice().bond_count(),
                solver.lattice().mean_bond_length() * 1e3, solver.dt() * 1e9,
-               scene.lattice.dt_safety, solver.bound().dt_critical * 1e9,
-               scene.lattice.shear_form, scene.lattice.alpha_mode);
+               scene.lattice.dt_safety, solver.bound().dt_critical * 1e9, scene.lattice.shear_form,
+               scene.lattice.alpha_mode);
 
   MethodResult result;
   result.method = "lattice";
@@ -144,7 +144,8 @@ MethodResult run(const Scene& scene, const RunContext& ctx) {
   const double scale = std::max(std::abs(e0.total()), 1e-300);
   energy["balance_error"] = (e1.total() - e0.total()) / scale;
   energy["note"] = "kinetic = 1/2 m v(n-1/2).v(n+1/2); balance_error = total(end)/total(0) - 1";
-  if (scene.lattice.shear_form == "paper") energy["paper_shear_energy_growth"] = energy["balance_error"];
+  if (scene.lattice.shear_form == "paper")
+    energy["paper_shear_energy_growth"] = energy["balance_error"];
   energy["history"] = energy_history;
   summary["energy"] = energy;
   std::size_t broken = 0;
@@ -157,13 +158,13 @@ MethodResult run(const Scene& scene, const RunContext& ctx) {
   summary["broken_bonds"] = broken;
   summary["broken_bonds_per_body"] = broken_per_body;
   const double t_contact = solver.first_contact_time();
-  summary["contact"] = {
-      {"first_contact_time_s", t_contact >= 0 ? nlohmann::json(t_contact) : nlohmann::json(nullptr)},
-      {"stiffness_factor", scene.lattice.contact_stiffness_factor},
-      {"rebuilds", solver.contact().rebuilds()},
-      {"active_at_end", solver.active_contacts()},
-      {"depth_m", solver.contact().depth()},
-      {"skin_m", solver.contact().skin()}};
+  summary["contact"] = {{"first_contact_time_s",
+                         t_contact >= 0 ? nlohmann::json(t_contact) : nlohmann::json(nullptr)},
+                        {"stiffness_factor", scene.lattice.contact_stiffness_factor},
+                        {"rebuilds", solver.contact().rebuilds()},
+                        {"active_at_end", solver.active_contacts()},
+                        {"depth_m", solver.contact().depth()},
+                        {"skin_m", solver.contact().skin()}};
   nlohmann::json gauge_setup = nlohmann::json::array();
   for (std::size_t g = 0; g < gauges.size(); ++g)
     gauge_setup.push_back({{"name", gauges.names()[g]},

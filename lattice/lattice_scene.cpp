@@ -17,8 +17,8 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
   const AlphaMode alpha = parse_alpha_mode(ls.alpha_mode);
   m.settings.shear_form = parse_shear_form(ls.shear_form);
   if (!(ls.dt_safety > 0) || ls.dt_safety > 1)
-    throw InputError(fmt::format("lattice.dt_safety = {}: expected 0 < dt_safety <= 1",
-                                 ls.dt_safety));
+    throw InputError(
+        fmt::format("lattice.dt_safety = {}: expected 0 < dt_safety <= 1", ls.dt_safety));
   m.settings.dt_safety = ls.dt_safety;
   m.settings.damping = ls.damping;
   m.settings.contact_stiffness_factor = ls.contact_stiffness_factor;

@@ -40,7 +40,8 @@ void SnapshotWriter::write(const Solver& solver) {
   files_.emplace_back(solver.time(), "fields/" + name);
   write_pvd(dir_ / "lattice.pvd", files_);
   next_ += interval_;
-  while (next_ <= solver.time()) next_ += interval_;
+  while (next_ <= solver.time())
+    next_ += interval_;
 }
 
 } // namespace sb::lattice

@@ -143,7 +143,8 @@ EnergyBalance Solver::energy() const {
     for (int a = 0; a < 3; ++a) {
       const double vm = v_[3 * p + a];
       double vp = vm + dt * f_[3 * p + a] * inv_mass_[p];
-      if (c > 0) vp = ((1.0 - 0.5 * c * dt) * vm + dt * f_[3 * p + a] * inv_mass_[p]) / (1.0 + 0.5 * c * dt);
+      if (c > 0)
+        vp = ((1.0 - 0.5 * c * dt) * vm + dt * f_[3 * p + a] * inv_mass_[p]) / (1.0 + 0.5 * c * dt);
       e.kinetic += 0.5 * m * vm * vp;
     }
   }
@@ -191,7 +192,8 @@ void Solver::check_stability() const {
              : std::string("has a non-finite velocity or force");
   throw RunError(fmt::format(
       "lattice: unstable at step {} (t = {:.6g} us): particle {} (mesh node {}), now at "
-      "({:.4g}, {:.4g}, {:.4g}) mm, in body '{}' {}; lower lattice.dt_safety (now {}) or, with nu > 0.25 "
+      "({:.4g}, {:.4g}, {:.4g}) mm, in body '{}' {}; lower lattice.dt_safety (now {}) or, with nu "
+      "> 0.25 "
       "(k_s < 0), check the shear form (now '{}')",
       step_, time_ * 1e6, worst, lattice_.particles.mesh_node[worst], x[0] * 1e3, x[1] * 1e3,
       x[2] * 1e3, lattice_.body_names[lattice_.particles.body[worst]], what, settings_.dt_safety,

@@ -30,7 +30,7 @@ struct SolverSettings {
   double contact_stiffness_factor = 1.0; // flyer/specimen penalty = factor x k_n (softer side)
   bool contact = true;
   int threads = 1;
-  double velocity_limit = 0.0;           // m/s; |v| above it (or non-finite) is an instability
+  double velocity_limit = 0.0; // m/s; |v| above it (or non-finite) is an instability
 };
 
 /// Energies at the current step, J. `kinetic` uses the leapfrog form 1/2 m v_{n-1/2}.v_{n+1/2},
@@ -38,17 +38,17 @@ struct SolverSettings {
 /// O((omega dt)^2)).
 struct EnergyBalance {
   double kinetic = 0;
-  double spring = 0;      // recoverable energy of the bonds (normal + shear)
-  double contact = 0;     // penalty energy of active flyer/specimen contacts
-  double dissipated = 0;  // by the bond laws (breakage, damage, plasticity)
-  double damping = 0;     // by mass-proportional damping
+  double spring = 0;     // recoverable energy of the bonds (normal + shear)
+  double contact = 0;    // penalty energy of active flyer/specimen contacts
+  double dissipated = 0; // by the bond laws (breakage, damage, plasticity)
+  double damping = 0;    // by mass-proportional damping
   double total() const { return kinetic + spring + contact + dissipated + damping; }
 };
 
 class Solver {
 public:
-  Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
-         RollerConstraints rollers, const SolverSettings& settings);
+  Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups, RollerConstraints rollers,
+         const SolverSettings& settings);
 
   /// Sets the initial velocity field (3 per particle; rollers are applied) and computes the
   /// forces at t = 0. Call once before step().

@@ -20,17 +20,14 @@ nlohmann::json describe_model(const Scene& scene, const SceneModel& m, int threa
   j["alpha_mode"] = scene.lattice.alpha_mode;
   j["shear_form"] = scene.lattice.shear_form;
   j["bonded_components"] =
-      L.particle_count() ? *std::max_element(L.particles.component.begin(),
-                                             L.particles.component.end()) + 1
-                         : 0;
+      L.particle_count()
+          ? *std::max_element(L.particles.component.begin(), L.particles.component.end()) + 1
+          : 0;
   j["strain_stencil"] = {{"rank_deficient_particles", L.stencil.rank_deficient.size()},
                          {"min_eigen_ratio", L.stencil.min_eigen_ratio}};
-  j["porosity"] = {{"requested", m.porosity.requested},
-                   {"achieved", m.porosity.achieved},
-                   {"eligible_particles", m.porosity.eligible},
-                   {"removed", m.porosity.removed},
-                   {"orphans_removed", m.porosity.orphans},
-                   {"seed", scene.lattice.seed}};
+  j["porosity"] = {{"requested", m.porosity.requested},         {"achieved", m.porosity.achieved},
+                   {"eligible_particles", m.porosity.eligible}, {"removed", m.porosity.removed},
+                   {"orphans_removed", m.porosity.orphans},     {"seed", scene.lattice.seed}};
   j["rollers"] = {{"surfaces", scene.roller_surfaces}, {"particles", m.rollers.size()}};
   nlohmann::json bodies = nlohmann::json::array();
   for (std::size_t b = 0; b < L.body_names.size(); ++b) {
@@ -100,9 +97,8 @@ nlohmann::json time_step_json(const Solver& s) {
 }
 
 nlohmann::json energy_json(const EnergyBalance& e) {
-  return {{"kinetic_J", e.kinetic},     {"spring_J", e.spring},
-          {"contact_J", e.contact},     {"dissipated_J", e.dissipated},
-          {"damping_J", e.damping},     {"total_J", e.total()}};
+  return {{"kinetic_J", e.kinetic},       {"spring_J", e.spring},   {"contact_J", e.contact},
+          {"dissipated_J", e.dissipated}, {"damping_J", e.damping}, {"total_J", e.total()}};
 }
 
 } // namespace sb::lattice

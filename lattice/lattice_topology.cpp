@@ -8,8 +8,8 @@
 namespace sb::lattice {
 namespace {
 
-template <class T> std::vector<T> gather(const std::vector<T>& v, const std::vector<int>& order,
-                                         int stride) {
+template <class T>
+std::vector<T> gather(const std::vector<T>& v, const std::vector<int>& order, int stride) {
   std::vector<T> out(order.size() * stride);
   for (std::size_t a = 0; a < order.size(); ++a)
     for (int c = 0; c < stride; ++c)

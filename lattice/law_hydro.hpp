@@ -10,9 +10,18 @@
 //   f_n = (1 - lambda) k (delta + u_p*) + lambda (1 - D*) k delta      (tension > 0)
 // so that unloading follows the secant for lambda = 1 (Fig. 4a) and the elastic slope k from a
 // shifted origin for lambda = 0 (Fig. 4b), and loading beyond the recorded maximum follows the
-// envelope. On top of it the bond breaks in tension (u_n*) or shear (u_s*) like the brittle law.
+// envelope. On top of it the bond breaks in tension (u_n*) or shear (u_s*) like the brittle law,
+// leaving a compression-only contact that keeps the spring's compressive history (a plastically
+// shortened copper bond must not snap back to its original length).
 // Dissipated energy per update = trapezoidal work of f_n over the step minus the change of the
 // recoverable energy 1/2 lambda (1-D*) k delta^2 + 1/2 (1-lambda) k (delta + u_p*)^2.
+//
+// Negative shear springs (k_s < 0, nu > 0.25: copper, PMMA) are only admissible while the normal
+// springs around them back them (together they make the stiffness positive definite). Once a
+// bond has yielded, or one of its particles has a yielded bond of the same law (near_yield, from
+// the previous update), its negative shear spring is switched off: without that a yielding
+// copper flyer (beta = 0, zero tangent) has a negative tangent stiffness and blows up within a
+// few steps. Positive shear springs are left as the seed has them (they fail only by u_s*).
 #pragma once
 
 #include "lattice/law_parameters.hpp"
@@ -36,24 +45,25 @@ inline double hydro_envelope(double c, double kn, double uc1, double uc2, double
 
 /// History of one hydro-compressive spring.
 struct HydroHistory {
-  double damage = 0;      // D*, Eq. 15
-  double plastic = 0;     // u_p* (compression magnitude), Eq. 18, m
-  double delta_prev = 0;  // delta of the previous update, m
-  double fn_prev = 0;     // f_n of the previous update, N
-  double rate_start = 0;  // Eq. 20: time the spring passed 0.99 u_c1 (while rate_active)
+  double damage = 0;     // D*, Eq. 15
+  double plastic = 0;    // u_p* (compression magnitude), Eq. 18, m
+  double delta_prev = 0; // delta of the previous update, m
+  double fn_prev = 0;    // f_n of the previous update, N
+  double rate_start = 0; // Eq. 20: time the spring passed 0.99 u_c1 (while rate_active)
   unsigned char rate_active = 0;
   unsigned char broken = 0;
 };
 
-inline bool hydro_yielded(const HydroHistory& h) { return h.damage > 0 || h.plastic > 0; }
+inline bool hydro_yielded(const HydroHistory& h) {
+  return h.damage > 0 || h.plastic > 0;
+}
 
 /// Eq. 19 force for given history.
 inline double hydro_force(double delta, double kn, double lambda, double D, double P) {
   return (1.0 - lambda) * kn * (delta + P) + lambda * (1.0 - D) * kn * delta;
 }
 
-inline double hydro_recoverable_energy(double delta, double kn, double lambda, double D,
-                                       double P) {
+inline double hydro_recoverable_energy(double delta, double kn, double lambda, double D, double P) {
   return 0.5 * lambda * (1.0 - D) * kn * delta * delta +
          0.5 * (1.0 - lambda) * kn * (delta + P) * (delta + P);
 }
@@ -71,26 +81,23 @@ inline double hydro_bond_energy(const LawParameters& p, const HydroHistory& h, d
 /// A bond broken in tension or shear becomes a zero-strength contact that keeps its compressive
 /// history: f_n = min(Eq. 19, 0), no shear (a plastically shortened copper bond must not snap
 /// back to its original length as a contact).
-inline SpringResponse hydro_update(const LawParameters& p, double uc1, double uc2,
-                                   HydroHistory& h, const BondDeformation& d) {
+inline SpringResponse hydro_update(const LawParameters& p, double uc1, double uc2, HydroHistory& h,
+                                   const BondDeformation& d) {
   SpringResponse r;
   const double lam = p.lambda_dp;
   const double stored_before = hydro_bond_energy(p, h, h.delta_prev, d.kn);
   const bool negative_shear_off = d.ks < 0 && (d.near_yield || hydro_yielded(h));
   if (!h.broken && (d.delta >= p.un_star || d.shear_norm >= p.us_star)) {
+    // Break: the shear spring's energy goes (the normal part through the work balance below).
     h.broken = 1;
     if (!negative_shear_off) r.dissipated += 0.5 * d.ks * d.shear_norm * d.shear_norm;
   }
   const double c = -d.delta;
-  bool yielding = false;
   if (c > uc1) {
     const double F = hydro_envelope(c, d.kn, uc1, uc2, p.beta_c1, p.beta_c2);
-    const double D = 1.0 - F / (d.kn * c), P = c - F / d.kn;
-    yielding = D >= h.damage && P >= h.plastic;
-    h.damage = std::max(h.damage, D);
-    h.plastic = std::max(h.plastic, P);
+    h.damage = std::max(h.damage, 1.0 - F / (d.kn * c));
+    h.plastic = std::max(h.plastic, c - F / d.kn);
   }
-  (void)yielding;
   r.fn = hydro_force(d.delta, d.kn, lam, h.damage, h.plastic);
   if (h.broken) {
     r.fn = std::min(r.fn, 0.0);

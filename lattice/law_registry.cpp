@@ -24,8 +24,8 @@ template <class Law> std::pair<const std::string, Factory> entry() {
 }
 
 const std::map<std::string, Factory>& registry() {
-  static const std::map<std::string, Factory> table = {
-      entry<ElasticLaw>(), entry<BrittleLaw>(), entry<HydroLaw>(), entry<HydroRateLaw>()};
+  static const std::map<std::string, Factory> table = {entry<ElasticLaw>(), entry<BrittleLaw>(),
+                                                       entry<HydroLaw>(), entry<HydroRateLaw>()};
   return table;
 }
 

@@ -15,7 +15,8 @@ namespace sb::lattice {
 namespace {
 
 // Same meshing options as meshes/*.geo (Delaunay tetrahedra of size h).
-constexpr const char* kCubeGeo = R"(// Calibration cube of the lattice's "relaxed" alpha mode (lattice/relaxed_calibration.cpp).
+constexpr const char* kCubeGeo =
+    R"(// Calibration cube of the lattice's "relaxed" alpha mode (lattice/relaxed_calibration.cpp).
 DefineConstant[
   side = {10, Name "Parameters/side"},
   h = {1, Name "Parameters/h"},

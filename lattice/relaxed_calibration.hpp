@@ -16,10 +16,10 @@
 namespace sb::lattice {
 
 struct RelaxationCalibration {
-  double kappa_M = 1.0;   // relaxed / affine uniaxial-strain energy of the cube
-  double spread = 0.0;    // max - min of kappa over the three directions
+  double kappa_M = 1.0; // relaxed / affine uniaxial-strain energy of the cube
+  double spread = 0.0;  // max - min of kappa over the three directions
   std::size_t particles = 0;
-  int cg_iterations = 0;  // total over the three solves
+  int cg_iterations = 0; // total over the three solves
 };
 
 /// The calibration cube (side `cells` x d) meshed like the scenes (Delaunay tets of size d),

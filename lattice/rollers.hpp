@@ -13,9 +13,10 @@
 namespace sb::lattice {
 
 struct RollerConstraints {
-  std::vector<int> particle;     // constrained particles
-  std::vector<int> count;        // number of constrained directions (1..3)
-  std::vector<double> direction; // 3 orthonormal unit vectors per particle (9 values), first count used
+  std::vector<int> particle; // constrained particles
+  std::vector<int> count;    // number of constrained directions (1..3)
+  std::vector<double>
+      direction; // 3 orthonormal unit vectors per particle (9 values), first count used
 
   std::size_t size() const { return particle.size(); }
   /// Removes the constrained components of a per-particle 3-vector field (velocity, force).

@@ -11,11 +11,11 @@
 namespace sb::lattice {
 
 struct BondDeformation {
-  double delta = 0;      // normal deformation (u_j - u_i).n, m; > 0 in tension
-  double shear_norm = 0; // |s|, m
-  double kn = 0, ks = 0; // spring stiffness, N/m
-  double time = 0;       // s (rate laws)
-  double dt = 0;         // s since the previous update of this bond (rate laws)
+  double delta = 0;        // normal deformation (u_j - u_i).n, m; > 0 in tension
+  double shear_norm = 0;   // |s|, m
+  double kn = 0, ks = 0;   // spring stiffness, N/m
+  double time = 0;         // s (rate laws)
+  double dt = 0;           // s since the previous update of this bond (rate laws)
   bool near_yield = false; // an end particle has a yielded bond of this law (previous update)
 };
 
@@ -27,7 +27,9 @@ struct SpringResponse {
 
 /// A broken bond is a zero-strength contact between its two particles: it pushes back when
 /// compressed (the springs' reference length) and carries no tension and no shear.
-inline double broken_bond_force(double delta, double kn) { return delta < 0 ? kn * delta : 0.0; }
+inline double broken_bond_force(double delta, double kn) {
+  return delta < 0 ? kn * delta : 0.0;
+}
 
 inline double broken_bond_energy(double delta, double kn) {
   return delta < 0 ? 0.5 * kn * delta * delta : 0.0;

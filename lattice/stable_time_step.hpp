@@ -18,13 +18,13 @@
 
 namespace sb::lattice {
 
-/// Gershgorin row sums of the bonded stiffness, 3 rows per particle. `tangent_factor[body]` bounds the
-/// tangent stiffness of that body's normal springs relative to k_n (1 for every law here).
+/// Gershgorin row sums of the bonded stiffness, 3 rows per particle. `tangent_factor[body]` bounds
+/// the tangent stiffness of that body's normal springs relative to k_n (1 for every law here).
 std::vector<double> bonded_stiffness_bound(const Lattice& lattice, ShearForm form,
                                            const std::vector<double>& tangent_factor);
 
 struct TimeStepBound {
-  double omega_max = 0; // rad/s (upper bound)
+  double omega_max = 0;   // rad/s (upper bound)
   double dt_critical = 0; // 2 / omega_max, s
   int critical_particle = -1;
 };

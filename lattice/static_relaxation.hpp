@@ -11,8 +11,8 @@ namespace sb::lattice {
 
 struct RelaxationResult {
   int iterations = 0;
-  double residual = 0;   // |r| / |r0|
-  double energy = 0;     // elastic energy of the relaxed state, J
+  double residual = 0; // |r| / |r0|
+  double energy = 0;   // elastic energy of the relaxed state, J
   bool converged = false;
 };
 

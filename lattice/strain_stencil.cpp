@@ -33,7 +33,8 @@ StrainStencil build_strain_stencil(const Particles& particles, const Adjacency& 
       }
     }
     if (rank < 3) s.rank_deficient.push_back(static_cast<int>(p));
-    s.min_eigen_ratio = std::min(s.min_eigen_ratio, lmax > 0 ? std::max(lambda(0), 0.0) / lmax : 0.0);
+    s.min_eigen_ratio =
+        std::min(s.min_eigen_ratio, lmax > 0 ? std::max(lambda(0), 0.0) / lmax : 0.0);
     for (int q = b; q < e; ++q) {
       const int k = adjacency.neighbour[q];
       const Eigen::Vector3d d(X[3 * k] - X[3 * p], X[3 * k + 1] - X[3 * p + 1],

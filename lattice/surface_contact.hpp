@@ -70,21 +70,21 @@ private:
   double factor_ = 1, depth_ = 0, skin_ = 0, entry_ = 0;
   std::vector<double> last_gap_; // per slave: gap of its contact at the last add_forces (0: none)
   std::vector<int> last_face_;   // per slave: its face then (-1: none)
-  std::vector<int> slave_;            // surface particles
-  std::vector<double> slave_normal_;  // outward, 3 per slave
-  std::vector<int> face_vertex_;      // 3 per face, ordered so (b-a)x(c-a) is outward
-  std::vector<double> face_normal_;   // reference outward normals
+  std::vector<int> slave_;       // surface particles
+  std::vector<double> slave_normal_; // outward, 3 per slave
+  std::vector<int> face_vertex_;     // 3 per face, ordered so (b-a)x(c-a) is outward
+  std::vector<double> face_normal_;  // reference outward normals
   std::vector<int> face_component_;
-  std::vector<double> mean_kn_;       // per particle: mean k_n of its bonds
-  std::vector<double> u_at_build_;    // 3 per slave
+  std::vector<double> mean_kn_;    // per particle: mean k_n of its bonds
+  std::vector<double> u_at_build_; // 3 per slave
   // Candidate list, CSR over slaves.
   std::vector<int> cand_row_, cand_face_;
   // Cell list scratch (kept to avoid allocating in the time loop).
   std::vector<std::pair<std::uint64_t, int>> cells_;
   std::vector<double> box_lo_, box_hi_;   // grown face bounding boxes, 3 per face
   std::vector<double> comp_lo_, comp_hi_; // grown bounding boxes of the components
-  std::vector<double> bound_;       // 3 rows per particle
-  std::vector<double> vertex_rows_; // scratch: rows one slave gives each vertex
+  std::vector<double> bound_;             // 3 rows per particle
+  std::vector<double> vertex_rows_;       // scratch: rows one slave gives each vertex
   std::vector<int> mark_, touched_;
   std::size_t rebuilds_ = 0;
   double cell_size_ = 0;

@@ -4,7 +4,9 @@
 
 namespace sb::lattice::test {
 
-std::filesystem::path source_dir() { return SB_SOURCE_DIR; }
+std::filesystem::path source_dir() {
+  return SB_SOURCE_DIR;
+}
 
 Mesh box_mesh(double lx, double ly, double lz, double h) {
   return generate_mesh(source_dir() / "tests/lattice/data/box.geo",
@@ -34,8 +36,8 @@ Mesh two_box_mesh(double side_a, double side_b, double h, const Vec3& shift) {
   return a;
 }
 
-Lattice box_lattice(double lx, double ly, double lz, double h, double E, double nu,
-                    double density, AlphaMode alpha) {
+Lattice box_lattice(double lx, double ly, double lz, double h, double E, double nu, double density,
+                    AlphaMode alpha) {
   const Mesh mesh = box_mesh(lx, ly, lz, h);
   return build_lattice(mesh, {{"block", density, E, nu}}, alpha);
 }

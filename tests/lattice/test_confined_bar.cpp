@@ -8,11 +8,11 @@
 // mapping the lattice's long-wavelength modulus is ~9 % below the card (non-affine relaxation of
 // the random tet lattice) and the wave speed ~3-4 % slow; that figure is printed, not asserted.
 #include "lattice/lattice_run.hpp"
+#include "lattice_test_support.hpp"
 #include "workbench/case_file.hpp"
 #include "workbench/history_error.hpp"
 #include "workbench/run_summary.hpp"
 #include "workbench/scene_reference.hpp"
-#include "lattice_test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -45,7 +45,8 @@ BarResult run_bar(double d_mm, const std::string& alpha) {
   BarResult b;
   for (int g = 0; g < 2; ++g) {
     b.plateau_error[g] = fig["gauges"][r.gauges.names[g]]["plateau_Pa"].get<double>() /
-                             ref.gauges[g].plateau_stress - 1;
+                             ref.gauges[g].plateau_stress -
+                         1;
     std::vector<double> rt, rs;
     for (std::size_t k = 0; k < ref.record.time.size(); ++k)
       if (ref.record.time[k] <= ref.valid_until) {
@@ -55,7 +56,8 @@ BarResult run_bar(double d_mm, const std::string& alpha) {
     b.history_error[g] = relative_l2_error(r.gauges.time, r.gauges.stress[g], rt, rs);
   }
   b.speed_error = fig["between_gauges"][0]["wave_speed_m_per_s"].get<double>() /
-                      ref.layers[1].longitudinal_speed - 1;
+                      ref.layers[1].longitudinal_speed -
+                  1;
   b.energy_error = r.summary["energy"]["balance_error"].get<double>();
   std::printf("[confined bar d=%.2f mm alpha=%s] plateau %+.2f %% / %+.2f %%, wave speed %+.2f %%, "
               "L2 history %.4f / %.4f, energy balance %+.2e\n",
@@ -80,6 +82,26 @@ TEST(ConfinedBar, PlateauWaveSpeedAndConvergence) {
               std::log(coarse.history_error[0] / fine.history_error[0]) / std::log(2.0),
               std::log(coarse.history_error[1] / fine.history_error[1]) / std::log(2.0));
   run_bar(0.4, "local"); // reported: the affine mapping's slower wave
+}
+
+} // namespace
+} // namespace sb::lattice
+
+namespace sb::lattice {
+namespace {
+
+// `shockbench check` sizes: describe() builds the lattice without running it.
+TEST(Describe, GivesTheLatticeSizesAndTimeStep) {
+  const auto cache = std::filesystem::path(SB_BINARY_DIR) / "test_mesh_cache";
+  const Scene scene = load_scene(test::source_dir() / "cases/verification/confined_bar.toml",
+                                 {"lattice.particle_size=0.8 mm"}, cache);
+  const nlohmann::json j = describe(scene, cache);
+  EXPECT_GT(j["particles"].get<long>(), 1000);
+  EXPECT_GT(j["bonds"].get<long>(), 5 * j["particles"].get<long>());
+  EXPECT_EQ(j["bodies"].size(), scene.bodies.size());
+  EXPECT_EQ(j["bonded_components"].get<int>(), 2); // the flyer and the bonded specimen stack
+  EXPECT_GT(j["time_step"]["dt_s"].get<double>(), 0.0);
+  EXPECT_GT(j["rollers"]["particles"].get<long>(), 0);
 }
 
 } // namespace

@@ -16,8 +16,8 @@ namespace {
 TEST(Contact, BlocksCollideConservingMomentumAndStartAtGapClosure) {
   const double gap_mm = 0.5, v0 = 50.0;
   const Mesh mesh = test::two_box_mesh(4, 4, 1.0, {0, 0, 4 + gap_mm});
-  Lattice L = build_lattice(mesh, {{"a", 2680, 40e9, 0.2}, {"b", 2680, 40e9, 0.2}},
-                            AlphaMode::local);
+  Lattice L =
+      build_lattice(mesh, {{"a", 2680, 40e9, 0.2}, {"b", 2680, 40e9, 0.2}}, AlphaMode::local);
   const std::size_t n = L.particle_count();
   std::vector<double> v(3 * n, 0.0);
   for (std::size_t p = 0; p < n; ++p)
@@ -39,7 +39,8 @@ TEST(Contact, BlocksCollideConservingMomentumAndStartAtGapClosure) {
   double max_dev = 0;
   while (solver.time() < t_end) {
     solver.step();
-    if (solver.steps() % 20 == 0) max_dev = std::max(max_dev, std::abs(solver.energy().total() / e0 - 1));
+    if (solver.steps() % 20 == 0)
+      max_dev = std::max(max_dev, std::abs(solver.energy().total() / e0 - 1));
   }
   const double t_contact = solver.first_contact_time();
   std::printf("[contact] first contact %.4g us (gap/v %.4g us), momentum drift %.2e, energy "

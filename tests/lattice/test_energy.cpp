@@ -14,8 +14,8 @@ namespace sb::lattice {
 namespace {
 
 struct Drift {
-  double growth = 0;  // E(end) / E(0) - 1
-  double max_dev = 0; // max |E(t) / E(0) - 1|
+  double growth = 0;      // E(end) / E(0) - 1
+  double max_dev = 0;     // max |E(t) / E(0) - 1|
   double max_kinetic = 0; // max kinetic / E(0): <= 1 while the stiffness is positive definite
 };
 

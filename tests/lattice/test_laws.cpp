@@ -39,7 +39,7 @@ TEST(BrittleLaw, BreaksInTensionAndBecomesACompressionOnlyContact) {
   EXPECT_EQ(br.fn, 0.0);
   EXPECT_EQ(br.shear_factor, 0.0);
   EXPECT_NEAR(br.dissipated, 0.5 * k * 1e-12 + 0.25 * k * 1e-14, 1e-15);
-  EXPECT_EQ(BrittleLaw::respond(p, st, at(0.3e-6)).fn, 0.0);           // no tension any more
+  EXPECT_EQ(BrittleLaw::respond(p, st, at(0.3e-6)).fn, 0.0); // no tension any more
   EXPECT_NEAR(BrittleLaw::respond(p, st, at(-0.4e-6)).fn, -k * 0.4e-6, tight); // contact
   EXPECT_EQ(BrittleLaw::damage(st), 1.0);
 }
@@ -50,7 +50,7 @@ TEST(BrittleLaw, BreaksInShear) {
   BrittleLaw::State st;
   EXPECT_EQ(BrittleLaw::respond(p, st, at(0, 1.9e-6)).shear_factor, 1.0);
   EXPECT_EQ(BrittleLaw::respond(p, st, at(-1e-6, 2.0e-6)).shear_factor, 0.0); // Eq. 4
-  EXPECT_NEAR(BrittleLaw::respond(p, st, at(-1e-6)).fn, -k * 1e-6, tight);   // still a contact
+  EXPECT_NEAR(BrittleLaw::respond(p, st, at(-1e-6)).fn, -k * 1e-6, tight);    // still a contact
 }
 
 // Eq. 10 envelope for u_c1 = 1, u_c2 = 3 (um), beta_c1 = 0.25, beta_c2 = 0.
@@ -120,8 +120,8 @@ TEST(HydroLaw, DissipationOfALoopIsTheEnclosedArea) {
     dissipated += HydroLaw::respond(p, h, at(-2e-6 * i / n)).dissipated;
   for (int i = n - 1; i >= 0; --i)
     dissipated += HydroLaw::respond(p, h, at(-2e-6 * i / n)).dissipated;
-  const double area = 0.5 * k * 1e-12 + k * (1e-6 * 1e-6 + 0.5 * 0.25 * 1e-12) -
-                      0.5 * (1 - 0.375) * k * 4e-12;
+  const double area =
+      0.5 * k * 1e-12 + k * (1e-6 * 1e-6 + 0.5 * 0.25 * 1e-12) - 0.5 * (1 - 0.375) * k * 4e-12;
   EXPECT_NEAR(dissipated / area, 1.0, 1e-3); // trapezoidal work over 2 x 20000 steps
 }
 
@@ -159,8 +159,8 @@ TEST(HydroRateLaw, YieldMovesWithTheAverageRateAsEq21Predicts) {
 TEST(ElasticLaw, IsLinear) {
   ElasticLaw::State st;
   EXPECT_NEAR(ElasticLaw::respond({}, st, at(-3e-6)).fn, -3e-6 * k, tight);
-  EXPECT_NEAR(ElasticLaw::stored_energy({}, st, at(2e-6, 1e-6)),
-              0.5 * k * 4e-12 + 0.25 * k * 1e-12, 1e-20);
+  EXPECT_NEAR(ElasticLaw::stored_energy({}, st, at(2e-6, 1e-6)), 0.5 * k * 4e-12 + 0.25 * k * 1e-12,
+              1e-20);
 }
 
 } // namespace

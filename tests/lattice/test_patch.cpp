@@ -82,7 +82,7 @@ TEST(SpringStiffness, RoundTripsTheElasticConstants) {
     const IsotropicConstants c = isotropic_constants(k.kn, k.ks, 1e4);
     EXPECT_NEAR(c.E / kE, 1.0, 1e-12);
     EXPECT_NEAR(c.nu, nu, 1e-12);
-    EXPECT_EQ(k.ks < 0, nu > 0.25);
+    EXPECT_EQ(k.ks<0, nu> 0.25);
   }
 }
 

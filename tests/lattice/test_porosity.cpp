@@ -26,6 +26,8 @@ TEST(Porosity, RemovesTheRequestedFractionReproduciblyAndLeavesNoOrphan) {
   EXPECT_NEAR(ra.achieved, double(ra.removed + ra.orphans) / full.particle_count(), 1e-15);
   EXPECT_GE(ra.achieved, 0.15 - 0.5 / full.particle_count());
   // Same seed, same lattice; another seed, another one.
+  EXPECT_EQ(rb.removed + rb.orphans, ra.removed + ra.orphans);
+  EXPECT_EQ(rc.removed, ra.removed);
   EXPECT_EQ(a.particles.mesh_node, b.particles.mesh_node);
   EXPECT_NE(a.particles.mesh_node, c.particles.mesh_node);
   // No particle without a bond, and the strain stencils were rebuilt without NaN.
@@ -34,7 +36,8 @@ TEST(Porosity, RemovesTheRequestedFractionReproduciblyAndLeavesNoOrphan) {
   for (float g : a.stencil.grad)
     EXPECT_TRUE(std::isfinite(g));
   // The mass that is left is the mass of the particles that are left.
-  const double m_full = std::accumulate(full.particles.mass.begin(), full.particles.mass.end(), 0.0);
+  const double m_full =
+      std::accumulate(full.particles.mass.begin(), full.particles.mass.end(), 0.0);
   const double m_left = std::accumulate(a.particles.mass.begin(), a.particles.mass.end(), 0.0);
   EXPECT_LT(m_left, m_full * (1 - 0.15 + 0.02));
   EXPECT_GT(m_left, m_full * (1 - 0.15 - 0.05));
@@ -42,8 +45,8 @@ TEST(Porosity, RemovesTheRequestedFractionReproduciblyAndLeavesNoOrphan) {
 
 TEST(Porosity, OnlyThePorousBodiesLoseParticles) {
   const Mesh mesh = test::two_box_mesh(4, 4, 1.0, {0, 0, 5});
-  const Lattice full = build_lattice(mesh, {{"a", 2680, 40e9, 0.2}, {"b", 2680, 40e9, 0.2}},
-                                     AlphaMode::local);
+  const Lattice full =
+      build_lattice(mesh, {{"a", 2680, 40e9, 0.2}, {"b", 2680, 40e9, 0.2}}, AlphaMode::local);
   Lattice L = full;
   remove_random_particles(L, 0.2, 1, {0, 1});
   std::size_t a_full = 0, a_left = 0;

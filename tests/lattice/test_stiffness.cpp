@@ -3,11 +3,13 @@
 // tets. `conservative`: symmetric by construction, positive definite (apart from the six rigid
 // modes) at nu = 0.36, indefinite at nu = 0.45. `paper`: not symmetric.
 #include "lattice/elastic_operator.hpp"
+#include "lattice/stable_time_step.hpp"
 #include "lattice_test_support.hpp"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 namespace sb::lattice {
@@ -47,8 +49,7 @@ Spectrum spectrum(double nu, ShearForm form) {
   s.lambda_min = e(0) / top;
   std::printf("[stiffness %s nu=%.2f] %zu particles: asymmetry %.2e, lambda_min/lambda_max "
               "%+.3e, lambda_7/lambda_max %+.3e\n",
-              shear_form_name(form), nu, L.particle_count(), s.asymmetry, s.lambda_min,
-              s.lambda_7);
+              shear_form_name(form), nu, L.particle_count(), s.asymmetry, s.lambda_min, s.lambda_7);
   return s;
 }
 
@@ -69,6 +70,34 @@ TEST(Stiffness, PaperFormIsNotSymmetric) {
   const Spectrum a = spectrum(0.2, ShearForm::paper);
   EXPECT_GT(a.asymmetry, 1e-3);
   spectrum(0.40, ShearForm::paper); // reported
+}
+
+} // namespace
+} // namespace sb::lattice
+
+namespace sb::lattice {
+namespace {
+
+// The time step bound (stable_time_step.hpp) is an upper bound of the true highest frequency:
+// omega_max^2 = largest eigenvalue of M^-1/2 K M^-1/2, from the assembled K.
+TEST(TimeStepBound, BoundsTheHighestFrequency) {
+  for (double nu : {0.2, 0.31}) {
+    const Lattice L = test::box_lattice(6, 6, 6, 1.0, 40e9, nu, 2680);
+    const Eigen::MatrixXd K = assemble(L, ShearForm::conservative);
+    Eigen::VectorXd s(K.rows());
+    for (int i = 0; i < K.rows(); ++i)
+      s(i) = 1.0 / std::sqrt(L.particles.mass[i / 3]);
+    const Eigen::MatrixXd A = s.asDiagonal() * K * s.asDiagonal();
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (A + A.transpose()),
+                                                       Eigen::EigenvaluesOnly);
+    const double omega = std::sqrt(eig.eigenvalues().maxCoeff());
+    const auto bound = time_step_bound(bonded_stiffness_bound(L, ShearForm::conservative, {}), {},
+                                       L.particles.mass);
+    std::printf("[time step nu=%.2f] omega_max %.4g rad/s, Gershgorin bound %.4g rad/s (x%.2f)\n",
+                nu, omega, bound.omega_max, bound.omega_max / omega);
+    EXPECT_GE(bound.omega_max, omega);
+    EXPECT_LT(bound.omega_max, 4 * omega); // and not uselessly pessimistic
+  }
 }
 
 } // namespace

@@ -1,0 +1,68 @@
+// Numerical stress gauge (Eq. 8-9, bond_gauge.hpp) under a homogeneous strain: the plane through
+// the middle of a block must read the bond-virial stress sigma_zz of the block (compression
+// positive), with the slab average and with the literal half-open cut.
+#include "lattice/bond_gauge.hpp"
+#include "lattice/elasticity_measure.hpp"
+#include "lattice/rollers.hpp"
+#include "lattice_test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "workbench/error.hpp"
+
+namespace sb::lattice {
+namespace {
+
+TEST(Gauge, ReadsTheVirialStressOfAHomogeneousCompression) {
+  const Lattice L = test::box_lattice(12, 12, 12, 1.0, 40e9, 0.2, 2680);
+  const BondForces f = affine_bond_forces(L, {0, 0, 0, 0, 0, 0, 0, 0, -1e-3}, 1); // eps_zz < 0
+  const SymTensor virial = bond_virial_stress(L, f, interior_particles(L));
+  const GaugeDefinition g{"mid", {6e-3, 6e-3, 6.1e-3}, {0, 0, 1}, 4e-3};
+  std::vector<double> slab, plane;
+  BondGauges(L, {g}, L.mean_bond_length()).evaluate(L, f, slab);
+  BondGauges(L, {g}, 0.0).evaluate(L, f, plane);
+  std::printf("[gauge] virial sigma_zz %.4g Pa, gauge (slab) %.4g Pa, gauge (plane) %.4g Pa\n",
+              -virial[2], slab[0], plane[0]);
+  // Compression positive: the gauge reads -sigma_zz. The slab averages ~30 bonds per mm^2 over
+  // the disk, a single plane fewer: 3 % and 6 % are the sampling noise of one gmsh lattice.
+  EXPECT_GT(slab[0], 0);
+  EXPECT_NEAR(slab[0] / -virial[2], 1.0, 0.03);
+  EXPECT_NEAR(plane[0] / -virial[2], 1.0, 0.06);
+}
+
+TEST(Gauge, RejectsAPlaneThatCutsNoBond) {
+  const Lattice L = test::box_lattice(4, 4, 4, 1.0, 40e9, 0.2, 2680);
+  EXPECT_THROW(BondGauges(L, {{"out", {0, 0, 50e-3}, {0, 0, 1}, 1e-3}}, 0.0), InputError);
+  EXPECT_THROW(BondGauges(L, {{"zero", {2e-3, 2e-3, 2e-3}, {0, 0, 1}, 0.0}}, 0.0), InputError);
+}
+
+// Rollers: the particles on a roller face get one constrained direction (its normal), those on
+// an edge between two roller faces two, and projecting removes exactly those components.
+TEST(Rollers, ConstrainTheNormalOfEachRollerFace) {
+  const Mesh mesh = test::box_mesh(4, 4, 4, 1.0);
+  const Lattice L = build_lattice(mesh, {{"block", 2680, 40e9, 0.2}}, AlphaMode::local);
+  const RollerConstraints r = build_rollers(mesh, L, {"sides"});
+  ASSERT_GT(r.size(), 0u);
+  std::vector<double> v(3 * L.particle_count(), 1.0);
+  r.project(v.data());
+  int edges = 0;
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    const int p = r.particle[k];
+    const double* x = &L.particles.position[3 * p];
+    const bool on_x = std::abs(x[0]) < 1e-9 || std::abs(x[0] - 4e-3) < 1e-9;
+    const bool on_y = std::abs(x[1]) < 1e-9 || std::abs(x[1] - 4e-3) < 1e-9;
+    EXPECT_EQ(r.count[k], int(on_x) + int(on_y));
+    edges += on_x && on_y;
+    EXPECT_NEAR(v[3 * p], on_x ? 0.0 : 1.0, 1e-12);
+    EXPECT_NEAR(v[3 * p + 1], on_y ? 0.0 : 1.0, 1e-12);
+    EXPECT_NEAR(v[3 * p + 2], 1.0, 1e-12); // z is free on the sides
+  }
+  EXPECT_GT(edges, 0);
+  EXPECT_THROW(build_rollers(mesh, L, {"no_such_surface"}), InputError);
+}
+
+} // namespace
+} // namespace sb::lattice
