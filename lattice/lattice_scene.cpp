@@ -60,10 +60,16 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
   }
   m.lattice = build_lattice(mesh, elastic, alpha, &m.build);
 
-  // Porosity in every body but the flyer (the seed's pores are in the specimen).
-  std::vector<unsigned char> porous(mesh.bodies.size(), 1);
-  for (std::size_t b = 0; b < mesh.bodies.size(); ++b)
-    if (mesh.bodies[b].name == scene.flyer) porous[b] = 0;
+  // Porosity in the bodies the case names (the seed's pores are in the marble), by default in
+  // every body but the flyer.
+  std::vector<unsigned char> porous(mesh.bodies.size(), 0);
+  for (std::size_t b = 0; b < mesh.bodies.size(); ++b) {
+    const auto& named = ls.porous_bodies;
+    porous[b] = named.empty()
+                    ? mesh.bodies[b].name != scene.flyer
+                    : std::find(named.begin(), named.end(), mesh.bodies[b].name) != named.end();
+    if (porous[b]) m.porous_bodies.push_back(mesh.bodies[b].name);
+  }
   m.porosity = remove_random_particles(m.lattice, ls.porosity, ls.seed, porous);
 
   const double d = m.lattice.mean_bond_length();

@@ -22,9 +22,10 @@ struct SceneModel {
   Lattice lattice;
   BuildReport build;
   PorosityReport porosity;
-  std::vector<int> scene_body;           // lattice body index -> scene.bodies index
-  std::vector<std::string> laws;         // per lattice body
-  std::vector<LawParameters> parameters; // per lattice body
+  std::vector<std::string> porous_bodies; // bodies porosity removed particles from
+  std::vector<int> scene_body;            // lattice body index -> scene.bodies index
+  std::vector<std::string> laws;          // per lattice body
+  std::vector<LawParameters> parameters;  // per lattice body
   RollerConstraints rollers;
   std::vector<GaugeDefinition> gauges;
   double gauge_slab = 0;                // m (bond_gauge.hpp)

@@ -25,9 +25,13 @@ nlohmann::json describe_model(const Scene& scene, const SceneModel& m, int threa
           : 0;
   j["strain_stencil"] = {{"rank_deficient_particles", L.stencil.rank_deficient.size()},
                          {"min_eigen_ratio", L.stencil.min_eigen_ratio}};
-  j["porosity"] = {{"requested", m.porosity.requested},         {"achieved", m.porosity.achieved},
-                   {"eligible_particles", m.porosity.eligible}, {"removed", m.porosity.removed},
-                   {"orphans_removed", m.porosity.orphans},     {"seed", scene.lattice.seed}};
+  j["porosity"] = {{"requested", m.porosity.requested},
+                   {"achieved", m.porosity.achieved},
+                   {"eligible_particles", m.porosity.eligible},
+                   {"removed", m.porosity.removed},
+                   {"orphans_removed", m.porosity.orphans},
+                   {"seed", scene.lattice.seed},
+                   {"bodies", m.porous_bodies}};
   j["rollers"] = {{"surfaces", scene.roller_surfaces}, {"particles", m.rollers.size()}};
   nlohmann::json bodies = nlohmann::json::array();
   for (std::size_t b = 0; b < L.body_names.size(); ++b) {

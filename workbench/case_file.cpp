@@ -101,6 +101,12 @@ Scene read_case(const fs::path& case_file, const std::vector<std::string>& overr
   L.dt_safety = t.number("lattice.dt_safety");
   L.porosity = t.number("lattice.porosity");
   L.seed = t.integer("lattice.seed");
+  L.porous_bodies = t.string_list("lattice.porous_bodies");
+  for (const auto& b : L.porous_bodies)
+    if (s.body_index(b) < 0)
+      throw InputError(fmt::format("{}: key 'lattice.porous_bodies': \"{}\" is not a body of the "
+                                   "case (expected one of its [bodies.*] names)",
+                                   label, b));
   L.damping = t.number("lattice.damping");
   L.contact_stiffness_factor = t.number("lattice.contact_stiffness_factor");
 

@@ -52,9 +52,11 @@ const Schema& case_schema() {
 
     positive(s.declare("lattice.particle_size", T::number, dim::length,
                        "DLSM particle size d (= tet mesh size)", "\"1 mm\""));
-    s.declare("lattice.alpha", T::string, dim::none, "lattice coefficient alpha3D (Eq. 7)",
+    s.declare("lattice.alpha", T::string, dim::none,
+              "lattice coefficient alpha3D: local (per particle), global (Eq. 7 per body) or "
+              "relaxed (local, stiffened by the measured non-affine relaxation 1/kappa_M)",
               "\"local\"")
-        .choices = {"local", "global"};
+        .choices = {"local", "global", "relaxed"};
     s.declare("lattice.shear", T::string, dim::none, "multi-body shear force form",
               "\"conservative\"")
         .choices = {"conservative", "paper"};
@@ -66,6 +68,8 @@ const Schema& case_schema() {
     por.min = 0.0;
     por.max = 0.9;
     s.declare("lattice.seed", T::integer, dim::none, "random seed for porosity", "1");
+    s.declare("lattice.porous_bodies", T::string_list, dim::none,
+              "bodies that lose particles to porosity ([] = every body but the flyer)", "[]");
     non_negative(s.declare("lattice.damping", T::number, per_time,
                            "mass-proportional damping coefficient (0 = none)", "0.0"));
     positive(s.declare("lattice.contact_stiffness_factor", T::number, dim::none,

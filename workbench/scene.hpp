@@ -35,13 +35,14 @@ struct GaugeSpec {
 
 struct LatticeSettings {
   double particle_size = 1e-3;             // m
-  std::string alpha_mode = "local";        // "local" | "global"
+  std::string alpha_mode = "local";        // "local" | "global" | "relaxed"
   std::string shear_form = "conservative"; // "conservative" | "paper"
   double dt_safety = 0.5;
   double porosity = 0.0;
   long seed = 1;
-  double damping = 0.0;                  // 1/s, mass-proportional; 0 = none
-  double contact_stiffness_factor = 1.0; // contact spring = factor * k_n of the softer side
+  std::vector<std::string> porous_bodies; // empty: every body but the flyer
+  double damping = 0.0;                   // 1/s, mass-proportional; 0 = none
+  double contact_stiffness_factor = 1.0;  // contact spring = factor * k_n of the softer side
 };
 
 struct ContinuumSettings {

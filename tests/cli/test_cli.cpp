@@ -2,7 +2,9 @@
 // `analytic` (exact plateau and arrival against hand values).
 #include "workbench/gauge_record.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -59,6 +61,9 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
       {"check " + bar + " --set gauges.gauge1.surface=nowhere", "has no such physical surface"},
       {"check " + bar + " --set geometry.parameters.widht='5 mm'", "defines no such constant"},
       {"check /nonexistent/case.toml", "case file not found"},
+      {"check " + bar + " --set 'lattice.porous_bodies=[\"granite\"]'",
+       "key 'lattice.porous_bodies': \"granite\" is not a body of the case"},
+      {"check " + bar + " --set lattice.alpha=affine", "lattice.alpha"},
       {"run " + bar + " --method magic --out /tmp/sb_never", "--method 'magic': expected"},
   };
   for (const auto& b : bad) {
@@ -68,6 +73,29 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
     // One line: the message and its newline, nothing else (no stack dump).
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
   }
+}
+
+// `check` builds the lattice the run would get and reports it: porosity only in the bodies the
+// case names, and the elastic constants the lattice has beside the card's.
+TEST(Cli, CheckReportsTheLatticeItWouldRun) {
+  const Result r = shockbench("check " + bar +
+                              " --set lattice.porosity=0.2 --set lattice.alpha=relaxed"
+                              " --set 'lattice.porous_bodies=[\"marble1\", \"marble2\"]'");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto at = r.out.find("porosity ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const double achieved = std::stod(r.out.substr(at + 9));
+  // Removal is by whole particles (about 300 marble particles at d = 1 mm) plus orphans: within
+  // 0.01 of the request.
+  EXPECT_NEAR(achieved, 0.2, 0.01) << r.out;
+  EXPECT_NE(r.out.find("in [\"marble1\",\"marble2\"]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(relaxed alpha, conservative shear)"), std::string::npos) << r.out;
+  // The flyer is not porous: its measured E stays within 2 % of the card (relaxed alpha).
+  const auto flyer = r.out.find("    flyer ");
+  ASSERT_NE(flyer, std::string::npos) << r.out;
+  const auto pct = r.out.find("card 130.80, ", flyer);
+  ASSERT_NE(pct, std::string::npos) << r.out;
+  EXPECT_LT(std::abs(std::stod(r.out.substr(pct + 13))), 2.0) << r.out;
 }
 
 TEST(Cli, AnalyticMatchesHandValues) {

@@ -16,7 +16,6 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <optional>
-#include <set>
 
 namespace sb::cli {
 namespace fs = std::filesystem;
@@ -45,18 +44,6 @@ Mesh method_mesh(const Scene& s, const std::string& kind, const fs::path& cache)
                              MeshKind::tetrahedral, cache)
              : generate_mesh(s.geometry, s.geometry_parameters, s.continuum.mesh_size,
                              MeshKind::hexahedral, cache);
-}
-
-size_t count_edges(const Mesh& m) {
-  std::set<std::pair<int, int>> edges;
-  const int n = m.nodes_per_cell();
-  for (size_t c = 0; c < m.n_cells(); ++c)
-    for (int a = 0; a < n; ++a)
-      for (int b = a + 1; b < n; ++b) {
-        const int p = m.cells[c * n + a], q = m.cells[c * n + b];
-        edges.insert({std::min(p, q), std::max(p, q)});
-      }
-  return edges.size();
 }
 
 nlohmann::json exact_json(const Scene& s, const SceneReference& ref) {
@@ -134,9 +121,8 @@ int check(const Options& o) {
                M_PI * g.radius * g.radius * 1e6);
   for (const auto& r : s.roller_surfaces)
     fmt::print("  rollers on {}\n", r);
-  const Mesh tet = method_mesh(s, "tetrahedral", o.cache_dir);
-  fmt::print("  lattice at d = {:.3f} mm: {} particles, {} bonds ({} tets)\n",
-             s.lattice.particle_size * 1e3, tet.nodes.size(), count_edges(tet), tet.n_cells());
+  for (const auto& [name, m] : methods())
+    if (m.describe) fmt::print("{}", m.describe(s, o.cache_dir));
   const Mesh hex = method_mesh(s, "hexahedral", o.cache_dir);
   fmt::print("  continuum at h = {:.3f} mm: {} hexahedra, {} nodes\n", s.continuum.mesh_size * 1e3,
              hex.n_cells(), hex.nodes.size());

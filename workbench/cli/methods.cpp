@@ -1,5 +1,7 @@
 #include "workbench/cli/methods.hpp"
 
+#include <fmt/format.h>
+
 #ifdef SB_HAVE_LATTICE
 #include "lattice/lattice_run.hpp"
 #endif
@@ -8,17 +10,50 @@
 #endif
 
 namespace sb::cli {
+namespace {
+#ifdef SB_HAVE_LATTICE
+// The lattice as `check` shows it: sizes after porosity, the time step and, per body, the elastic
+// constants the lattice actually has beside the card's.
+std::string lattice_description(const nlohmann::json& j) {
+  std::string out;
+  out += fmt::format(
+      "  lattice at d = {:.3f} mm ({} alpha, {} shear): {} particles, {} bonds; dt = {:.4g} "
+      "ns, about {} steps\n",
+      j["particle_size_m"].get<double>() * 1e3, j["alpha_mode"].get<std::string>(),
+      j["shear_form"].get<std::string>(), j["particles"].get<size_t>(), j["bonds"].get<size_t>(),
+      j["time_step"]["dt_s"].get<double>() * 1e9, j["steps_estimate"].get<long>());
+  const auto& por = j["porosity"];
+  if (por["requested"].get<double>() > 0)
+    out += fmt::format("    porosity {:.4f} achieved (requested {:.4f}) in {}\n",
+                       por["achieved"].get<double>(), por["requested"].get<double>(),
+                       por["bodies"].dump());
+  for (const auto& b : j["bodies"]) {
+    const auto& m = b["measured"];
+    if (!m.contains("E_Pa")) continue;
+    out += fmt::format(
+        "    {:<9} {:<10} E {:.2f} GPa (card {:.2f}, {:+.2f} %), nu {:.3f} (card {:.3f})\n",
+        b["name"].get<std::string>(), b["law"].get<std::string>(), m["E_Pa"].get<double>() * 1e-9,
+        b["card"]["E_Pa"].get<double>() * 1e-9, 100 * m["E_error"].get<double>(),
+        m["nu"].get<double>(), b["card"]["nu"].get<double>());
+  }
+  return out;
+}
+#endif
+} // namespace
 
 const std::map<std::string, MethodEntry>& methods() {
   static const std::map<std::string, MethodEntry> table = [] {
     std::map<std::string, MethodEntry> t;
 #ifdef SB_HAVE_LATTICE
     t["lattice"] = {[](const Scene& s, const RunContext& c) { return lattice::run(s, c); },
-                    "tetrahedral"};
+                    "tetrahedral",
+                    [](const Scene& s, const std::filesystem::path& cache) {
+                      return lattice_description(lattice::describe(s, cache));
+                    }};
 #endif
 #ifdef SB_HAVE_CONTINUUM
     t["continuum"] = {[](const Scene& s, const RunContext& c) { return continuum::run(s, c); },
-                      "hexahedral"};
+                      "hexahedral", nullptr};
 #endif
     return t;
   }();

@@ -3,6 +3,7 @@
 
 #include "workbench/method.hpp"
 
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <string>
@@ -12,6 +13,9 @@ namespace sb::cli {
 struct MethodEntry {
   std::function<MethodResult(const Scene&, const RunContext&)> run;
   std::string mesh_kind; // "tetrahedral" | "hexahedral"
+  /// Lines `check` prints for this method: the discretisation the scene gets (sizes, time step,
+  /// measured constants), without running it. Empty when the method has nothing beyond its mesh.
+  std::function<std::string(const Scene&, const std::filesystem::path& cache_dir)> describe;
 };
 
 const std::map<std::string, MethodEntry>& methods();
