@@ -93,6 +93,15 @@ if(TARGET sb_lattice)
 endif()
 if(TARGET sb_continuum)
   sb_test_suite(tests_continuum continuum sb_continuum)
+  # 1 rank against 2 ranks through Open MPI's launcher (Debian's openmpi-bin, scripts/install-deps).
+  find_program(SB_MPIEXEC NAMES mpiexec mpirun REQUIRED)
+  add_test(NAME ContinuumMpi.TwoRanksWriteTheGaugesOfOne
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/continuum/mpi_ranks_agree.sh ${SB_MPIEXEC}
+                   $<TARGET_FILE:continuum_mpi_ranks> ${PROJECT_SOURCE_DIR}/cases/zhao2021/lgg_385.toml
+                   ${PROJECT_BINARY_DIR}/test-mpi-ranks)
+  # CI runs as root; Open MPI refuses that unless told twice.
+  set_tests_properties(ContinuumMpi.TwoRanksWriteTheGaugesOfOne PROPERTIES TIMEOUT 600
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()
 # CLI tests run the real executable (error text, output contract).
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/cli/*.cpp)

@@ -1,9 +1,10 @@
 // The continuum on 1 or N MPI ranks (parallel::fullydistributed::Triangulation, METIS parts):
 // wall time per rank count, and the check that N ranks write the same gauges as one.
 //
-//   mpirun -np N bench/continuum_mpi_ranks CASE OUT_DIR [key=value ...]   run, write
-//   OUT_DIR/gauges.csv bench/continuum_mpi_ranks --compare A/gauges.csv B/gauges.csv         max
-//   relative difference
+//   mpirun -np N bench/continuum_mpi_ranks CASE OUT_DIR [key=value ...]
+//       runs the case on N ranks and writes OUT_DIR/gauges.csv
+//   bench/continuum_mpi_ranks --compare A/gauges.csv B/gauges.csv
+//       prints the largest relative difference
 //
 // key=value pairs are case overrides (as --set). The comparison prints the largest |a - b| over
 // all rows and gauges relative to the largest |a| of that gauge, and fails (exit 1) above 1e-9.
@@ -17,26 +18,29 @@
 #include <string>
 
 int main(int argc, char** argv) {
-  if (argc == 4 && std::string(argv[1]) == "--compare") {
-    const auto a = sb::read_gauge_csv(argv[2]), b = sb::read_gauge_csv(argv[3]);
-    if (a.time.size() != b.time.size() || a.names != b.names) {
-      std::printf("different rows or gauges: %zu vs %zu rows\n", a.time.size(), b.time.size());
-      return 1;
-    }
-    double worst = 0;
-    for (std::size_t g = 0; g < a.names.size(); ++g) {
-      double scale = 0, diff = 0;
-      for (std::size_t k = 0; k < a.time.size(); ++k) {
-        scale = std::max(scale, std::abs(a.stress[g][k]));
-        diff = std::max(diff, std::abs(a.stress[g][k] - b.stress[g][k]));
+  if (argc == 4 && std::string(argv[1]) == "--compare") try {
+      const auto a = sb::read_gauge_csv(argv[2]), b = sb::read_gauge_csv(argv[3]);
+      if (a.time.size() != b.time.size() || a.names != b.names) {
+        std::printf("different rows or gauges: %zu vs %zu rows\n", a.time.size(), b.time.size());
+        return 1;
       }
-      std::printf("%s: max |a - b| = %.3e Pa, relative to max |a| = %.3e\n", a.names[g].c_str(),
-                  diff, diff / scale);
-      worst = std::max(worst, diff / scale);
+      double worst = 0;
+      for (std::size_t g = 0; g < a.names.size(); ++g) {
+        double scale = 0, diff = 0;
+        for (std::size_t k = 0; k < a.time.size(); ++k) {
+          scale = std::max(scale, std::abs(a.stress[g][k]));
+          diff = std::max(diff, std::abs(a.stress[g][k] - b.stress[g][k]));
+        }
+        std::printf("%s: max |a - b| = %.3e Pa, relative to max |a| = %.3e\n", a.names[g].c_str(),
+                    diff, diff / scale);
+        worst = std::max(worst, diff / scale);
+      }
+      std::printf("max relative difference %.3e (%s 1e-9)\n", worst, worst <= 1e-9 ? "<=" : ">");
+      return worst <= 1e-9 ? 0 : 1;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return 2;
     }
-    std::printf("max relative difference %.3e (%s 1e-9)\n", worst, worst <= 1e-9 ? "<=" : ">");
-    return worst <= 1e-9 ? 0 : 1;
-  }
   if (argc < 3) {
     std::fprintf(stderr,
                  "usage: mpirun -np N %s CASE OUT_DIR [key=value ...]\n"

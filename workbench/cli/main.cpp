@@ -13,10 +13,30 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <fmt/format.h>
+
+namespace {
+// Processes this one belongs to when started by an MPI launcher (Open MPI, MPICH/PMI), else 1.
+long launcher_size() {
+  for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"})
+    if (const char* v = std::getenv(var)) return std::atol(v);
+  return 1;
+}
+} // namespace
 
 int main(int argc, char** argv) {
   using namespace sb;
+  // Every shockbench process writes the whole output folder; N of them would race on the same
+  // files. Distributed continuum runs go through bench/continuum_mpi_ranks.
+  if (launcher_size() > 1) {
+    std::fprintf(stderr,
+                 "shockbench: error: started as %ld MPI processes; shockbench runs as one "
+                 "process (for the continuum on N ranks: mpirun -np N "
+                 "bench/continuum_mpi_ranks CASE OUT_DIR)\n",
+                 launcher_size());
+    return 2;
+  }
   CLI::App app{"shockbench: plate-impact workbench (DLSM lattice, deal.II continuum, exact)"};
   app.require_subcommand(1);
   cli::Options o;
