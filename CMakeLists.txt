@@ -97,7 +97,7 @@ if(TARGET sb_continuum)
   find_program(SB_MPIEXEC NAMES mpiexec mpirun REQUIRED)
   add_test(NAME ContinuumMpi.TwoRanksWriteTheGaugesOfOne
            COMMAND ${PROJECT_SOURCE_DIR}/tests/continuum/mpi_ranks_agree.sh ${SB_MPIEXEC}
-                   $<TARGET_FILE:continuum_mpi_ranks> ${PROJECT_SOURCE_DIR}/cases/zhao2021/lgg_385.toml
+                   $<TARGET_FILE:shockbench> $<TARGET_FILE:continuum_mpi_ranks> ${PROJECT_SOURCE_DIR}/cases/zhao2021/lgg_385.toml
                    ${PROJECT_BINARY_DIR}/test-mpi-ranks)
   # CI runs as root; Open MPI refuses that unless told twice.
   set_tests_properties(ContinuumMpi.TwoRanksWriteTheGaugesOfOne PROPERTIES TIMEOUT 600

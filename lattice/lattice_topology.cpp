@@ -27,6 +27,26 @@ void apply_bond_order(Bonds& b, const std::vector<int>& order) {
   b.body = gather(b.body, order, 1);
 }
 
+// Particle fields in the order `order` (a permutation or a subset of the old indices), and every
+// particle index in bonds and faces renumbered through new_index (old -> new).
+void reorder_particles(Lattice& L, const std::vector<int>& order,
+                       const std::vector<int>& new_index) {
+  auto& P = L.particles;
+  P.position = gather(P.position, order, 3);
+  P.mass = gather(P.mass, order, 1);
+  P.volume = gather(P.volume, order, 1);
+  P.body = gather(P.body, order, 1);
+  P.mesh_node = gather(P.mesh_node, order, 1);
+  if (!P.component.empty()) P.component = gather(P.component, order, 1);
+  if (!P.on_surface.empty()) P.on_surface = gather(P.on_surface, order, 1);
+  for (auto& v : L.bonds.i)
+    v = new_index[v];
+  for (auto& v : L.bonds.j)
+    v = new_index[v];
+  for (auto& v : L.boundary.vertex)
+    v = new_index[v];
+}
+
 int find_root(std::vector<int>& parent, int a) {
   while (parent[a] != a) {
     parent[a] = parent[parent[a]];
@@ -44,23 +64,10 @@ double Lattice::mean_bond_length() const {
 }
 
 void permute_particles(Lattice& L, const std::vector<int>& order) {
-  auto& P = L.particles;
-  P.position = gather(P.position, order, 3);
-  P.mass = gather(P.mass, order, 1);
-  P.volume = gather(P.volume, order, 1);
-  P.body = gather(P.body, order, 1);
-  P.mesh_node = gather(P.mesh_node, order, 1);
-  if (!P.component.empty()) P.component = gather(P.component, order, 1);
-  if (!P.on_surface.empty()) P.on_surface = gather(P.on_surface, order, 1);
   std::vector<int> new_index(order.size());
   for (std::size_t a = 0; a < order.size(); ++a)
     new_index[order[a]] = static_cast<int>(a);
-  for (auto& v : L.bonds.i)
-    v = new_index[v];
-  for (auto& v : L.bonds.j)
-    v = new_index[v];
-  for (auto& v : L.boundary.vertex)
-    v = new_index[v];
+  reorder_particles(L, order, new_index);
 }
 
 void finalize_topology(Lattice& L) {
@@ -186,19 +193,7 @@ std::size_t keep_particles(Lattice& L, const std::vector<unsigned char>& keep) {
     }
   }
   L.boundary = std::move(faces);
-  // permute_particles renumbers with a full permutation; use it on the kept subset.
-  auto& P = L.particles;
-  P.position = gather(P.position, order, 3);
-  P.mass = gather(P.mass, order, 1);
-  P.volume = gather(P.volume, order, 1);
-  P.body = gather(P.body, order, 1);
-  P.mesh_node = gather(P.mesh_node, order, 1);
-  for (auto& v : L.bonds.i)
-    v = new_index[v];
-  for (auto& v : L.bonds.j)
-    v = new_index[v];
-  for (auto& v : L.boundary.vertex)
-    v = new_index[v];
+  reorder_particles(L, order, new_index); // component, on_surface: recomputed below
   finalize_topology(L);
   return removed;
 }

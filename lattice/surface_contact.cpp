@@ -21,6 +21,50 @@ void current(const Lattice& L, const double* u, int p, double* x) {
     x[a] = L.particles.position[3 * p + a] + u[3 * p + a];
 }
 
+// A boundary triangle in the current configuration, seen from the point x: edges e1 = b - a,
+// e2 = c - a, e3 = c - b, unit normal n ((b-a)x(c-a), outward), twice its area, the signed gap
+// of x along n and the barycentric coordinates w of the projection of x (in-plane least squares).
+struct FaceFrame {
+  double e1[3], e2[3], e3[3], n[3];
+  double area2 = 0, gap = 0, w[3] = {0, 0, 0};
+  double d00 = 0, d11 = 0; // |e1|^2, |e2|^2
+};
+
+// False for a degenerate (zero-area) face.
+bool face_frame(const Lattice& L, const double* u, const int* vertex, const double* x,
+                FaceFrame& F) {
+  double a[3], b[3], c[3], r[3];
+  current(L, u, vertex[0], a);
+  current(L, u, vertex[1], b);
+  current(L, u, vertex[2], c);
+  for (int k = 0; k < 3; ++k) {
+    F.e1[k] = b[k] - a[k];
+    F.e2[k] = c[k] - a[k];
+    F.e3[k] = c[k] - b[k];
+    r[k] = x[k] - a[k];
+  }
+  const double* e1 = F.e1;
+  const double* e2 = F.e2;
+  F.n[0] = e1[1] * e2[2] - e1[2] * e2[1];
+  F.n[1] = e1[2] * e2[0] - e1[0] * e2[2];
+  F.n[2] = e1[0] * e2[1] - e1[1] * e2[0];
+  F.area2 = std::sqrt(F.n[0] * F.n[0] + F.n[1] * F.n[1] + F.n[2] * F.n[2]);
+  if (!(F.area2 > 0)) return false;
+  for (double& v : F.n)
+    v /= F.area2;
+  F.gap = r[0] * F.n[0] + r[1] * F.n[1] + r[2] * F.n[2];
+  F.d00 = e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2];
+  const double d01 = e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2];
+  F.d11 = e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2];
+  const double d20 = r[0] * e1[0] + r[1] * e1[1] + r[2] * e1[2];
+  const double d21 = r[0] * e2[0] + r[1] * e2[1] + r[2] * e2[2];
+  const double den = F.d00 * F.d11 - d01 * d01;
+  F.w[1] = (F.d11 * d20 - d01 * d21) / den;
+  F.w[2] = (F.d00 * d21 - d01 * d20) / den;
+  F.w[0] = 1.0 - F.w[1] - F.w[2];
+  return true;
+}
+
 } // namespace
 
 SurfaceContact::SurfaceContact(const Lattice& L, double factor) : L_(L), factor_(factor) {
@@ -229,33 +273,14 @@ bool SurfaceContact::update(const double* u, bool force) {
 // rotate a little from the face's current normal (allowance 0.15 per component).
 bool SurfaceContact::add_to_bound(std::size_t s, int f, const double* x, const double* u,
                                   double* slave_rows) {
-  double a[3], b[3], c[3];
-  current(L_, u, face_vertex_[3 * f], a);
-  current(L_, u, face_vertex_[3 * f + 1], b);
-  current(L_, u, face_vertex_[3 * f + 2], c);
-  double e1[3], e2[3], e3[3], r[3];
-  for (int k = 0; k < 3; ++k) {
-    e1[k] = b[k] - a[k];
-    e2[k] = c[k] - a[k];
-    e3[k] = c[k] - b[k];
-    r[k] = x[k] - a[k];
-  }
-  double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-                 e1[0] * e2[1] - e1[1] * e2[0]};
-  const double area2 = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-  if (!(area2 > 0)) return false;
-  for (double& v : n)
-    v /= area2;
-  const double g = r[0] * n[0] + r[1] * n[1] + r[2] * n[2];
-  if (g > skin_ || g < -depth_ - skin_) return false;
-  const double d00 = e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2];
-  const double d01 = e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2];
-  const double d11 = e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2];
-  const double d20 = r[0] * e1[0] + r[1] * e1[1] + r[2] * e1[2];
-  const double d21 = r[0] * e2[0] + r[1] * e2[1] + r[2] * e2[2];
-  const double den = d00 * d11 - d01 * d01;
-  const double wb = (d11 * d20 - d01 * d21) / den, wc = (d00 * d21 - d01 * d20) / den;
-  const double w[3] = {1.0 - wb - wc, wb, wc};
+  FaceFrame F;
+  if (!face_frame(L_, u, &face_vertex_[3 * f], x, F)) return false;
+  if (F.gap > skin_ || F.gap < -depth_ - skin_) return false;
+  const double* n = F.n;
+  const double* w = F.w;
+  const double* e3 = F.e3;
+  const double area2 = F.area2;
+  const double d00 = F.d00, d11 = F.d11;
   // Altitude of vertex v = 2 area / |opposite edge|.
   const double opposite[3] = {std::sqrt(e3[0] * e3[0] + e3[1] * e3[1] + e3[2] * e3[2]),
                               std::sqrt(d11), std::sqrt(d00)};
@@ -287,39 +312,18 @@ bool SurfaceContact::add_to_bound(std::size_t s, int f, const double* x, const d
 
 bool SurfaceContact::test_face(const double* u, const double* x, int f, double last,
                                bool was_in_contact, Hit& hit, double& jump) const {
-  double a[3], b[3], c[3];
-  current(L_, u, face_vertex_[3 * f], a);
-  current(L_, u, face_vertex_[3 * f + 1], b);
-  current(L_, u, face_vertex_[3 * f + 2], c);
-  double e1[3], e2[3], r[3];
-  for (int k = 0; k < 3; ++k) {
-    e1[k] = b[k] - a[k];
-    e2[k] = c[k] - a[k];
-    r[k] = x[k] - a[k];
-  }
-  double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-                 e1[0] * e2[1] - e1[1] * e2[0]};
-  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-  if (!(len > 0)) return false;
-  for (double& v : n)
-    v /= len;
+  FaceFrame F;
+  if (!face_frame(L_, u, &face_vertex_[3 * f], x, F)) return false;
+  const double* n = F.n;
   // A face turned by more than 60 degrees (crushed or inverted by a flowing body) is no surface
   // any more.
   const double* nr = &face_normal_[3 * f];
   if (n[0] * nr[0] + n[1] * nr[1] + n[2] * nr[2] < kFaceTurn) return false;
-  const double g = r[0] * n[0] + r[1] * n[1] + r[2] * n[2];
+  const double g = F.gap;
   if (g >= 0 || g <= -depth_) return false;
   jump = was_in_contact ? std::abs(g - last) : -g;
   if (jump > entry_) return false;
-  // Barycentric coordinates of the projection (in-plane least squares).
-  const double d00 = e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2];
-  const double d01 = e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2];
-  const double d11 = e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2];
-  const double d20 = r[0] * e1[0] + r[1] * e1[1] + r[2] * e1[2];
-  const double d21 = r[0] * e2[0] + r[1] * e2[1] + r[2] * e2[2];
-  const double den = d00 * d11 - d01 * d01;
-  const double wb = (d11 * d20 - d01 * d21) / den, wc = (d00 * d21 - d01 * d20) / den;
-  const double wa = 1.0 - wb - wc;
+  const double wa = F.w[0], wb = F.w[1], wc = F.w[2];
   if (wa < -kBarycentricTol || wb < -kBarycentricTol || wc < -kBarycentricTol) return false;
   // Clamp and renormalise so the reaction weights are a partition of unity in [0, 1].
   const double w[3] = {std::max(wa, 0.0), std::max(wb, 0.0), std::max(wc, 0.0)};

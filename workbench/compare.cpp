@@ -41,15 +41,20 @@ nlohmann::json diff(double a, double b) {
 }
 
 // Value formatting by quantity: times in us, stresses in GPa, speeds in m/s.
-std::string show(const std::string& q, double v) {
-  if (q.size() > 2 && q.compare(q.size() - 2, 2, "_s") == 0)
-    return fmt::format("{:.4f} us", v * 1e6);
-  if (q.size() > 3 && q.compare(q.size() - 3, 3, "_Pa") == 0)
-    return fmt::format("{:.4f} GPa", v * 1e-9);
-  return fmt::format("{:.1f} m/s", v);
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
 } // namespace
+
+std::string display_quantity(const std::string& q, double v, const char* micro) {
+  if (q == "wall_time_s") return fmt::format("{:.3f} s", v);
+  if (q == "dt_s") return fmt::format("{:.4f} ns", v * 1e9);
+  if (ends_with(q, "_s")) return fmt::format("{:.4f} {}s", v * 1e6, micro);
+  if (ends_with(q, "_Pa")) return fmt::format("{:.4f} GPa", v * 1e-9);
+  if (ends_with(q, "_m_per_s")) return fmt::format("{:.1f} m/s", v);
+  return fmt::format("{:.6g}", v);
+}
 
 const std::vector<std::string>& compared_gauge_quantities() {
   static const std::vector<std::string> q = {"arrival_s", "peak_Pa", "plateau_Pa", "rise_time_s",
@@ -125,7 +130,7 @@ std::string comparison_table(const nlohmann::json& summary) {
       for (const auto& name : src) {
         const auto v =
             number_at((*figures_of(summary, name))["gauges"].value(g, nlohmann::json{}), q);
-        row += fmt::format(" {:>14}", v ? show(q, *v) : "-");
+        row += fmt::format(" {:>14}", v ? display_quantity(q, *v) : "-");
         any = any || v.has_value();
       }
       for (const auto& [a, b] : pairs) {
@@ -133,7 +138,7 @@ std::string comparison_table(const nlohmann::json& summary) {
         if (d["gauges"].contains(g) && d["gauges"][g].contains(q) &&
             d["gauges"][g][q].contains(label)) {
           const auto& x = d["gauges"][g][q][label];
-          row += fmt::format(" {:>13} ({:>+6.2f}%)", show(q, x["abs"].get<double>()),
+          row += fmt::format(" {:>13} ({:>+6.2f}%)", display_quantity(q, x["abs"].get<double>()),
                              x.value("pct", 0.0));
         } else {
           row += fmt::format(" {:>22}", "-");

@@ -20,6 +20,10 @@ std::vector<std::string> sources(const nlohmann::json& summary);
 /// lattice-continuum, lattice-exact, continuum-exact (whichever exist). pct is relative to b.
 nlohmann::json differences(const nlohmann::json& summary);
 
+/// A value of summary.json shown with the unit its key names (suffix _s, _Pa, _m_per_s; wall_time_s
+/// and dt_s get their own scale). `micro` spells the micro prefix ("u" in text, "&micro;" in HTML).
+std::string display_quantity(const std::string& key, double value, const char* micro = "u");
+
 /// The printed table: per gauge and quantity, each source's value and the differences.
 std::string comparison_table(const nlohmann::json& summary);
 

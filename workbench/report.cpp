@@ -73,13 +73,7 @@ std::string quantity_of(const std::string& pointer) {
 
 std::string shown(const std::string& pointer, double v) {
   if (ends_with(pointer, "/pct")) return fmt::format("{:+.2f} %", v);
-  const std::string q = quantity_of(pointer);
-  if (q == "wall_time_s") return fmt::format("{:.3f} s", v);
-  if (q == "dt_s") return fmt::format("{:.4f} ns", v * 1e9);
-  if (ends_with(q, "_s")) return fmt::format("{:.4f} &micro;s", v * 1e6);
-  if (ends_with(q, "_Pa")) return fmt::format("{:.4f} GPa", v * 1e-9);
-  if (ends_with(q, "_m_per_s")) return fmt::format("{:.1f} m/s", v);
-  return fmt::format("{:.6g}", v);
+  return display_quantity(quantity_of(pointer), v, "&micro;");
 }
 } // namespace
 

@@ -1,6 +1,7 @@
 #include "workbench/cli/commands.hpp"
 
 #include "workbench/case_file.hpp"
+#include "workbench/cli/launcher.hpp"
 #include "workbench/cli/methods.hpp"
 #include "workbench/compare.hpp"
 #include "workbench/error.hpp"
@@ -165,15 +166,30 @@ namespace {
 // Runs the exact reference and each chosen method into o.out; returns summary.json's content.
 nlohmann::json run_methods(const Scene& s, const Options& o, const std::vector<std::string>& chosen,
                            std::vector<ReportSource>* records) {
-  fs::create_directories(o.out);
-  write_file_atomically(o.out / "scene.toml", s.resolved_toml);
+  // Under an MPI launch every rank computes (the distributed methods share the work) and rank 0
+  // alone writes and prints.
+  const bool writer = launcher_rank() == 0;
+  if (launcher_size() > 1)
+    for (const auto& name : chosen)
+      if (!method_entry(name).distributed)
+        throw InputError(fmt::format("--method {}: started as {} MPI processes, but the {} runs "
+                                     "on one (run it without mpirun; distributed: continuum)",
+                                     name, launcher_size(), name));
+  const auto write_text = [&](const fs::path& file, const std::string& text) {
+    if (writer) write_file_atomically(file, text);
+  };
+  const auto write_gauges = [&](const GaugeRecord& r, const fs::path& file) {
+    if (writer) write_gauge_csv(r, file);
+  };
+  if (writer) fs::create_directories(o.out);
+  write_text(o.out / "scene.toml", s.resolved_toml);
   nlohmann::json summary;
   summary["case"] = o.case_file.string();
   std::optional<GaugeRecord> exact;
   try {
     const SceneReference ref = scene_reference(s, kExactInterval);
     summary["exact"] = exact_json(s, ref);
-    write_gauge_csv(ref.record, o.out / "exact" / "gauges.csv");
+    write_gauges(ref.record, o.out / "exact" / "gauges.csv");
     exact = ref.record;
     if (records) records->push_back({"exact", ref.record});
   } catch (const InputError& e) {
@@ -186,13 +202,14 @@ nlohmann::json run_methods(const Scene& s, const Options& o, const std::vector<s
     ctx.cache_dir = o.cache_dir;
     ctx.threads = o.threads;
     ctx.progress = !o.quiet;
-    fs::create_directories(ctx.out_dir);
-    if (!o.quiet) fmt::print(stderr, "method {} of {}: {}\n", i + 1, chosen.size(), name);
+    if (writer) fs::create_directories(ctx.out_dir);
+    ctx.progress = ctx.progress && writer;
+    if (!o.quiet && writer) fmt::print(stderr, "method {} of {}: {}\n", i + 1, chosen.size(), name);
     const auto t0 = std::chrono::steady_clock::now();
     MethodResult r = method_entry(name).run(s, ctx);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    write_gauge_csv(r.gauges, ctx.out_dir / "gauges.csv");
+    write_gauges(r.gauges, ctx.out_dir / "gauges.csv");
     nlohmann::json j = r.summary;
     if (!j.contains("wall_time_s")) j["wall_time_s"] = wall;
     const nlohmann::json fig = gauge_figures(s, r.gauges);
@@ -200,9 +217,10 @@ nlohmann::json run_methods(const Scene& s, const Options& o, const std::vector<s
     j["between_gauges"] = fig["between_gauges"];
     if (exact) j["history_error"] = history_errors(*exact, r.gauges);
     summary["methods"][name] = j;
-    write_file_atomically(o.out / "summary.json", summary.dump(2) + "\n");
-    fmt::print("{}: {} steps, dt = {:.4g} ns, wall {:.2f} s -> {}\n", name, j.value("steps", 0L),
-               j.value("dt_s", 0.0) * 1e9, wall, (ctx.out_dir / "gauges.csv").string());
+    write_text(o.out / "summary.json", summary.dump(2) + "\n");
+    if (writer)
+      fmt::print("{}: {} steps, dt = {:.4g} ns, wall {:.2f} s -> {}\n", name, j.value("steps", 0L),
+                 j.value("dt_s", 0.0) * 1e9, wall, (ctx.out_dir / "gauges.csv").string());
     if (records) records->push_back({name, r.gauges});
   }
   if (!s.experiment_gauges.empty()) {
@@ -211,7 +229,7 @@ nlohmann::json run_methods(const Scene& s, const Options& o, const std::vector<s
     summary["methods"]["experiment"]["file"] = s.experiment_gauges.string();
     if (records) records->push_back({"experiment", exp});
   }
-  write_file_atomically(o.out / "summary.json", summary.dump(2) + "\n");
+  write_text(o.out / "summary.json", summary.dump(2) + "\n");
   return summary;
 }
 
@@ -233,6 +251,7 @@ std::vector<std::string> chosen_methods(const std::string& method) {
 int run(const Options& o) {
   const Scene s = load_scene(o.case_file, o.overrides, o.cache_dir);
   const nlohmann::json summary = run_methods(s, o, chosen_methods(o.method), nullptr);
+  if (launcher_rank() != 0) return 0;
   fmt::print("{}", comparison_table(summary));
   fmt::print("results in {}\n", o.out.string());
   return 0;

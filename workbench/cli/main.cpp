@@ -9,34 +9,15 @@
 #include "workbench/case_file.hpp"
 #include "workbench/case_schema.hpp"
 #include "workbench/cli/commands.hpp"
+#include "workbench/cli/launcher.hpp"
 #include "workbench/error.hpp"
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
-#include <cstdlib>
 #include <fmt/format.h>
-
-namespace {
-// Processes this one belongs to when started by an MPI launcher (Open MPI, MPICH/PMI), else 1.
-long launcher_size() {
-  for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"})
-    if (const char* v = std::getenv(var)) return std::atol(v);
-  return 1;
-}
-} // namespace
 
 int main(int argc, char** argv) {
   using namespace sb;
-  // Every shockbench process writes the whole output folder; N of them would race on the same
-  // files. Distributed continuum runs go through bench/continuum_mpi_ranks.
-  if (launcher_size() > 1) {
-    std::fprintf(stderr,
-                 "shockbench: error: started as %ld MPI processes; shockbench runs as one "
-                 "process (for the continuum on N ranks: mpirun -np N "
-                 "bench/continuum_mpi_ranks CASE OUT_DIR)\n",
-                 launcher_size());
-    return 2;
-  }
   CLI::App app{"shockbench: plate-impact workbench (DLSM lattice, deal.II continuum, exact)"};
   app.require_subcommand(1);
   cli::Options o;
@@ -86,6 +67,16 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   if (o.cache_dir.empty()) o.cache_dir = default_cache_dir();
+  // Under mpirun only `run` shares the work (the continuum on every rank, rank 0 writing);
+  // any other command would run N times into the same files.
+  if (cli::launcher_size() > 1 && !*run) {
+    if (cli::launcher_rank() == 0)
+      std::fprintf(stderr,
+                   "shockbench: error: started as %ld MPI processes; only 'run --method "
+                   "continuum' runs distributed\n",
+                   cli::launcher_size());
+    return 2;
+  }
   try {
     if (*check) return cli::check(o);
     if (*mesh) return cli::mesh(o);
@@ -96,13 +87,13 @@ int main(int argc, char** argv) {
     std::fputs(case_schema().describe().c_str(), stdout);
     return 0;
   } catch (const InputError& e) {
-    std::fprintf(stderr, "shockbench: error: %s\n", e.what());
+    if (cli::launcher_rank() == 0) std::fprintf(stderr, "shockbench: error: %s\n", e.what());
     return 2;
   } catch (const RunError& e) {
-    std::fprintf(stderr, "shockbench: run stopped: %s\n", e.what());
+    if (cli::launcher_rank() == 0) std::fprintf(stderr, "shockbench: run stopped: %s\n", e.what());
     return 3;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "shockbench: error: %s\n", e.what());
+    if (cli::launcher_rank() == 0) std::fprintf(stderr, "shockbench: error: %s\n", e.what());
     return 1;
   }
 }

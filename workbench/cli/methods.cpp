@@ -46,14 +46,14 @@ const std::map<std::string, MethodEntry>& methods() {
     std::map<std::string, MethodEntry> t;
 #ifdef SB_HAVE_LATTICE
     t["lattice"] = {[](const Scene& s, const RunContext& c) { return lattice::run(s, c); },
-                    "tetrahedral",
+                    "tetrahedral", false,
                     [](const Scene& s, const std::filesystem::path& cache) {
                       return lattice_description(lattice::describe(s, cache));
                     }};
 #endif
 #ifdef SB_HAVE_CONTINUUM
     t["continuum"] = {[](const Scene& s, const RunContext& c) { return continuum::run(s, c); },
-                      "hexahedral", nullptr};
+                      "hexahedral", true, nullptr};
 #endif
     return t;
   }();
