@@ -390,7 +390,7 @@ template <int degree> sb::MethodResult ExplicitSolver<degree>::run() {
     const bool gauge_step = !record.names.empty() && t + dt > next_out * (1 - 1e-12);
     const bool snap_step = snap > 0 && t >= snaps * snap - 1e-9 * dt;
     const bool last = n >= n_steps;
-    const bool energy_step = last || (opt_.energy_every > 0 && n % opt_.energy_every == 0);
+    const bool energy_step = n == 0 || last || (opt_.energy_every > 0 && n % opt_.energy_every == 0);
     ForceOptions fo;
     fo.time = t;
     fo.dt = dt;

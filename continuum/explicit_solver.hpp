@@ -34,7 +34,7 @@ struct SolverOptions {
   std::filesystem::path out_dir; // gauges.csv, fields/ (empty: write nothing)
   int threads = 1;
   bool progress = false;         // dt line and progress line on stderr (rank 0)
-  unsigned int energy_every = 0; // record the energy balance every this many steps (0: end)
+  unsigned int energy_every = 0; // record the energy balance every this many steps (0: start, end)
   MPI_Comm comm = MPI_COMM_WORLD;
 };
 
