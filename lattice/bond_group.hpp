@@ -44,7 +44,6 @@ public:
   BondGroup(std::size_t begin, std::size_t end, const LawParameters& p)
       : begin_(begin), end_(end), params_(p) {}
   virtual ~BondGroup() = default;
-  virtual const char* law() const = 0;
   /// f_n and f_s of every bond of the group at the current deformation; advances law history.
   virtual void compute(const BondSweepInput& in, BondForces& out) = 0;
   /// Elastic energy the springs hold now (recoverable), J.
@@ -113,7 +112,6 @@ public:
       : BondGroup(begin, end, p) {
     if constexpr (Law::stateful) state_.resize(end - begin);
   }
-  const char* law() const override { return Law::name; }
 
   void compute(const BondSweepInput& in, BondForces& out) override {
     if (in.strain)
@@ -150,10 +148,6 @@ public:
       for (const auto& st : state_)
         count += Law::damage(st) >= 1.0 ? 1 : 0;
     return count;
-  }
-
-  const std::vector<typename Law::State>& states() const {
-    return state_;
   }
 
 private:

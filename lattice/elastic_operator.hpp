@@ -7,6 +7,7 @@
 #include "lattice/bond_group.hpp"
 #include "lattice/force_gather.hpp"
 #include "lattice/lattice.hpp"
+#include "lattice/law_elastic.hpp"
 
 #include <vector>
 
@@ -17,8 +18,6 @@ public:
   ElasticOperator(const Lattice& lattice, ShearForm form, int threads = 1);
   /// f = -K u (3 per particle each).
   void apply(const double* u, double* f);
-  /// Bond forces of the last apply().
-  const BondForces& bond_forces() const { return forces_; }
   std::size_t size() const { return 3 * L_.particle_count(); }
 
 private:
@@ -27,6 +26,7 @@ private:
   int threads_;
   std::vector<double> strain_, hstress_;
   BondForces forces_;
+  LawBondGroup<ElasticLaw> springs_; // every bond, elastic
 };
 
 } // namespace sb::lattice

@@ -54,31 +54,10 @@ BondForces affine_bond_forces(const Lattice& L, const std::array<double, 9>& G, 
   return f;
 }
 
-MeasuredElasticity measure_elasticity(const Lattice& L, const std::vector<int>& particles,
-                                      int threads) {
-  MeasuredElasticity m;
-  m.particles = particles.size();
-  if (particles.empty()) return m;
-  double mass = 0, volume = 0;
-  for (int p : particles) {
-    mass += L.particles.mass[p];
-    volume += L.particles.volume[p];
-  }
-  m.density = mass / volume;
-  // Unit strains J = xx yy zz yz xz xy (tensor components: eps_yz = eps_zy = 1/2 for J = yz).
-  static const int ia[6] = {0, 1, 2, 1, 0, 0}, ib[6] = {0, 1, 2, 2, 2, 1};
-  for (int J = 0; J < 6; ++J) {
-    std::array<double, 9> G{};
-    if (J < 3) {
-      G[3 * ia[J] + ib[J]] = 1.0;
-    } else {
-      G[3 * ia[J] + ib[J]] = 0.5;
-      G[3 * ib[J] + ia[J]] = 0.5;
-    }
-    const SymTensor s = bond_virial_stress(L, affine_bond_forces(L, G, threads), particles);
-    for (int I = 0; I < 6; ++I)
-      m.C[I][J] = s[I];
-  }
+namespace {
+
+// Isotropic constants of a measured 6x6 stiffness (the header's formulas).
+void isotropic_part(MeasuredElasticity& m) {
   double Ciijj = 0, Cijij = 0;
   for (int I = 0; I < 3; ++I)
     for (int J = 0; J < 3; ++J)
@@ -94,7 +73,55 @@ MeasuredElasticity measure_elasticity(const Lattice& L, const std::vector<int>& 
   m.E = m.mu * (3.0 * m.lambda + 2.0 * m.mu) / (m.lambda + m.mu);
   m.nu = m.lambda / (2.0 * (m.lambda + m.mu));
   m.M_zz = m.C[2][2];
-  return m;
+}
+
+} // namespace
+
+std::vector<MeasuredElasticity>
+measure_elasticity(const Lattice& L, const std::vector<std::vector<int>>& particle_sets,
+                   int threads) {
+  std::vector<MeasuredElasticity> out(particle_sets.size());
+  bool any = false;
+  for (std::size_t k = 0; k < particle_sets.size(); ++k) {
+    const auto& particles = particle_sets[k];
+    MeasuredElasticity& m = out[k];
+    m.particles = particles.size();
+    if (particles.empty()) continue;
+    any = true;
+    double mass = 0, volume = 0;
+    for (int p : particles) {
+      mass += L.particles.mass[p];
+      volume += L.particles.volume[p];
+    }
+    m.density = mass / volume;
+  }
+  if (!any) return out;
+  // Unit strains J = xx yy zz yz xz xy (tensor components: eps_yz = eps_zy = 1/2 for J = yz).
+  static const int ia[6] = {0, 1, 2, 1, 0, 0}, ib[6] = {0, 1, 2, 2, 2, 1};
+  for (int J = 0; J < 6; ++J) {
+    std::array<double, 9> G{};
+    if (J < 3) {
+      G[3 * ia[J] + ib[J]] = 1.0;
+    } else {
+      G[3 * ia[J] + ib[J]] = 0.5;
+      G[3 * ib[J] + ia[J]] = 0.5;
+    }
+    const BondForces f = affine_bond_forces(L, G, threads);
+    for (std::size_t k = 0; k < particle_sets.size(); ++k) {
+      if (particle_sets[k].empty()) continue;
+      const SymTensor s = bond_virial_stress(L, f, particle_sets[k]);
+      for (int I = 0; I < 6; ++I)
+        out[k].C[I][J] = s[I];
+    }
+  }
+  for (auto& m : out)
+    if (m.particles > 0) isotropic_part(m);
+  return out;
+}
+
+MeasuredElasticity measure_elasticity(const Lattice& L, const std::vector<int>& particles,
+                                      int threads) {
+  return measure_elasticity(L, std::vector<std::vector<int>>{particles}, threads).front();
 }
 
 std::vector<int> interior_particles(const Lattice& L, int body) {

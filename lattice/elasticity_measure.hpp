@@ -39,6 +39,11 @@ struct MeasuredElasticity {
 MeasuredElasticity measure_elasticity(const Lattice& lattice, const std::vector<int>& particles,
                                       int threads = 1);
 
+/// The same for several particle sets at once (the six affine force fields are computed once).
+std::vector<MeasuredElasticity>
+measure_elasticity(const Lattice& lattice, const std::vector<std::vector<int>>& particle_sets,
+                   int threads = 1);
+
 /// Particles of `body` (or of every body for body < 0) that are neither on the mesh surface nor
 /// bonded to a particle on it, and whose bonds all belong to that body (so interfaces and the
 /// surface layer are left out: surface particles have a larger local alpha, which softens the

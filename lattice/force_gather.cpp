@@ -94,19 +94,16 @@ void gather_bond_forces(ShearForm form, const Lattice& L, const BondForces& bf, 
 void add_multibody_shear_forces(const Lattice& L, const double* H, double* force, int threads) {
   const int* row = L.adjacency.row.data();
   const int* nbr = L.adjacency.neighbour.data();
-  const StencilScalar* g = L.stencil.grad.data();
+  const double* gsum = L.stencil.grad_sum.data();
   const StencilScalar* grev = L.stencil.grad_reverse.data();
   const long n = static_cast<long>(L.particle_count());
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (long p = 0; p < n; ++p) {
     const double* Hp = H + 6 * p;
-    // sum_k g_pk first: H_p sum_k g_pk needs one tensor-vector product.
-    double a0 = 0, a1 = 0, a2 = 0;
+    // H_p sum_k g_pk: one tensor-vector product with the precomputed sum.
+    const double a0 = gsum[3 * p], a1 = gsum[3 * p + 1], a2 = gsum[3 * p + 2];
     double F0 = 0, F1 = 0, F2 = 0;
     for (int q = row[p]; q < row[p + 1]; ++q) {
-      a0 += g[3 * q];
-      a1 += g[3 * q + 1];
-      a2 += g[3 * q + 2];
       const double* Hk = H + 6 * nbr[q];
       const StencilScalar* gk = grev + 3 * q; // g_kp
       F0 -= Hk[0] * gk[0] + Hk[5] * gk[1] + Hk[4] * gk[2];

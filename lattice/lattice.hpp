@@ -61,6 +61,7 @@ using StencilScalar = float;
 struct StrainStencil {
   std::vector<StencilScalar> grad;         // g_pk, 3 per adjacency entry, 1/m
   std::vector<StencilScalar> grad_reverse; // g_kp at entry (p -> k), i.e. grad of entry (k -> p)
+  std::vector<double> grad_sum;            // sum_k g_pk, 3 per particle (constant: reference)
   std::vector<int> rank_deficient;         // particles that got a pseudo-inverse
   double min_eigen_ratio = 1.0;            // smallest lambda_min / lambda_max of A_p over particles
 };

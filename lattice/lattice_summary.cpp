@@ -15,6 +15,7 @@ nlohmann::json describe_model(const Scene& scene, const SceneModel& m, int threa
   j["bonds"] = L.bond_count();
   j["mesh_nodes"] = m.build.mesh_nodes;
   j["tets"] = m.build.tets;
+  j["inverted_tets"] = m.build.inverted_tets;
   j["mean_bond_length_m"] = L.mean_bond_length();
   j["particle_size_m"] = scene.lattice.particle_size;
   j["alpha_mode"] = scene.lattice.alpha_mode;
@@ -34,6 +35,10 @@ nlohmann::json describe_model(const Scene& scene, const SceneModel& m, int threa
                    {"bodies", m.porous_bodies}};
   j["rollers"] = {{"surfaces", scene.roller_surfaces}, {"particles", m.rollers.size()}};
   nlohmann::json bodies = nlohmann::json::array();
+  std::vector<std::vector<int>> interiors;
+  for (std::size_t b = 0; b < L.body_names.size(); ++b)
+    interiors.push_back(interior_particles(L, static_cast<int>(b)));
+  const std::vector<MeasuredElasticity> measured = measure_elasticity(L, interiors, threads);
   for (std::size_t b = 0; b < L.body_names.size(); ++b) {
     const Body& body = scene.bodies[m.scene_body[b]];
     std::size_t particles = 0, bonds = 0;
@@ -43,8 +48,7 @@ nlohmann::json describe_model(const Scene& scene, const SceneModel& m, int threa
       bonds += bb == static_cast<int>(b);
     // Affine constants of the lattice; with "relaxed" alpha the springs are stiffened by
     // 1 / kappa_M, so the affine figure is divided by it to compare the relaxed one with the card.
-    MeasuredElasticity me =
-        measure_elasticity(L, interior_particles(L, static_cast<int>(b)), threads);
+    MeasuredElasticity me = measured[b];
     const double kappa = m.relaxation_kappa[b];
     me.E *= kappa;
     me.M_zz *= kappa;
@@ -96,6 +100,7 @@ nlohmann::json time_step_json(const Solver& s) {
           {"dt_initial_s", s.dt_initial()},
           {"dt_critical_bound_s", s.bound().dt_critical},
           {"omega_max_bound_rad_per_s", s.bound().omega_max},
+          {"critical_particle", s.bound().critical_particle},
           {"dt_safety", s.settings().dt_safety},
           {"bound", "Gershgorin row sums of M^-1 K (normal, shear coupling, contact candidates)"}};
 }

@@ -6,14 +6,6 @@
 
 namespace sb::lattice {
 
-bool is_known_law(const std::string& law) {
-  return law == "elastic" || law == "brittle" || law == "hydro" || law == "hydro_rate";
-}
-
-std::string known_laws() {
-  return "elastic, brittle, hydro, hydro_rate";
-}
-
 LawParameters resolve_law_parameters(const Body& body, const std::string& law, double d) {
   if (!is_known_law(law))
     throw InputError(fmt::format("bodies.{}.lattice_law = '{}': expected one of {}", body.name, law,

@@ -23,7 +23,7 @@ struct LawParameters {
   double rate_alpha = 0.0; // Eq. 21-22: rate coefficient alpha
 };
 
-/// The laws a body may name in lattice_law.
+/// The laws a body may name in lattice_law (defined with the law table, law_registry.cpp).
 bool is_known_law(const std::string& law);
 std::string known_laws(); // "elastic, brittle, hydro, hydro_rate"
 

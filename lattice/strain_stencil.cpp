@@ -11,6 +11,7 @@ StrainStencil build_strain_stencil(const Particles& particles, const Adjacency& 
   const auto& X = particles.position;
   StrainStencil s;
   s.grad.assign(3 * adjacency.neighbour.size(), 0.0);
+  s.grad_sum.assign(3 * n, 0.0);
   for (std::size_t p = 0; p < n; ++p) {
     const int b = adjacency.row[p], e = adjacency.row[p + 1];
     Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
@@ -40,8 +41,10 @@ StrainStencil build_strain_stencil(const Particles& particles, const Adjacency& 
       const Eigen::Vector3d d(X[3 * k] - X[3 * p], X[3 * k + 1] - X[3 * p + 1],
                               X[3 * k + 2] - X[3 * p + 2]);
       const Eigen::Vector3d g = Ainv * d;
-      for (int a = 0; a < 3; ++a)
+      for (int a = 0; a < 3; ++a) {
         s.grad[3 * q + a] = static_cast<StencilScalar>(g(a));
+        s.grad_sum[3 * p + a] += s.grad[3 * q + a]; // the stored (rounded) gradients' sum
+      }
     }
   }
   // The reverse gradients stored next to the forward ones: the conservative shear force needs

@@ -44,7 +44,6 @@ public:
   /// next rebuild (each slave touches at most one face at a time; see add_to_bound).
   const std::vector<double>& stiffness_bound() const { return bound_; }
 
-  std::size_t candidates() const { return cand_face_.size(); }
   std::size_t rebuilds() const { return rebuilds_; }
   double depth() const { return depth_; }
   double skin() const { return skin_; }
