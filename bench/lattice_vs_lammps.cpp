@@ -72,8 +72,7 @@ LatticeBytes lattice_bytes(const Lattice& L) {
   const auto& A = L.adjacency;
   return {bytes(P.position) + bytes(P.mass) + bytes(P.volume) + bytes(P.body) + bytes(P.component) +
               bytes(P.mesh_node) + bytes(P.on_surface),
-          bytes(B.i) + bytes(B.j) + bytes(B.normal) + bytes(B.length) + bytes(B.kn) + bytes(B.ks) +
-              bytes(B.body) + bytes(B.geometry),
+          bytes(B.i) + bytes(B.j) + bytes(B.kn) + bytes(B.ks) + bytes(B.body) + bytes(B.geometry),
           bytes(A.row) + bytes(A.neighbour) + bytes(A.bond) + bytes(A.reverse) + bytes(A.side),
           bytes(L.stencil.grad) + bytes(L.stencil.grad_reverse) + bytes(L.stencil.rank_deficient),
           bytes(L.boundary.vertex) + bytes(L.boundary.normal)};
@@ -180,9 +179,8 @@ int main(int argc, char** argv) {
   const int c1 = (axis + 1) % 3, c2 = (axis + 2) % 3;
   const double kw = 2 * M_PI / check_wavelength;
   double lmax = 0;
-  for (double l : L.bonds.length) {
-    lmax = std::max(lmax, l);
-  }
+  for (std::size_t b = 0; b < L.bond_count(); ++b)
+    lmax = std::max(lmax, L.bonds.length(b));
   std::printf("case %s\nlattice: %zu particles, %zu bonds (%.2f per particle), dt %.6g s, %ld "
               "steps (%.4g us), one thread\n",
               case_file.string().c_str(), n, nb, 2.0 * nb / n, dt, steps, steps * dt * 1e6);
@@ -208,7 +206,7 @@ int main(int argc, char** argv) {
       std::fprintf(f, "%.17g %.17g %slo %shi\n", lo[a] - pad, hi[a] + pad, ax[a], ax[a]);
     std::fprintf(f, "\nBond Coeffs # harmonic: K = k_n/2, r0 = l\n\n");
     for (std::size_t b = 0; b < nb; ++b)
-      std::fprintf(f, "%zu %.17g %.17g\n", b + 1, 0.5 * L.bonds.kn[b], L.bonds.length[b]);
+      std::fprintf(f, "%zu %.17g %.17g\n", b + 1, 0.5 * L.bonds.kn[b], L.bonds.length(b));
     std::fprintf(f, "\nAtoms # hybrid\n\n");
     const auto& X = L.particles.position;
     for (std::size_t p = 0; p < n; ++p)

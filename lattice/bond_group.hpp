@@ -67,8 +67,8 @@ protected:
 inline BondDeformation bond_deformation(const BondSweepInput& in, std::size_t b, double* s) {
   const Bonds& B = *in.bonds;
   const int i = B.i[b], j = B.j[b];
-  const double* n = &B.normal[3 * b];
-  shear_deformation(in.strain + 6 * i, in.strain + 6 * j, n, B.length[b], s);
+  const double* n = B.normal(b);
+  shear_deformation(in.strain + 6 * i, in.strain + 6 * j, n, B.length(b), s);
   BondDeformation d;
   d.delta = normal_deformation(in.u, i, j, n);
   d.shear_norm = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
@@ -98,7 +98,7 @@ inline int omp_thread() {
 inline BondDeformation normal_only_deformation(const BondSweepInput& in, std::size_t b) {
   const Bonds& B = *in.bonds;
   BondDeformation d;
-  d.delta = normal_deformation(in.u, B.i[b], B.j[b], &B.normal[3 * b]);
+  d.delta = normal_deformation(in.u, B.i[b], B.j[b], B.normal(b));
   d.kn = B.kn[b];
   d.ks = 0.0;
   d.time = in.time;

@@ -14,10 +14,10 @@ SymTensor bond_virial_stress(const Lattice& L, const BondForces& f,
     volume += L.particles.volume[p];
     for (int q = A.row[p]; q < A.row[p + 1]; ++q) {
       const int b = A.bond[q];
-      const double* n = &L.bonds.normal[3 * b];
+      const double* n = L.bonds.normal(b);
       const double* fs = f.fs(b);
       const double F[3] = {f.fn(b) * n[0] + fs[0], f.fn(b) * n[1] + fs[1], f.fn(b) * n[2] + fs[2]};
-      const double h = 0.5 * L.bonds.length[b];
+      const double h = 0.5 * L.bonds.length(b);
       s[0] += h * F[0] * n[0];
       s[1] += h * F[1] * n[1];
       s[2] += h * F[2] * n[2];

@@ -29,13 +29,13 @@ struct Particles {
 
 struct Bonds {
   std::vector<int> i, j;        // particles, i < j
-  std::vector<double> normal;   // unit vector from i to j in the reference configuration, 3 each
-  std::vector<double> length;   // reference length l, m
+  std::vector<double> geometry; // per bond n (unit vector from i to j, reference) and length l, m
   std::vector<double> kn, ks;   // normal and shear spring stiffness (Eq. 5-6), N/m
   std::vector<int> body;        // body whose law governs the bond
-  std::vector<double> geometry; // n and l packed, 4 per bond, for the gathers (finalize_topology)
 
   std::size_t size() const { return i.size(); }
+  const double* normal(std::size_t b) const { return &geometry[4 * b]; }
+  double length(std::size_t b) const { return geometry[4 * b + 3]; }
 };
 
 /// Bonded neighbours of every particle in CSR form (each bond appears twice, once per end).

@@ -171,8 +171,8 @@ Lattice build_lattice(const Mesh& mesh, const std::vector<BodyElastic>& bodies, 
     B.i.push_back(i);
     B.j.push_back(j);
     for (int a = 0; a < 3; ++a)
-      B.normal.push_back(d[a] / l);
-    B.length.push_back(l);
+      B.geometry.push_back(d[a] / l);
+    B.geometry.push_back(l);
     B.body.push_back(
         static_cast<int>(std::max_element(share.begin(), share.end()) - share.begin()));
     double total = 0;
@@ -188,7 +188,7 @@ Lattice build_lattice(const Mesh& mesh, const std::vector<BodyElastic>& bodies, 
   std::vector<double> alpha_particle(n, 0.0);
   std::vector<double> body_l2(nbody, 0.0);
   for (std::size_t b = 0; b < nb; ++b) {
-    const double l2 = B.length[b] * B.length[b];
+    const double l2 = B.length(b) * B.length(b);
     alpha_particle[B.i[b]] += 0.5 * l2;
     alpha_particle[B.j[b]] += 0.5 * l2;
     body_l2[B.body[b]] += l2;

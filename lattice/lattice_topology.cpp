@@ -20,8 +20,7 @@ std::vector<T> gather(const std::vector<T>& v, const std::vector<int>& order, in
 void apply_bond_order(Bonds& b, const std::vector<int>& order) {
   b.i = gather(b.i, order, 1);
   b.j = gather(b.j, order, 1);
-  b.normal = gather(b.normal, order, 3);
-  b.length = gather(b.length, order, 1);
+  b.geometry = gather(b.geometry, order, 4);
   b.kn = gather(b.kn, order, 1);
   b.ks = gather(b.ks, order, 1);
   b.body = gather(b.body, order, 1);
@@ -58,9 +57,11 @@ int find_root(std::vector<int>& parent, int a) {
 } // namespace
 
 double Lattice::mean_bond_length() const {
-  if (bonds.length.empty()) return 0.0;
-  return std::accumulate(bonds.length.begin(), bonds.length.end(), 0.0) /
-         static_cast<double>(bonds.length.size());
+  if (bonds.size() == 0) return 0.0;
+  double sum = 0;
+  for (std::size_t b = 0; b < bonds.size(); ++b)
+    sum += bonds.length(b);
+  return sum / static_cast<double>(bonds.size());
 }
 
 void permute_particles(Lattice& L, const std::vector<int>& order) {
@@ -79,7 +80,7 @@ void finalize_topology(Lattice& L) {
     if (B.i[b] > B.j[b]) {
       std::swap(B.i[b], B.j[b]);
       for (int a = 0; a < 3; ++a)
-        B.normal[3 * b + a] = -B.normal[3 * b + a];
+        B.geometry[4 * b + a] = -B.geometry[4 * b + a];
     }
   std::vector<int> order(nb);
   std::iota(order.begin(), order.end(), 0);
@@ -131,12 +132,6 @@ void finalize_topology(Lattice& L) {
   for (std::size_t p = 0; p < n; ++p)
     for (int q = A.row[p]; q < A.row[p + 1]; ++q)
       A.side[q] = B.i[A.bond[q]] == static_cast<int>(p) ? 1 : -1;
-  B.geometry.resize(4 * nb);
-  for (std::size_t b = 0; b < nb; ++b) {
-    for (int a = 0; a < 3; ++a)
-      B.geometry[4 * b + a] = B.normal[3 * b + a];
-    B.geometry[4 * b + 3] = B.length[b];
-  }
   A.reverse.assign(2 * nb, -1);
   for (std::size_t p = 0; p < n; ++p)
     for (int q = A.row[p]; q < A.row[p + 1]; ++q) {

@@ -37,7 +37,7 @@ std::vector<double> bonded_stiffness_bound(const Lattice& L, ShearForm form,
   std::vector<int> support;
   std::vector<Block> blocks;
   for (std::size_t b = 0; b < B.size(); ++b) {
-    const double* nb = &B.normal[3 * b];
+    const double* nb = B.normal(b);
     const double t = tangent_factor.empty() ? 1.0 : tangent_factor[B.body[b]];
     const double n1 = std::abs(nb[0]) + std::abs(nb[1]) + std::abs(nb[2]);
     for (int a = 0; a < 3; ++a) {
@@ -62,7 +62,7 @@ std::vector<double> bonded_stiffness_bound(const Lattice& L, ShearForm form,
     };
     for (int end : {B.i[b], B.j[b]})
       for (int q = A.row[end]; q < A.row[end + 1]; ++q) {
-        const Block blk = strain_block(g + 3 * q, nb, B.length[b]);
+        const Block blk = strain_block(g + 3 * q, nb, B.length(b));
         add(A.neighbour[q], blk, 1.0);
         add(end, blk, -1.0);
       }
