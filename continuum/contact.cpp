@@ -82,7 +82,6 @@ void NodePairContact::build(const NodeTable& table, const dealii::Mapping<3>& ma
     if (!n.flyer) targets[key(n.x, n.y)].push_back(&n);
 
   const auto& owned = dof_handler.locally_owned_dofs();
-  min_gap_ = std::numeric_limits<double>::infinity();
   reduced_mass_ = 0;
   for (const auto& f : all) {
     if (!f.flyer) continue;
@@ -115,7 +114,6 @@ void NodePairContact::build(const NodeTable& table, const dealii::Mapping<3>& ma
     reduced_mass_ += f.mass * best->mass / (f.mass + best->mass);
     p.flyer_owned = owned.is_element(p.flyer_dof);
     p.target_owned = owned.is_element(p.target_dof);
-    min_gap_ = std::min(min_gap_, p.gap0);
     pairs_.push_back(p);
   }
   if (pairs_.empty())

@@ -53,7 +53,6 @@ public:
   Work add_forces(const Vector& u, const Vector& v, Vector& r, double dt, double h) const;
 
   std::size_t n_pairs() const { return pairs_.size(); }
-  double initial_gap() const { return min_gap_; }
   /// Sum of the pairs' reduced masses, kg: 1/2 (this) v^2 is the energy a uniform impact at v
   /// loses in the node collisions.
   double reduced_mass() const { return reduced_mass_; }
@@ -66,7 +65,7 @@ private:
     bool flyer_owned = false, target_owned = false;
   };
   std::vector<Pair> pairs_; // all pairs, the same list on every rank
-  double min_gap_ = 0, reduced_mass_ = 0;
+  double reduced_mass_ = 0;
   MPI_Comm comm_ = MPI_COMM_SELF;
   mutable std::vector<double> buffer_;
 };

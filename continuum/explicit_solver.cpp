@@ -40,8 +40,9 @@ public:
         fe_(dealii::FE_Q<3>(dealii::QGaussLobatto<1>(degree + 1)), 3) {}
 
   void setup(const sb::Mesh& mesh) override;
-  NodePairContact::Work apply(const Vector& u, const Vector& v, Vector& r,
-                              const ForceOptions& opt) override;
+  /// r = f_contact - f_int(u, v) (contact from u, v, opt.dt, opt.velocity_step); returns the
+  /// work of the contact forces over the step.
+  NodePairContact::Work apply(const Vector& u, const Vector& v, Vector& r, const ForceOptions& opt);
   void internal_force(const Vector& u, const Vector& v, Vector& f,
                       const ForceOptions& opt) override {
     op_.apply(u, v, f, opt);
@@ -53,9 +54,7 @@ public:
   const dealii::Mapping<3>& mapping() const override { return mapping_; }
   MaterialModel& model() override { return model_; }
   void initialize_vector(Vector& v) const override { op_.initialize_dof_vector(v); }
-  const Vector& lumped_mass() const override { return mass_; }
   double dt() const override { return dt_; }
-  double stable_dt() const override { return stable_dt_; }
   const std::vector<EnergyRow>& energy_history() const override { return energy_; }
   std::size_t memory_bytes() const override {
     return op_.matrix_free().memory_consumption() + model_.state_bytes();
@@ -390,7 +389,8 @@ template <int degree> sb::MethodResult ExplicitSolver<degree>::run() {
     const bool gauge_step = !record.names.empty() && t + dt > next_out * (1 - 1e-12);
     const bool snap_step = snap > 0 && t >= snaps * snap - 1e-9 * dt;
     const bool last = n >= n_steps;
-    const bool energy_step = n == 0 || last || (opt_.energy_every > 0 && n % opt_.energy_every == 0);
+    const bool energy_step =
+        n == 0 || last || (opt_.energy_every > 0 && n % opt_.energy_every == 0);
     ForceOptions fo;
     fo.time = t;
     fo.dt = dt;

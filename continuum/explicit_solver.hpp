@@ -57,10 +57,6 @@ public:
   using Vector = dealii::LinearAlgebra::distributed::Vector<double>;
   virtual ~Solver() = default;
   virtual void setup(const sb::Mesh& mesh) = 0;
-  /// r = f_contact - f_int(u, v) (contact from u, v, opt.dt, opt.velocity_step); returns the
-  /// work of the contact forces over the step.
-  virtual NodePairContact::Work apply(const Vector& u, const Vector& v, Vector& r,
-                                      const ForceOptions& opt) = 0;
   /// Internal force only (matrix-free), f = f_int(u, v).
   virtual void internal_force(const Vector& u, const Vector& v, Vector& f,
                               const ForceOptions& opt) = 0;
@@ -70,9 +66,7 @@ public:
   virtual const dealii::Mapping<3>& mapping() const = 0;
   virtual MaterialModel& model() = 0;
   virtual void initialize_vector(Vector& v) const = 0;
-  virtual const Vector& lumped_mass() const = 0;
   virtual double dt() const = 0;
-  virtual double stable_dt() const = 0;
   virtual const std::vector<EnergyRow>& energy_history() const = 0;
   virtual std::size_t memory_bytes() const = 0; // matrix-free operator data + law states
 };

@@ -48,7 +48,6 @@ struct Lame {
   static Lame from(double E, double nu) {
     return {E * nu / ((1 + nu) * (1 - 2 * nu)), E / (2 * (1 + nu))};
   }
-  double bulk() const { return lambda + 2.0 * mu / 3.0; }
   double constrained() const { return lambda + 2.0 * mu; } // P-wave modulus M
 };
 

@@ -10,7 +10,6 @@ namespace sb::continuum {
 void MaterialModel::build(const sb::Scene& scene, const std::vector<std::string>& mesh_body_names,
                           const dealii::Triangulation<3>& tria, unsigned int degree,
                           unsigned int n_q) {
-  n_q_ = n_q;
   viscosity_ = {scene.continuum.viscosity, scene.continuum.viscosity_linear,
                 scene.continuum.viscosity_quadratic};
   LawContext ctx;

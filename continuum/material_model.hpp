@@ -73,7 +73,6 @@ public:
   std::vector<BodyMaterial>& bodies() { return bodies_; }
   const std::vector<BodyMaterial>& bodies() const { return bodies_; }
   const ViscositySettings& viscosity() const { return viscosity_; }
-  unsigned int n_q() const { return n_q_; }
 
   /// Index of the first state of this cell in its body's state array (active cell index).
   unsigned int state_offset(unsigned int cell) const { return state_offset_[cell]; }
@@ -98,7 +97,6 @@ public:
 private:
   std::vector<BodyMaterial> bodies_;
   ViscositySettings viscosity_;
-  unsigned int n_q_ = 0;
   std::vector<unsigned int> state_offset_;
   std::vector<double> cell_length_;
   std::vector<int> record_slot_;
