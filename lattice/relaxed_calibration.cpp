@@ -3,13 +3,13 @@
 #include "lattice/elastic_operator.hpp"
 #include "lattice/lattice_build.hpp"
 #include "lattice/static_relaxation.hpp"
+#include "workbench/atomic_file.hpp"
 #include "workbench/error.hpp"
 #include "workbench/geometry.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>
 #include <fstream>
-#include <random>
 
 namespace sb::lattice {
 namespace {
@@ -57,11 +57,7 @@ Mesh calibration_cube_mesh(double d, const std::filesystem::path& cache_dir, dou
   {
     std::ifstream in(geo);
     const std::string have((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (have != kCubeGeo) {
-      const auto tmp = geo.string() + fmt::format(".tmp{}", std::random_device{}());
-      std::ofstream(tmp) << kCubeGeo;
-      std::filesystem::rename(tmp, geo);
-    }
+    if (have != kCubeGeo) write_file_atomically(geo, std::string(kCubeGeo));
   }
   return generate_mesh(geo, {{"side", cells * d * 1e3}}, d, MeshKind::tetrahedral, cache_dir);
 }

@@ -25,19 +25,6 @@ std::vector<double> GaugeRecord::column(const std::string& name) const {
   return stress.at(gauge_index(name));
 }
 
-void write_file_atomically(const std::filesystem::path& file, const std::string& text) {
-  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
-  const auto tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(fmt::format("{}: cannot open for writing", tmp));
-    out << text;
-    out.flush();
-    if (!out) throw InputError(fmt::format("{}: write failed", tmp));
-  }
-  std::filesystem::rename(tmp, file);
-}
-
 static std::string header_line(const std::vector<std::string>& names) {
   std::string h = "time_s";
   for (const auto& n : names)

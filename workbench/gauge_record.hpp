@@ -3,6 +3,7 @@
 // positive.
 #pragma once
 
+#include "workbench/atomic_file.hpp"
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -35,8 +36,5 @@ public:
 private:
   std::ofstream out_;
 };
-
-/// Writes `text` to `file` atomically (temporary file in the same folder, then rename).
-void write_file_atomically(const std::filesystem::path& file, const std::string& text);
 
 } // namespace sb

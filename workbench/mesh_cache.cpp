@@ -3,11 +3,12 @@
 //   strings as uint64 length + bytes, in the order written by write_mesh_cache below.
 #include "workbench/mesh_cache.hpp"
 
+#include "workbench/atomic_file.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
-#include <random>
 #include <sstream>
 #include <system_error>
 #include <type_traits>
@@ -126,13 +127,8 @@ std::optional<Mesh> read_mesh_cache(const std::filesystem::path& file) {
 }
 
 void write_mesh_cache(const std::filesystem::path& file, const Mesh& mesh) {
-  std::filesystem::create_directories(file.parent_path());
-  // A unique temporary name: several processes may mesh the same scene at once.
-  std::random_device device;
-  const auto tmp = file.string() + ".tmp" + std::to_string(device());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::system_error(errno, std::generic_category(), "cannot write " + tmp);
+  // Atomic with a unique temporary name: several processes may mesh the same scene at once.
+  write_file_atomically(file, [&](std::ostream& out) {
     out.write(kMagic, 8);
     Writer w(out);
     w.pod(std::int32_t(mesh.kind == MeshKind::tetrahedral ? 0 : 1));
@@ -150,10 +146,7 @@ void write_mesh_cache(const std::filesystem::path& file, const Mesh& mesh) {
       w.pod(p.normal);
       w.pod(p.extent_radius);
     }
-    out.flush();
-    if (!out) throw std::system_error(errno, std::generic_category(), "cannot write " + tmp);
-  }
-  std::filesystem::rename(tmp, file);
+  });
 }
 
 } // namespace sb

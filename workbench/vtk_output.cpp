@@ -1,6 +1,7 @@
 // VTU / PVD writing with VTK 9 (vtkXMLUnstructuredGridWriter, binary appended, zlib).
 #include "workbench/vtk_output.hpp"
 
+#include "workbench/atomic_file.hpp"
 #include "workbench/error.hpp"
 
 #include <vtkCellArray.h>
@@ -18,31 +19,10 @@
 
 #include <cstdio>
 #include <fstream>
-#include <random>
 #include <system_error>
 
 namespace sb {
 namespace {
-
-std::filesystem::path temporary_next_to(const std::filesystem::path& file) {
-  std::random_device device;
-  return file.string() + ".tmp" + std::to_string(device());
-}
-
-void prepare_folder(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), ec);
-  if (ec) throw InputError(file.string() + ": cannot create its folder: " + ec.message());
-}
-
-void commit(const std::filesystem::path& tmp, const std::filesystem::path& file) {
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError(file.string() + ": cannot write: " + ec.message());
-  }
-}
 
 vtkNew<vtkPoints> make_points(const std::vector<Vec3>& xs) {
   vtkNew<vtkPoints> points;
@@ -70,7 +50,6 @@ void add_fields(vtkDataSetAttributes* data, const std::vector<VtkField>& fields,
 }
 
 void write_grid(vtkUnstructuredGrid* grid, const std::filesystem::path& file) {
-  prepare_folder(file);
   const auto tmp = temporary_next_to(file);
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
   writer->SetInputData(grid);
@@ -82,7 +61,7 @@ void write_grid(vtkUnstructuredGrid* grid, const std::filesystem::path& file) {
     std::filesystem::remove(tmp, ec);
     throw InputError(file.string() + ": cannot write the VTU file");
   }
-  commit(tmp, file);
+  commit_temporary(tmp, file);
 }
 
 } // namespace
@@ -128,7 +107,6 @@ void write_points_vtu(const std::filesystem::path& file, const std::vector<Vec3>
 
 void write_pvd(const std::filesystem::path& file,
                const std::vector<std::pair<double, std::string>>& snapshots) {
-  prepare_folder(file);
   const auto tmp = temporary_next_to(file);
   {
     std::ofstream out(tmp);
@@ -162,7 +140,7 @@ void write_pvd(const std::filesystem::path& file,
       throw InputError(file.string() + ": cannot write the PVD file");
     }
   }
-  commit(tmp, file);
+  commit_temporary(tmp, file);
 }
 
 } // namespace sb

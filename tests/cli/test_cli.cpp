@@ -122,10 +122,13 @@ TEST(Cli, AnalyticMatchesHandValues) {
   ASSERT_EQ(rec.names, (std::vector<std::string>{"gauge1", "gauge2"}));
   const auto& t = rec.time;
   for (size_t k = 0; k < t.size(); ++k) {
-    if (t[k] < t_imp + 2e-3 / 4072.0 - 1e-9) EXPECT_EQ(rec.stress[0][k], 0.0);
+    if (t[k] < t_imp + 2e-3 / 4072.0 - 1e-9) {
+      EXPECT_EQ(rec.stress[0][k], 0.0);
+    }
     if (t[k] > t_imp + 2e-3 / 4072.0 + 1e-9 &&
-        t[k] < g["gauge1"]["plateau_until_s"].get<double>() - 1e-9)
+        t[k] < g["gauge1"]["plateau_until_s"].get<double>() - 1e-9) {
       EXPECT_NEAR(rec.stress[0][k], g["gauge1"]["plateau_Pa"].get<double>(), 1.0);
+    }
   }
   // Rows at most 10 ns apart (the output contract).
   for (size_t k = 1; k < t.size(); ++k)
