@@ -64,14 +64,8 @@ int main(int argc, char** argv) {
     for (int g = 0; g < 2; ++g) {
       const double exact = ref.gauges[g].plateau_stress;
       plateau_err[g] = fig["gauges"][r.gauges.names[g]]["plateau_Pa"].get<double>() / exact - 1;
-      // History error over the span where the exact solution holds.
-      std::vector<double> rt, rs;
-      for (std::size_t k = 0; k < ref.record.time.size(); ++k)
-        if (ref.record.time[k] <= ref.valid_until) {
-          rt.push_back(ref.record.time[k]);
-          rs.push_back(ref.record.stress[g][k]);
-        }
-      hist_err[g] = sb::relative_l2_error(r.gauges.time, r.gauges.stress[g], rt, rs);
+      // History error over the span where the exact solution holds (ref.record ends there).
+      hist_err[g] = sb::history_errors(ref.record, r.gauges).at(r.gauges.names[g]);
     }
     const double c_L = ref.layers[1].longitudinal_speed;
     const double speed = fig["between_gauges"][0]["wave_speed_m_per_s"].get<double>() / c_L - 1;

@@ -113,7 +113,7 @@ nlohmann::json differences(const nlohmann::json& summary) {
 
 std::string comparison_table(const nlohmann::json& summary) {
   const auto src = sources(summary);
-  const auto d = differences(summary);
+  const auto d = summary.contains("differences") ? summary["differences"] : differences(summary);
   const auto pairs = pairs_of(src);
   std::string s = fmt::format("{:<8} {:<18}", "gauge", "quantity");
   for (const auto& name : src)

@@ -6,7 +6,9 @@
 #include <cmath>
 
 namespace sb {
+namespace {
 
+// Linear interpolation of (time, value) at t, clamped at the ends.
 double interpolate(const std::vector<double>& time, const std::vector<double>& value, double t) {
   if (time.empty()) throw InputError("interpolate: empty signal");
   if (t <= time.front()) return value.front();
@@ -16,6 +18,8 @@ double interpolate(const std::vector<double>& time, const std::vector<double>& v
   const double w = (t - time[k - 1]) / (time[k] - time[k - 1]);
   return (1 - w) * value[k - 1] + w * value[k];
 }
+
+} // namespace
 
 double relative_l2_error(const std::vector<double>& time, const std::vector<double>& signal,
                          const std::vector<double>& ref_time, const std::vector<double>& ref) {
@@ -33,6 +37,21 @@ double relative_l2_error(const std::vector<double>& time, const std::vector<doub
   if (used == 0) throw InputError("relative_l2_error: the signal and the reference do not overlap");
   if (den == 0) throw InputError("relative_l2_error: the reference is zero");
   return std::sqrt(num / den);
+}
+
+std::map<std::string, double> history_errors(const GaugeRecord& exact, const GaugeRecord& record) {
+  std::map<std::string, double> out;
+  for (std::size_t g = 0; g < exact.names.size(); ++g) {
+    const auto m = std::find(record.names.begin(), record.names.end(), exact.names[g]);
+    if (m == record.names.end()) continue;
+    try {
+      const auto& signal = record.stress[static_cast<std::size_t>(m - record.names.begin())];
+      out[exact.names[g]] = relative_l2_error(record.time, signal, exact.time, exact.stress[g]);
+    } catch (const InputError&) {
+      // no overlap or a zero reference: no figure
+    }
+  }
+  return out;
 }
 
 } // namespace sb

@@ -2,6 +2,10 @@
 // relative L2 over the reference's time span, the method's signal interpolated linearly.
 #pragma once
 
+#include "workbench/gauge_record.hpp"
+
+#include <map>
+#include <string>
 #include <vector>
 
 namespace sb {
@@ -12,7 +16,8 @@ namespace sb {
 double relative_l2_error(const std::vector<double>& time, const std::vector<double>& signal,
                          const std::vector<double>& ref_time, const std::vector<double>& ref);
 
-/// Linear interpolation of (time, value) at t, clamped at the ends.
-double interpolate(const std::vector<double>& time, const std::vector<double>& value, double t);
+/// relative_l2_error of every gauge of `exact` that `record` also has, by gauge name. A gauge the
+/// record lacks, or one without overlap, gets no entry (no figure rather than a made-up one).
+std::map<std::string, double> history_errors(const GaugeRecord& exact, const GaugeRecord& record);
 
 } // namespace sb

@@ -159,9 +159,7 @@ void write_compare_report(const fs::path& dir, const nlohmann::json& summary,
   body += "</table>\n";
 
   // Differences.
-  const nlohmann::json d = differences(summary);
-  nlohmann::json with_d = summary;
-  with_d["differences"] = d;
+  const nlohmann::json& d = summary.at("differences");
   body +=
       "<h2>Differences (a &minus; b, and % of b)</h2>\n<table><tr><th>gauge</th><th>quantity</th>"
       "<th>pair</th><th>a &minus; b</th><th>%</th></tr>\n";
@@ -170,7 +168,8 @@ void write_compare_report(const fs::path& dir, const nlohmann::json& summary,
       for (const auto& [pair, unused] : pairs.items()) {
         const std::string base = "/differences/gauges/" + g + "/" + q + "/" + pair;
         body += "<tr><td>" + g + "</td><td>" + q + "</td><td>" + pair + "</td>" +
-                html_number(with_d, base + "/abs") + html_number(with_d, base + "/pct") + "</tr>\n";
+                html_number(summary, base + "/abs") + html_number(summary, base + "/pct") +
+                "</tr>\n";
       }
   body += "</table>\n";
 

@@ -20,6 +20,7 @@ struct ReportSource {
 };
 
 /// Plots (PNG + SVG under dir/plots/) and dir/report.html for one scene run by several methods.
+/// `summary` is summary.json with its "differences" (compare.hpp) filled in.
 void write_compare_report(const std::filesystem::path& dir, const nlohmann::json& summary,
                           const std::vector<ReportSource>& sources);
 

@@ -47,13 +47,8 @@ BarResult run_bar(double d_mm, const std::string& alpha) {
     b.plateau_error[g] = fig["gauges"][r.gauges.names[g]]["plateau_Pa"].get<double>() /
                              ref.gauges[g].plateau_stress -
                          1;
-    std::vector<double> rt, rs;
-    for (std::size_t k = 0; k < ref.record.time.size(); ++k)
-      if (ref.record.time[k] <= ref.valid_until) {
-        rt.push_back(ref.record.time[k]);
-        rs.push_back(ref.record.stress[g][k]);
-      }
-    b.history_error[g] = relative_l2_error(r.gauges.time, r.gauges.stress[g], rt, rs);
+    // ref.record ends where the exact solution stops holding (valid_until).
+    b.history_error[g] = history_errors(ref.record, r.gauges).at(r.gauges.names[g]);
   }
   b.speed_error = fig["between_gauges"][0]["wave_speed_m_per_s"].get<double>() /
                       ref.layers[1].longitudinal_speed -

@@ -24,27 +24,11 @@ namespace {
 
 constexpr double kExactInterval = 1e-9; // s, rows of the exact history
 
-std::string method_names() {
-  std::string s;
-  for (const auto& [name, m] : methods())
-    s += (s.empty() ? "" : " | ") + name;
-  return s.empty() ? "(none built)" : s;
-}
-
-const MethodEntry& method_entry(const std::string& name) {
-  const auto& t = methods();
-  const auto it = t.find(name);
-  if (it == t.end())
-    throw InputError(fmt::format("--method '{}': expected {}", name, method_names()));
-  return it->second;
-}
-
-Mesh method_mesh(const Scene& s, const std::string& kind, const fs::path& cache) {
-  return kind == "tetrahedral"
-             ? generate_mesh(s.geometry, s.geometry_parameters, s.lattice.particle_size,
-                             MeshKind::tetrahedral, cache)
-             : generate_mesh(s.geometry, s.geometry_parameters, s.continuum.mesh_size,
-                             MeshKind::hexahedral, cache);
+// The mesh a method of this kind gets: tets at the particle size, hexes at the mesh size.
+Mesh method_mesh(const Scene& s, MeshKind kind, const fs::path& cache) {
+  const double size =
+      kind == MeshKind::tetrahedral ? s.lattice.particle_size : s.continuum.mesh_size;
+  return generate_mesh(s.geometry, s.geometry_parameters, size, kind, cache);
 }
 
 nlohmann::json exact_json(const Scene& s, const SceneReference& ref) {
@@ -65,21 +49,6 @@ nlohmann::json exact_json(const Scene& s, const SceneReference& ref) {
     j["shock_match"] = {{"up_m_per_s", ref.shock->up},
                         {"Us_m_per_s", ref.shock->Us},
                         {"stress_Pa", ref.shock->stress}};
-  return j;
-}
-
-// Relative L2 error of each gauge history against the exact one, over the span where the exact
-// one holds.
-nlohmann::json history_errors(const GaugeRecord& exact, const GaugeRecord& r) {
-  nlohmann::json j = nlohmann::json::object();
-  for (size_t g = 0; g < exact.names.size(); ++g) {
-    try {
-      const size_t m = r.gauge_index(exact.names[g]);
-      j[exact.names[g]] = relative_l2_error(r.time, r.stress[m], exact.time, exact.stress[g]);
-    } catch (const std::exception&) {
-      // a gauge the method did not record, or no overlap: no figure rather than a made-up one
-    }
-  }
   return j;
 }
 
@@ -124,7 +93,7 @@ int check(const Options& o) {
     fmt::print("  rollers on {}\n", r);
   for (const auto& [name, m] : methods())
     if (m.describe) fmt::print("{}", m.describe(s, o.cache_dir));
-  const Mesh hex = method_mesh(s, "hexahedral", o.cache_dir);
+  const Mesh hex = method_mesh(s, MeshKind::hexahedral, o.cache_dir);
   fmt::print("  continuum at h = {:.3f} mm: {} hexahedra, {} nodes\n", s.continuum.mesh_size * 1e3,
              hex.n_cells(), hex.nodes.size());
   fmt::print("  methods in this build: {}\n", method_names());
@@ -134,12 +103,10 @@ int check(const Options& o) {
 
 int mesh(const Options& o) {
   const Scene s = load_scene(o.case_file, o.overrides, o.cache_dir);
-  const std::string kind = o.method == "lattice"     ? "tetrahedral"
-                           : o.method == "continuum" ? "hexahedral"
-                                                     : "";
-  if (kind.empty())
+  if (o.method != "lattice" && o.method != "continuum")
     throw InputError(fmt::format("--method '{}': expected lattice | continuum", o.method));
-  const Mesh m = method_mesh(s, kind, o.cache_dir);
+  const Mesh m = method_mesh(
+      s, o.method == "lattice" ? MeshKind::tetrahedral : MeshKind::hexahedral, o.cache_dir);
   write_mesh_vtu(m, o.out);
   fmt::print("wrote {} ({} nodes, {} cells)\n", o.out.string(), m.nodes.size(), m.n_cells());
   return 0;
@@ -173,8 +140,8 @@ nlohmann::json run_methods(const Scene& s, const Options& o, const std::vector<s
     for (const auto& name : chosen)
       if (!method_entry(name).distributed)
         throw InputError(fmt::format("--method {}: started as {} MPI processes, but the {} runs "
-                                     "on one (run it without mpirun; distributed: continuum)",
-                                     name, launcher_size(), name));
+                                     "on one (run it without mpirun; distributed: {})",
+                                     name, launcher_size(), name, method_names(true)));
   const auto write_text = [&](const fs::path& file, const std::string& text) {
     if (writer) write_file_atomically(file, text);
   };
@@ -201,10 +168,9 @@ nlohmann::json run_methods(const Scene& s, const Options& o, const std::vector<s
     ctx.out_dir = o.out / name;
     ctx.cache_dir = o.cache_dir;
     ctx.threads = o.threads;
-    ctx.progress = !o.quiet;
+    ctx.progress = !o.quiet && writer;
     if (writer) fs::create_directories(ctx.out_dir);
-    ctx.progress = ctx.progress && writer;
-    if (!o.quiet && writer) fmt::print(stderr, "method {} of {}: {}\n", i + 1, chosen.size(), name);
+    if (ctx.progress) fmt::print(stderr, "method {} of {}: {}\n", i + 1, chosen.size(), name);
     const auto t0 = std::chrono::steady_clock::now();
     MethodResult r = method_entry(name).run(s, ctx);
     const double wall =
@@ -231,19 +197,6 @@ nlohmann::json run_methods(const Scene& s, const Options& o, const std::vector<s
   }
   write_text(o.out / "summary.json", summary.dump(2) + "\n");
   return summary;
-}
-
-std::vector<std::string> chosen_methods(const std::string& method) {
-  std::vector<std::string> chosen;
-  if (method == "all") {
-    for (const auto& [name, m] : methods())
-      chosen.push_back(name);
-    if (chosen.empty()) throw InputError("--method all: this build has no solver");
-  } else {
-    method_entry(method);
-    chosen.push_back(method);
-  }
-  return chosen;
 }
 
 } // namespace

@@ -10,6 +10,7 @@
 #include "workbench/case_schema.hpp"
 #include "workbench/cli/commands.hpp"
 #include "workbench/cli/launcher.hpp"
+#include "workbench/cli/methods.hpp"
 #include "workbench/error.hpp"
 
 #include <CLI/CLI.hpp>
@@ -67,14 +68,14 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   if (o.cache_dir.empty()) o.cache_dir = default_cache_dir();
-  // Under mpirun only `run` shares the work (the continuum on every rank, rank 0 writing);
-  // any other command would run N times into the same files.
+  // Under mpirun only `run` shares the work (a distributed method on every rank, rank 0
+  // writing); any other command would run N times into the same files.
   if (cli::launcher_size() > 1 && !*run) {
     if (cli::launcher_rank() == 0)
       std::fprintf(stderr,
-                   "shockbench: error: started as %ld MPI processes; only 'run --method "
-                   "continuum' runs distributed\n",
-                   cli::launcher_size());
+                   "shockbench: error: started as %ld MPI processes; only 'run --method %s' runs "
+                   "distributed\n",
+                   cli::launcher_size(), cli::method_names(true).c_str());
     return 2;
   }
   try {

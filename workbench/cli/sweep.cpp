@@ -87,11 +87,7 @@ int sweep(const Options& o, std::vector<std::string> vary, int parallel) {
   std::vector<std::pair<std::string, std::vector<std::string>>> axes;
   for (const auto& v : vary)
     axes.push_back(parse_vary(v));
-  std::vector<std::string> chosen;
-  for (const auto& [name, m] : methods())
-    if (o.method == "all" || o.method == name) chosen.push_back(name);
-  if (chosen.empty())
-    throw InputError(fmt::format("--method '{}': not a method of this build", o.method));
+  const std::vector<std::string> chosen = chosen_methods(o.method);
 
   std::vector<SweepJob> jobs;
   for (const auto& point : grid(axes)) {

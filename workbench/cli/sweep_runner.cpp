@@ -78,15 +78,16 @@ nlohmann::json read_json(const fs::path& p) {
 
 } // namespace
 
-std::vector<nlohmann::json> run_sweep_jobs(std::vector<SweepJob>& jobs, const fs::path& case_file,
-                                           const fs::path& cache_dir, int parallel) {
+std::vector<nlohmann::json> run_sweep_jobs(const std::vector<SweepJob>& jobs,
+                                           const fs::path& case_file, const fs::path& cache_dir,
+                                           int parallel) {
   const auto t0 = std::chrono::steady_clock::now();
   std::map<pid_t, size_t> running;
   size_t next = 0, finished = 0;
   auto report = [&](size_t i, const char* what) {
     ++finished;
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double eta = finished ? el / finished * (jobs.size() - finished) : 0;
+    const double eta = el / finished * (jobs.size() - finished);
     std::string desc;
     for (const auto& [k, v] : jobs[i].point)
       desc += fmt::format(" {}={}", k, v);
@@ -95,10 +96,9 @@ std::vector<nlohmann::json> run_sweep_jobs(std::vector<SweepJob>& jobs, const fs
   };
   while (next < jobs.size() || !running.empty()) {
     while (next < jobs.size() && static_cast<int>(running.size()) < parallel) {
-      SweepJob& job = jobs[next];
+      const SweepJob& job = jobs[next];
       fs::create_directories(job.dir);
       if (fs::exists(job.dir / "done") && fs::exists(job.dir / "summary.json")) {
-        job.reused = true;
         report(next++, "reused");
         continue;
       }
@@ -112,16 +112,16 @@ std::vector<nlohmann::json> run_sweep_jobs(std::vector<SweepJob>& jobs, const fs
     if (pid < 0) throw RunError("sweep: wait failed");
     const size_t i = running.at(pid);
     running.erase(pid);
-    SweepJob& job = jobs[i];
+    const SweepJob& job = jobs[i];
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
       for (const auto& [p, k] : running)
         kill(p, SIGTERM);
       throw RunError(fmt::format("sweep: run in {} failed (see {})", job.dir.string(),
                                  (job.dir / "run.log").string()));
     }
-    job.max_rss_mb = use.ru_maxrss / 1024.0; // Linux reports KiB
+    const double max_rss_mib = use.ru_maxrss / 1024.0; // Linux reports KiB
     write_file_atomically(job.dir / "resources.json",
-                          nlohmann::json{{"max_rss_MiB", job.max_rss_mb}}.dump() + "\n");
+                          nlohmann::json{{"max_rss_MiB", max_rss_mib}}.dump() + "\n");
     write_file_atomically(job.dir / "done", "ok\n");
     report(i, "done");
   }
@@ -129,7 +129,6 @@ std::vector<nlohmann::json> run_sweep_jobs(std::vector<SweepJob>& jobs, const fs
   for (const auto& job : jobs) {
     nlohmann::json s = read_json(job.dir / "summary.json");
     nlohmann::json m = s["methods"][job.method];
-    m["exact"] = s["exact"];
     if (fs::exists(job.dir / "resources.json"))
       m["max_rss_MiB"] = read_json(job.dir / "resources.json")["max_rss_MiB"];
     out.push_back(m);

@@ -14,9 +14,7 @@ struct SweepJob {
   std::vector<std::pair<std::string, std::string>> point; // varied key -> value text
   std::vector<std::string> overrides;                     // every --set of this run
   std::string method;
-  std::filesystem::path dir; // runs/<hash>
-  bool reused = false;
-  double max_rss_mb = 0; // peak resident memory of the child, MiB
+  std::filesystem::path dir; // runs/<method>-<hash of the resolved scene>
 };
 
 /// Splits "KEY=V1,V2,..." into the key and its values. Throws InputError. KEY may link several
@@ -28,7 +26,7 @@ std::vector<std::string> linked_keys(const std::string& key);
 
 /// Runs (or reuses) every job; returns each job's summary.json (method section) with
 /// "max_rss_MiB" added.
-std::vector<nlohmann::json> run_sweep_jobs(std::vector<SweepJob>& jobs,
+std::vector<nlohmann::json> run_sweep_jobs(const std::vector<SweepJob>& jobs,
                                            const std::filesystem::path& case_file,
                                            const std::filesystem::path& cache_dir, int parallel);
 
