@@ -68,7 +68,7 @@ struct StrainStencil {
 
 /// A boundary triangle of the tet mesh (a face of exactly one tet), for contact.
 struct BoundaryFaces {
-  std::vector<int> vertex;    // 3 particles per face
+  std::vector<int> vertex;    // 3 particles per face, ordered so (b - a) x (c - a) is outward
   std::vector<double> normal; // outward unit normal in the reference configuration, 3 per face
   std::size_t size() const { return vertex.size() / 3; }
 };

@@ -143,7 +143,9 @@ Lattice build_lattice(const Mesh& mesh, const std::vector<BodyElastic>& bodies, 
     const double side =
         nrm[0] * (xo[0] - x0[0]) + nrm[1] * (xo[1] - x0[1]) + nrm[2] * (xo[2] - x0[2]);
     const double s = (side > 0 ? -1.0 : 1.0) / len;
-    L.boundary.vertex.insert(L.boundary.vertex.end(), f.begin(), f.begin() + 3);
+    // Vertex order such that (b - a) x (c - a) points outward, like the normal.
+    const int order[3] = {f[0], side > 0 ? f[2] : f[1], side > 0 ? f[1] : f[2]};
+    L.boundary.vertex.insert(L.boundary.vertex.end(), order, order + 3);
     for (int a = 0; a < 3; ++a)
       L.boundary.normal.push_back(nrm[a] * s);
   }

@@ -81,12 +81,11 @@ SurfaceContact::SurfaceContact(const Lattice& L, double factor) : L_(L), factor_
       mean_kn_[p] += L.bonds.kn[L.adjacency.bond[q]];
     if (r1 > r0) mean_kn_[p] /= (r1 - r0);
   }
-  // Faces oriented outward; per-particle outward normals (area weighted).
+  // Per-particle outward normals (area weighted) from the outward-ordered boundary faces.
   std::vector<double> pn(3 * n, 0.0);
   const auto& X = L.particles.position;
   for (std::size_t f = 0; f < L.boundary.size(); ++f) {
-    int v[3] = {L.boundary.vertex[3 * f], L.boundary.vertex[3 * f + 1],
-                L.boundary.vertex[3 * f + 2]};
+    const int* v = &L.boundary.vertex[3 * f];
     const double* nr = &L.boundary.normal[3 * f];
     double e1[3], e2[3], c[3];
     for (int a = 0; a < 3; ++a) {
@@ -96,14 +95,10 @@ SurfaceContact::SurfaceContact(const Lattice& L, double factor) : L_(L), factor_
     c[0] = e1[1] * e2[2] - e1[2] * e2[1];
     c[1] = e1[2] * e2[0] - e1[0] * e2[2];
     c[2] = e1[0] * e2[1] - e1[1] * e2[0];
-    if (c[0] * nr[0] + c[1] * nr[1] + c[2] * nr[2] < 0) std::swap(v[1], v[2]);
     const double area2 = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
-    for (int k = 0; k < 3; ++k) {
-      face_vertex_.push_back(v[k]);
-      face_normal_.push_back(nr[k]);
+    for (int k = 0; k < 3; ++k)
       for (int a = 0; a < 3; ++a)
         pn[3 * v[k] + a] += area2 * nr[a];
-    }
     face_component_.push_back(L.particles.component[v[0]]);
   }
   std::vector<int> components;
@@ -134,7 +129,7 @@ SurfaceContact::SurfaceContact(const Lattice& L, double factor) : L_(L), factor_
 }
 
 double SurfaceContact::pair_stiffness(std::size_t s, int f) const {
-  const int* v = &face_vertex_[3 * f];
+  const int* v = &L_.boundary.vertex[3 * f];
   const double k_face = (mean_kn_[v[0]] + mean_kn_[v[1]] + mean_kn_[v[2]]) / 3.0;
   return 0.5 * factor_ * std::min(mean_kn_[slave_[s]], k_face);
 }
@@ -189,16 +184,16 @@ bool SurfaceContact::update(const double* u, bool force) {
   double half_extent = 0;
   std::vector<double>& lo = box_lo_;
   std::vector<double>& hi = box_hi_;
-  lo.resize(face_vertex_.size());
-  hi.resize(face_vertex_.size());
-  for (std::size_t f = 0; f < face_vertex_.size() / 3; ++f) {
+  lo.resize(L_.boundary.vertex.size());
+  hi.resize(L_.boundary.vertex.size());
+  for (std::size_t f = 0; f < L_.boundary.vertex.size() / 3; ++f) {
     for (int a = 0; a < 3; ++a) {
       lo[3 * f + a] = std::numeric_limits<double>::max();
       hi[3 * f + a] = std::numeric_limits<double>::lowest();
     }
     for (int k = 0; k < 3; ++k) {
       double x[3];
-      current(L_, u, face_vertex_[3 * f + k], x);
+      current(L_, u, L_.boundary.vertex[3 * f + k], x);
       for (int a = 0; a < 3; ++a) {
         lo[3 * f + a] = std::min(lo[3 * f + a], x[a] - grow);
         hi[3 * f + a] = std::max(hi[3 * f + a], x[a] + grow);
@@ -240,7 +235,7 @@ bool SurfaceContact::update(const double* u, bool force) {
       for (; it != cells_.end() && it->first == key; ++it) {
         const int f = it->second;
         if (face_component_[f] == L_.particles.component[p]) continue;
-        const double* nf = &face_normal_[3 * f];
+        const double* nf = &L_.boundary.normal[3 * f];
         const double* ns = &slave_normal_[3 * s];
         if (nf[0] * ns[0] + nf[1] * ns[1] + nf[2] * ns[2] > kFacing) continue;
         bool inside = true;
@@ -274,7 +269,7 @@ bool SurfaceContact::update(const double* u, bool force) {
 bool SurfaceContact::add_to_bound(std::size_t s, int f, const double* x, const double* u,
                                   double* slave_rows) {
   FaceFrame F;
-  if (!face_frame(L_, u, &face_vertex_[3 * f], x, F)) return false;
+  if (!face_frame(L_, u, &L_.boundary.vertex[3 * f], x, F)) return false;
   if (F.gap > skin_ || F.gap < -depth_ - skin_) return false;
   const double* n = F.n;
   const double* w = F.w;
@@ -298,7 +293,7 @@ bool SurfaceContact::add_to_bound(std::size_t s, int f, const double* x, const d
     slave_rows[a2] = std::max(slave_rows[a2], rows[a2]);
   }
   for (int v = 0; v < 3; ++v) {
-    const int q = face_vertex_[3 * f + v];
+    const int q = L_.boundary.vertex[3 * f + v];
     const double wmax = std::min(1.0, std::max(0.0, w[v]) + reach[v] + kBarycentricTol);
     if (mark_[q] != static_cast<int>(s)) {
       mark_[q] = static_cast<int>(s);
@@ -313,11 +308,11 @@ bool SurfaceContact::add_to_bound(std::size_t s, int f, const double* x, const d
 bool SurfaceContact::test_face(const double* u, const double* x, int f, double last,
                                bool was_in_contact, Hit& hit, double& jump) const {
   FaceFrame F;
-  if (!face_frame(L_, u, &face_vertex_[3 * f], x, F)) return false;
+  if (!face_frame(L_, u, &L_.boundary.vertex[3 * f], x, F)) return false;
   const double* n = F.n;
   // A face turned by more than 60 degrees (crushed or inverted by a flowing body) is no surface
   // any more.
-  const double* nr = &face_normal_[3 * f];
+  const double* nr = &L_.boundary.normal[3 * f];
   if (n[0] * nr[0] + n[1] * nr[1] + n[2] * nr[2] < kFaceTurn) return false;
   const double g = F.gap;
   if (g >= 0 || g <= -depth_) return false;
@@ -389,7 +384,7 @@ std::size_t SurfaceContact::add_forces(const double* u, double* force) {
       const double F = -k * hit.g * hit.n[a];
       force[3 * p + a] += F;
       for (int v = 0; v < 3; ++v)
-        force[3 * face_vertex_[3 * hit.face + v] + a] -= hit.w[v] * F;
+        force[3 * L_.boundary.vertex[3 * hit.face + v] + a] -= hit.w[v] * F;
     }
   }
   return active;

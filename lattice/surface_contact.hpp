@@ -71,8 +71,6 @@ private:
   std::vector<int> last_face_;   // per slave: its face then (-1: none)
   std::vector<int> slave_;       // surface particles
   std::vector<double> slave_normal_; // outward, 3 per slave
-  std::vector<int> face_vertex_;     // 3 per face, ordered so (b-a)x(c-a) is outward
-  std::vector<double> face_normal_;  // reference outward normals
   std::vector<int> face_component_;
   std::vector<double> mean_kn_;    // per particle: mean k_n of its bonds
   std::vector<double> u_at_build_; // 3 per slave
