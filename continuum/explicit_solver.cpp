@@ -4,6 +4,7 @@
 #include "continuum/mesh_import.hpp"
 #include "workbench/error.hpp"
 #include "workbench/gauge_record.hpp"
+#include "workbench/progress.hpp"
 
 #include <deal.II/base/mpi.templates.h>
 #include <deal.II/base/multithread_info.h>
@@ -26,11 +27,6 @@
 namespace sb::continuum {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 template <int degree> class ExplicitSolver final : public Solver {
 public:
@@ -381,7 +377,7 @@ template <int degree> sb::MethodResult ExplicitSolver<degree>::run() {
   viscous_work_ = 0;
   contact_dissipated_ = 0;
   contact_pending_ = 0;
-  auto last_print = Clock::now();
+  sb::ProgressLine progress("continuum", opt_.progress && rank_ == 0, n_steps * dt);
 
   for (unsigned long n = 0;; ++n) {
     const double t = n * dt;
@@ -437,14 +433,9 @@ template <int degree> sb::MethodResult ExplicitSolver<degree>::run() {
     if (last) break;
     u_.add(dt, v_);
 
-    if (opt_.progress && rank_ == 0 && seconds_since(last_print) > 0.3) {
-      last_print = Clock::now();
-      const double elapsed = seconds_since(t0), eta = elapsed / (n + 1) * (n_steps - n - 1);
-      std::fprintf(stderr, "\rcontinuum: step %lu/%lu  t = %.4g us  ETA %.1f s   ", n + 1, n_steps,
-                   (n + 1) * dt * 1e6, eta);
-    }
+    progress.update(static_cast<long>(n + 1), (n + 1) * dt);
   }
-  if (opt_.progress && rank_ == 0) std::fprintf(stderr, "\n");
+  progress.finish();
 
   const auto& e = energy_.back();
   const double initial = energy_.front().total();

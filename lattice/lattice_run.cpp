@@ -6,46 +6,13 @@
 #include "lattice/lattice_summary.hpp"
 #include "workbench/error.hpp"
 #include "workbench/gauge_record.hpp"
+#include "workbench/progress.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 
 namespace sb::lattice {
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-/// Progress on stderr, at most four times a second.
-class Progress {
-public:
-  Progress(bool on, double end_time) : on_(on), end_(end_time), t0_(Clock::now()) {}
-  void update(long step, double t) {
-    if (!on_ || step % 16 != 0) return;
-    const double wall = seconds_since(t0_);
-    if (wall - last_ < 0.25) return;
-    last_ = wall;
-    const double eta = t > 0 ? wall * (end_ - t) / t : 0.0;
-    fmt::print(stderr, "\rlattice: step {:>8}  t = {:8.4f} us / {:.4g} us  ETA {:6.1f} s ", step,
-               t * 1e6, end_ * 1e6, eta);
-  }
-  void finish() {
-    if (on_) fmt::print(stderr, "\n");
-  }
-
-private:
-  bool on_;
-  double end_;
-  Clock::time_point t0_;
-  double last_ = -1;
-};
-
-} // namespace
-
 nlohmann::json describe(const Scene& scene, const std::filesystem::path& cache_dir) {
   SceneModel model = build_scene_model(scene, cache_dir, 1);
   nlohmann::json j = describe_model(scene, model, 1);
@@ -96,7 +63,7 @@ MethodResult run(const Scene& scene, const RunContext& ctx) {
   const auto t_loop = Clock::now();
   solver.start(model.initial_velocity);
   const EnergyBalance e0 = solver.energy();
-  Progress progress(ctx.progress, scene.end_time);
+  ProgressLine progress("lattice", ctx.progress, scene.end_time);
   const double interval = scene.output.gauge_interval;
   write_row();
   if (snapshots.due(0)) snapshots.write(solver);
