@@ -1,4 +1,5 @@
 #include "workbench/compare.hpp"
+#include "workbench/text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -41,9 +42,6 @@ nlohmann::json diff(double a, double b) {
 }
 
 // Value formatting by quantity: times in us, stresses in GPa, speeds in m/s.
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
 
 } // namespace
 

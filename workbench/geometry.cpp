@@ -4,6 +4,7 @@
 
 #include "workbench/error.hpp"
 #include "workbench/mesh_cache.hpp"
+#include "workbench/text.hpp"
 
 #include <gmsh.h>
 
@@ -93,12 +94,6 @@ std::vector<std::string> split_top_level(const std::string& s) {
     parts.back() += c;
   }
   return parts;
-}
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
 }
 
 // The entries of every `DefineConstant[ name = value | {value, attributes...}, ... ];` block.

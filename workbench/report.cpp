@@ -3,6 +3,7 @@
 #include "workbench/compare.hpp"
 #include "workbench/error.hpp"
 #include "workbench/plot.hpp"
+#include "workbench/text.hpp"
 
 #include <fmt/format.h>
 #include <fstream>
@@ -57,9 +58,6 @@ std::string html_figure(const fs::path& png, const std::string& caption) {
 }
 
 namespace {
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
 
 // The quantity a pointer names: its last segment, or for ".../<q>/<pair>/abs" the <q>.
 std::string quantity_of(const std::string& pointer) {

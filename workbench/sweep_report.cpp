@@ -5,6 +5,7 @@
 #include "workbench/plot.hpp"
 #include "workbench/report.hpp"
 #include "workbench/sweep_analysis.hpp"
+#include "workbench/text.hpp"
 #include "workbench/units.hpp"
 
 #include <algorithm>
@@ -104,7 +105,7 @@ resolution_study(const std::vector<nlohmann::json>& rows,
       double sum = 0;
       int n = 0;
       for (const auto& [k, v] : r->items())
-        if (k.size() > 14 && k.compare(k.size() - 14, 14, ".history_error") == 0 && v.is_number()) {
+        if (k.size() > 14 && ends_with(k, ".history_error") && v.is_number()) {
           sum += v.get<double>();
           ++n;
         }

@@ -1,4 +1,5 @@
 #include "workbench/units.hpp"
+#include "workbench/text.hpp"
 
 #include <cctype>
 #include <cmath>
@@ -44,15 +45,6 @@ const std::unordered_map<std::string, UnitDef>& unit_table() {
       {"J", {1.0, Dimension{1, 2, -2}}},
   };
   return table;
-}
-
-std::string trim(std::string_view s) {
-  size_t b = 0, e = s.size();
-  while (b < e && std::isspace(static_cast<unsigned char>(s[b])))
-    ++b;
-  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1])))
-    --e;
-  return std::string(s.substr(b, e - b));
 }
 
 // One factor "name" or "name^p".
