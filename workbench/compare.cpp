@@ -20,11 +20,6 @@ const nlohmann::json* figures_of(const nlohmann::json& summary, const std::strin
   return nullptr;
 }
 
-std::optional<double> number_at(const nlohmann::json& j, const std::string& key) {
-  if (j.contains(key) && j[key].is_number()) return j[key].get<double>();
-  return std::nullopt;
-}
-
 std::vector<std::pair<std::string, std::string>> pairs_of(const std::vector<std::string>& src) {
   auto has = [&](const char* s) { return std::find(src.begin(), src.end(), s) != src.end(); };
   std::vector<std::pair<std::string, std::string>> p;
@@ -44,6 +39,11 @@ nlohmann::json diff(double a, double b) {
 // Value formatting by quantity: times in us, stresses in GPa, speeds in m/s.
 
 } // namespace
+
+std::optional<double> number_at(const nlohmann::json& j, const std::string& key) {
+  if (j.contains(key) && j[key].is_number()) return j[key].get<double>();
+  return std::nullopt;
+}
 
 std::string display_quantity(const std::string& q, double v, const char* micro) {
   if (q == "wall_time_s") return fmt::format("{:.3f} s", v);

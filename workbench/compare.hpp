@@ -3,10 +3,14 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace sb {
+
+/// The number at `key` of a JSON object, if there is one.
+std::optional<double> number_at(const nlohmann::json& j, const std::string& key);
 
 /// Quantities compared per gauge (keys of summary.json's per-gauge figures).
 const std::vector<std::string>& compared_gauge_quantities();

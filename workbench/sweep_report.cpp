@@ -1,5 +1,6 @@
 #include "workbench/sweep_report.hpp"
 
+#include "workbench/compare.hpp"
 #include "workbench/error.hpp"
 #include "workbench/gauge_record.hpp"
 #include "workbench/plot.hpp"
@@ -21,11 +22,6 @@ constexpr double kParticleVelocityRatio = 0.67;
 
 double si(const std::string& text) {
   return parse_quantity(text).value;
-}
-
-std::optional<double> num(const nlohmann::json& row, const std::string& key) {
-  if (row.contains(key) && row[key].is_number()) return row[key].get<double>();
-  return std::nullopt;
 }
 
 // Rows grouped by method and the values of every axis except `axis`.
@@ -67,9 +63,9 @@ hugoniot_study(const std::vector<nlohmann::json>& rows,
       const double vi = si((*r)["impact.velocity"].get<std::string>());
       p["impact_velocity_m_per_s"] = vi;
       p["particle_velocity_estimate_m_per_s"] = kParticleVelocityRatio * vi;
-      if (auto v = num(*r, "gauge1.peak_Pa")) p["strength_Sx_Pa"] = *v;
+      if (auto v = number_at(*r, "gauge1.peak_Pa")) p["strength_Sx_Pa"] = *v;
       for (const char* q : {"Us_m_per_s", "up_m_per_s", "stress_Pa"})
-        if (auto v = num(*r, std::string("hugoniot.") + q)) p[q] = *v;
+        if (auto v = number_at(*r, std::string("hugoniot.") + q)) p[q] = *v;
       if (p.contains("Us_m_per_s") && p.contains("up_m_per_s")) {
         Us.push_back(p["Us_m_per_s"]);
         up.push_back(p["up_m_per_s"]);
@@ -100,7 +96,7 @@ resolution_study(const std::vector<nlohmann::json>& rows,
       nlohmann::json p;
       p["size_m"] = si((*r)[axis].get<std::string>());
       for (const char* q : {"wall_time_s", "max_rss_MiB", "gauge2.peak_Pa", "gauge2.plateau_Pa"})
-        if (auto v = num(*r, q)) p[q] = *v;
+        if (auto v = number_at(*r, q)) p[q] = *v;
       // The error of a run: the mean of its gauges' relative L2 history errors.
       double sum = 0;
       int n = 0;

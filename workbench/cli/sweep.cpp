@@ -4,6 +4,7 @@
 #include "workbench/cli/commands.hpp"
 #include "workbench/cli/methods.hpp"
 #include "workbench/cli/sweep_runner.hpp"
+#include "workbench/compare.hpp"
 #include "workbench/error.hpp"
 #include "workbench/gauge_record.hpp"
 #include "workbench/mesh_cache.hpp"
@@ -50,8 +51,8 @@ nlohmann::json table_row(const SweepJob& job, const nlohmann::json& m) {
       row[g + ".history_error"] = e;
   if (m.contains("between_gauges") && !m["between_gauges"].empty()) {
     const auto& p = m["between_gauges"][0];
-    for (const char* q : {"wave_speed_m_per_s", "Us_m_per_s", "up_m_per_s", "stress_Pa"})
-      if (p.contains(q)) row[std::string("hugoniot.") + q] = p[q];
+    for (const auto& q : compared_pair_quantities())
+      if (p.contains(q)) row["hugoniot." + q] = p[q];
   }
   return row;
 }
