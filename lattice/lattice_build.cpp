@@ -4,6 +4,7 @@
 #include "lattice/morton_order.hpp"
 #include "lattice/spring_stiffness.hpp"
 #include "workbench/error.hpp"
+#include "workbench/geometry.hpp"
 
 #include <algorithm>
 #include <array>
@@ -27,15 +28,6 @@ struct EdgeEntry {
   int body;
   double volume; // volume of the tet that holds this edge
 };
-
-double tet_signed_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const double w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-  return (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-          u[2] * (v[0] * w[1] - v[1] * w[0])) /
-         6.0;
-}
 
 } // namespace
 
@@ -87,9 +79,8 @@ Lattice build_lattice(const Mesh& mesh, const std::vector<BodyElastic>& bodies, 
     int v[4];
     for (int k = 0; k < 4; ++k)
       v[k] = particle_of[mesh.cells[4 * c + k]];
-    double vol =
-        tet_signed_volume(mesh.nodes[mesh.cells[4 * c]], mesh.nodes[mesh.cells[4 * c + 1]],
-                          mesh.nodes[mesh.cells[4 * c + 2]], mesh.nodes[mesh.cells[4 * c + 3]]);
+    double vol = tet_volume(mesh.nodes[mesh.cells[4 * c]], mesh.nodes[mesh.cells[4 * c + 1]],
+                            mesh.nodes[mesh.cells[4 * c + 2]], mesh.nodes[mesh.cells[4 * c + 3]]);
     if (vol < 0) ++rep.inverted_tets;
     vol = std::abs(vol);
     if (!(vol > 0))

@@ -58,6 +58,12 @@ inline bool hydro_yielded(const HydroHistory& h) {
   return h.damage > 0 || h.plastic > 0;
 }
 
+/// A negative shear spring (k_s < 0) is switched off once its bond or a neighbour has yielded
+/// (see the header comment).
+inline bool negative_shear_off(const HydroHistory& h, const BondDeformation& d) {
+  return d.ks < 0 && (d.near_yield || hydro_yielded(h));
+}
+
 /// Eq. 19 force for given history.
 inline double hydro_force(double delta, double kn, double lambda, double D, double P) {
   return (1.0 - lambda) * kn * (delta + P) + lambda * (1.0 - D) * kn * delta;
@@ -86,11 +92,11 @@ inline SpringResponse hydro_update(const LawParameters& p, double uc1, double uc
   SpringResponse r;
   const double lam = p.lambda_dp;
   const double stored_before = hydro_bond_energy(p, h, h.delta_prev, d.kn);
-  const bool negative_shear_off = d.ks < 0 && (d.near_yield || hydro_yielded(h));
+  const bool shear_off_before = negative_shear_off(h, d);
   if (!h.broken && (d.delta >= p.un_star || d.shear_norm >= p.us_star)) {
     // Break: the shear spring's energy goes (the normal part through the work balance below).
     h.broken = 1;
-    if (!negative_shear_off) r.dissipated += 0.5 * d.ks * d.shear_norm * d.shear_norm;
+    if (!shear_off_before) r.dissipated += 0.5 * d.ks * d.shear_norm * d.shear_norm;
   }
   const double c = -d.delta;
   if (c > uc1) {
@@ -102,7 +108,7 @@ inline SpringResponse hydro_update(const LawParameters& p, double uc1, double uc
   if (h.broken) {
     r.fn = std::min(r.fn, 0.0);
     r.shear_factor = 0.0;
-  } else if (d.ks < 0 && (d.near_yield || hydro_yielded(h))) {
+  } else if (negative_shear_off(h, d)) { // with the history of this update
     r.shear_factor = 0.0;
   }
   // Normal spring: trapezoidal work over the update minus the change of recoverable energy.
@@ -116,7 +122,7 @@ inline SpringResponse hydro_update(const LawParameters& p, double uc1, double uc
 inline double hydro_stored_energy(const LawParameters& p, const HydroHistory& h,
                                   const BondDeformation& d) {
   // A negative shear spring switched off near yielding holds no energy.
-  const double shear = h.broken || (d.ks < 0 && (d.near_yield || hydro_yielded(h))) ? 0.0 : 1.0;
+  const double shear = h.broken || negative_shear_off(h, d) ? 0.0 : 1.0;
   return hydro_bond_energy(p, h, d.delta, d.kn) + 0.5 * shear * d.ks * d.shear_norm * d.shear_norm;
 }
 

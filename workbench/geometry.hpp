@@ -36,6 +36,9 @@ std::vector<std::string> geometry_parameter_names(const std::filesystem::path& g
 /// (trilinear map, 2x2x2 Gauss points).
 double body_volume(const Mesh& mesh, int body);
 
+/// Signed volume of the tetrahedron (a, b, c, d): positive when (b-a, c-a, d-a) is right-handed.
+double tet_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+
 /// Area (m^2) of the faces of surface index `surface` (index into mesh.surfaces). Quadrilaterals
 /// use half the cross product of the diagonals (exact for planar quads).
 double surface_area(const Mesh& mesh, int surface);

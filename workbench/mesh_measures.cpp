@@ -24,10 +24,6 @@ double norm(const Vec3& a) {
   return std::sqrt(dot(a, a));
 }
 
-double tet_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  return dot(sub(b, a), cross(sub(c, a), sub(d, a))) / 6.0;
-}
-
 // Volume of a trilinear hexahedron (gmsh/VTK node order) as the integral of det J over the unit
 // cube. det J has degree <= 2 in each reference coordinate, so 2 Gauss points per direction are
 // exact.
@@ -115,6 +111,10 @@ double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
 }
 
 } // namespace
+
+double tet_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  return dot(sub(b, a), cross(sub(c, a), sub(d, a))) / 6.0;
+}
 
 double body_volume(const Mesh& mesh, int body) {
   const int n = mesh.nodes_per_cell();
