@@ -29,31 +29,21 @@ std::vector<FaceNode> impact_face_nodes(const NodeTable& table, const dealii::Ma
                                         const dealii::DoFHandler<3>& dof_handler,
                                         unsigned int flyer_body,
                                         const NodePairContact::Vector& mass) {
-  const auto& fe = dof_handler.get_fe();
-  dealii::FEFaceValues<3> fv(mapping, fe, dealii::QGauss<2>(1), dealii::update_normal_vectors);
-  std::vector<dealii::types::global_dof_index> face_dofs(fe.n_dofs_per_face());
   std::set<long> seen;
   std::vector<FaceNode> out;
   const auto& owned = dof_handler.locally_owned_dofs();
-  for (const auto& cell : dof_handler.active_cell_iterators()) {
-    if (!cell->is_locally_owned()) continue;
-    const bool flyer = cell->material_id() == flyer_body;
-    for (const unsigned int f : cell->face_indices()) {
-      if (!cell->at_boundary(f)) continue;
-      fv.reinit(cell, f);
-      const double nz = fv.normal_vector(0)[2];
-      if (!(flyer ? nz > 0.99 : nz < -0.99)) continue;
-      cell->face(f)->get_dof_indices(face_dofs);
-      for (unsigned int i = 0; i < face_dofs.size(); ++i) {
-        if (fe.face_system_to_component_index(i).first != 2) continue;
-        if (!owned.is_element(face_dofs[i])) continue;
-        const long n = table.node_of_dof(face_dofs[i]);
-        if (n < 0 || !seen.insert(n).second) continue;
+  table.for_each_boundary_dof(
+      mapping, dof_handler, 2,
+      [&](const NodeTable::Cell& cell, unsigned int, const NodeTable::Normal& normal) {
+        return cell->material_id() == flyer_body ? normal[2] > 0.99 : normal[2] < -0.99;
+      },
+      [&](long n, dealii::types::global_dof_index dof, const NodeTable::Normal&,
+          const NodeTable::Cell& cell) {
+        if (!owned.is_element(dof)) return;
+        if (n < 0 || !seen.insert(n).second) return;
         const auto& p = table.nodes()[n].position;
-        out.push_back({p[0], p[1], p[2], mass[face_dofs[i]], face_dofs[i], flyer});
-      }
-    }
-  }
+        out.push_back({p[0], p[1], p[2], mass[dof], dof, cell->material_id() == flyer_body});
+      });
   return out;
 }
 

@@ -50,30 +50,45 @@ long NodeTable::node_of_dof(dealii::types::global_dof_index dof) const {
   return it->second;
 }
 
-std::vector<std::pair<unsigned int, dealii::Tensor<1, 3>>>
-NodeTable::boundary_normals(const dealii::Mapping<3>& mapping,
-                            const dealii::DoFHandler<3>& dof_handler,
-                            const std::vector<dealii::types::boundary_id>& ids) const {
+void NodeTable::for_each_boundary_dof(
+    const dealii::Mapping<3>& mapping, const dealii::DoFHandler<3>& dof_handler,
+    unsigned int component,
+    const std::function<bool(const Cell&, unsigned int, const Normal&)>& accept,
+    const std::function<void(long, dealii::types::global_dof_index, const Normal&, const Cell&)>&
+        visit) const {
   const auto& fe = dof_handler.get_fe();
   // The hex faces are planar (straight-sided cells, MappingQ1): the normal at the face centre
   // is the normal at every node of the face.
   dealii::FEFaceValues<3> fv(mapping, fe, dealii::QGauss<2>(1), dealii::update_normal_vectors);
   std::vector<dealii::types::global_dof_index> face_dofs(fe.n_dofs_per_face());
-  std::vector<std::pair<unsigned int, dealii::Tensor<1, 3>>> out;
   for (const auto& cell : dof_handler.active_cell_iterators()) {
     if (!cell->is_locally_owned()) continue;
     for (const unsigned int f : cell->face_indices()) {
       if (!cell->at_boundary(f)) continue;
-      if (std::find(ids.begin(), ids.end(), cell->face(f)->boundary_id()) == ids.end()) continue;
       fv.reinit(cell, f);
+      const Normal normal = fv.normal_vector(0);
+      if (!accept(cell, f, normal)) continue;
       cell->face(f)->get_dof_indices(face_dofs);
-      for (unsigned int i = 0; i < face_dofs.size(); ++i) {
-        if (fe.face_system_to_component_index(i).first != 0) continue;
-        const long node = node_of_dof(face_dofs[i]);
-        if (node >= 0) out.emplace_back(static_cast<unsigned int>(node), fv.normal_vector(0));
-      }
+      for (unsigned int i = 0; i < face_dofs.size(); ++i)
+        if (fe.face_system_to_component_index(i).first == component)
+          visit(node_of_dof(face_dofs[i]), face_dofs[i], normal, cell);
     }
   }
+}
+
+std::vector<std::pair<unsigned int, dealii::Tensor<1, 3>>>
+NodeTable::boundary_normals(const dealii::Mapping<3>& mapping,
+                            const dealii::DoFHandler<3>& dof_handler,
+                            const std::vector<dealii::types::boundary_id>& ids) const {
+  std::vector<std::pair<unsigned int, dealii::Tensor<1, 3>>> out;
+  for_each_boundary_dof(
+      mapping, dof_handler, 0,
+      [&](const Cell& cell, unsigned int f, const Normal&) {
+        return std::find(ids.begin(), ids.end(), cell->face(f)->boundary_id()) != ids.end();
+      },
+      [&](long node, dealii::types::global_dof_index, const Normal& normal, const Cell&) {
+        if (node >= 0) out.emplace_back(static_cast<unsigned int>(node), normal);
+      });
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <deal.II/fe/mapping.h>
 
 #include <array>
+#include <functional>
 #include <vector>
 
 namespace sb::continuum {
@@ -25,6 +26,18 @@ public:
   const std::vector<DofNode>& nodes() const { return nodes_; }
   /// Index into nodes() of the node holding `dof` (any component), or -1.
   long node_of_dof(dealii::types::global_dof_index dof) const;
+
+  using Cell = dealii::DoFHandler<3>::active_cell_iterator;
+  using Normal = dealii::Tensor<1, 3>;
+  /// Walks the boundary faces of the locally owned cells: for each face that `accept(cell, face,
+  /// outward unit normal)` takes, calls visit(node index or -1, dof, normal, cell) for every DoF of
+  /// vector component `component` on the face.
+  void for_each_boundary_dof(
+      const dealii::Mapping<3>& mapping, const dealii::DoFHandler<3>& dof_handler,
+      unsigned int component,
+      const std::function<bool(const Cell&, unsigned int, const Normal&)>& accept,
+      const std::function<void(long, dealii::types::global_dof_index, const Normal&, const Cell&)>&
+          visit) const;
 
   /// Outward unit normals of the boundary faces with id in `ids` at each node (node index,
   /// normal), one entry per face touching the node; only faces of locally owned cells.
