@@ -15,8 +15,14 @@
 // volume ratio J = det(I + grad u) is used where an EOS needs a finite compression.
 #pragma once
 
+#include "workbench/error.hpp"
+#include "workbench/scene.hpp"
+
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
+
+#include <cmath>
+#include <string>
 
 namespace sb::continuum {
 
@@ -86,5 +92,28 @@ inline double volume_ratio(const Tensor2& grad_u) {
     F[d][d] += 1.0;
   return dealii::determinant(F);
 }
+
+/// Stored energy density 1/2 sigma : eps of Hooke's law, J/m^3.
+inline double elastic_energy(const Lame& m, const Sym2& eps) {
+  return 0.5 * (hooke(m, eps) * eps);
+}
+
+/// The isotropic elastic part the elastic and rock laws share: Lame constants from the body's
+/// elastic set and the card's density. `law` names the law in the error.
+struct IsotropicElastic {
+  Lame lame;
+  double rho0 = 0;
+
+  static IsotropicElastic from(const sb::Body& body, const std::string& law) {
+    const double E = body.elastic.E, nu = body.elastic.nu, rho = body.material.density;
+    if (!(E > 0) || !(nu > -1 && nu < 0.5) || !(rho > 0))
+      throw sb::InputError("body '" + body.name + "': continuum law '" + law +
+                           "' needs E > 0, -1 < nu < 0.5 and density > 0 (elastic set '" +
+                           body.elastic_set + "' of material '" + body.material.name + "')");
+    return {Lame::from(E, nu), rho};
+  }
+  double density() const { return rho0; }
+  double wave_speed() const { return std::sqrt(lame.constrained() / rho0); }
+};
 
 } // namespace sb::continuum

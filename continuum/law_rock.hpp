@@ -50,7 +50,7 @@ struct TriLinearCurve {
   double state(double kappa) const { return kappa <= eps_c1 ? 1.0 : force(kappa) / kappa; }
 };
 
-template <bool rate_dependent> struct RockLawT {
+template <bool rate_dependent> struct RockLawT : IsotropicElastic {
   static constexpr const char* name = rate_dependent ? "rock_rate" : "rock";
   struct State {
     double damage = 0;          // D*, the largest damage so far
@@ -61,8 +61,6 @@ template <bool rate_dependent> struct RockLawT {
   };
   static constexpr bool has_state = true;
 
-  Lame lame;
-  double rho0 = 0;
   TriLinearCurve curve;
   double lambda_dp = 1;
   double alpha = 0, rate_ref = 0; // rate_ref = v_ref / d, 1/s
@@ -72,12 +70,9 @@ template <bool rate_dependent> struct RockLawT {
     const auto& raw = m.lattice;
     const std::string where = std::string("body '") + body.name + "' (material '" + m.name +
                               "'): continuum law '" + name + "' ";
-    const double E = body.elastic.E, nu = body.elastic.nu, d = ctx.lattice_reference_length;
-    if (!(E > 0) || !(nu > -1 && nu < 0.5) || !(m.density > 0))
-      throw sb::InputError(where + "needs E > 0, -1 < nu < 0.5 and density > 0");
+    const double E = body.elastic.E, d = ctx.lattice_reference_length;
     RockLawT law;
-    law.lame = Lame::from(E, nu);
-    law.rho0 = m.density;
+    static_cast<IsotropicElastic&>(law) = IsotropicElastic::from(body, name);
     if (raw.uc1)
       law.curve.eps_c1 = *raw.uc1 / d;
     else if (m.strength.compressive)
@@ -103,9 +98,6 @@ template <bool rate_dependent> struct RockLawT {
     }
     return law;
   }
-
-  double density() const { return rho0; }
-  double wave_speed() const { return std::sqrt(lame.constrained() / rho0); }
 
   /// The curve at the current (possibly rate-raised) thresholds; updates the rate clock.
   TriLinearCurve current_curve(double kappa, State& st, double time) const {
@@ -149,8 +141,8 @@ template <bool rate_dependent> struct RockLawT {
 
   LawEnergy energy(const Tensor2& grad_u, const State& st) const {
     const Sym2 eps = small_strain(grad_u), ee = eps - st.plastic_strain;
-    const double stored = (1.0 - lambda_dp) * 0.5 * (hooke(lame, ee) * ee) +
-                          lambda_dp * (1.0 - st.damage) * 0.5 * (hooke(lame, eps) * eps);
+    const double stored = (1.0 - lambda_dp) * elastic_energy(lame, ee) +
+                          lambda_dp * (1.0 - st.damage) * elastic_energy(lame, eps);
     return {stored, st.dissipated};
   }
   double damage(const State& st) const { return st.damage; }
