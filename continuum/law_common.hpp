@@ -103,6 +103,7 @@ inline double elastic_energy(const Lame& m, const Sym2& eps) {
 struct IsotropicElastic {
   Lame lame;
   double rho0 = 0;
+  double c_L = 0; // sqrt(M / rho0), kept: the shock viscosity asks for it at every point
 
   static IsotropicElastic from(const sb::Body& body, const std::string& law) {
     const double E = body.elastic.E, nu = body.elastic.nu, rho = body.material.density;
@@ -110,10 +111,11 @@ struct IsotropicElastic {
       throw sb::InputError("body '" + body.name + "': continuum law '" + law +
                            "' needs E > 0, -1 < nu < 0.5 and density > 0 (elastic set '" +
                            body.elastic_set + "' of material '" + body.material.name + "')");
-    return {Lame::from(E, nu), rho};
+    const Lame lame = Lame::from(E, nu);
+    return {lame, rho, std::sqrt(lame.constrained() / rho)};
   }
   double density() const { return rho0; }
-  double wave_speed() const { return std::sqrt(lame.constrained() / rho0); }
+  double wave_speed() const { return c_L; }
 };
 
 } // namespace sb::continuum

@@ -45,6 +45,7 @@ struct EosJ2Law {
 
   double rho0 = 0, C0 = 0, s = 0, gamma0 = 0;
   double shear_modulus = 0, yield = 0;
+  double c_L = 0; // elastic longitudinal speed at the reference state (see wave_speed)
 
   static EosJ2Law from_body(const sb::Body& body, const LawContext&) {
     const auto& m = body.material;
@@ -64,12 +65,13 @@ struct EosJ2Law {
     law.gamma0 = m.eos->gamma0;
     law.shear_modulus = Lame::from(body.elastic.E, body.elastic.nu).mu;
     law.yield = *m.strength.yield;
+    law.c_L = std::sqrt(law.C0 * law.C0 + 4.0 * law.shear_modulus / (3.0 * law.rho0));
     return law;
   }
 
   double density() const { return rho0; }
   /// Elastic longitudinal speed at the reference state: (rho0 C0^2 + 4/3 G) / rho0.
-  double wave_speed() const { return std::sqrt(C0 * C0 + 4.0 * shear_modulus / (3.0 * rho0)); }
+  double wave_speed() const { return c_L; }
 
   Sym2 stress(const Tensor2& grad_u, const State& old, State& updated,
               const PointStep& step) const {
