@@ -15,10 +15,16 @@ void NodeTable::build(const dealii::Mapping<3>& mapping, const dealii::DoFHandle
   const auto& unit_points = fe.base_element(0).get_unit_support_points();
   nodes_.clear();
   dof_to_node_.clear();
+  // A node is shared by its neighbouring cells: the first cell that holds it (in cell order)
+  // gives its body; its position is mapped once.
+  std::vector<bool> seen(dof_handler.n_dofs(), false);
   for (const auto& cell : dof_handler.active_cell_iterators()) {
     if (cell->is_artificial()) continue;
     cell->get_dof_indices(dof_indices);
     for (unsigned int b = 0; b < n_base; ++b) {
+      const auto first = dof_indices[fe.component_to_system_index(0, b)];
+      if (seen[first]) continue;
+      seen[first] = true;
       DofNode node;
       for (unsigned int c = 0; c < 3; ++c)
         node.dofs[c] = dof_indices[fe.component_to_system_index(c, b)];
@@ -27,17 +33,9 @@ void NodeTable::build(const dealii::Mapping<3>& mapping, const dealii::DoFHandle
       nodes_.push_back(node);
     }
   }
-  // Keep each node once (nodes are shared by neighbouring cells).
-  std::vector<unsigned int> order(nodes_.size());
-  for (unsigned int i = 0; i < order.size(); ++i)
-    order[i] = i;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](unsigned a, unsigned b) { return nodes_[a].dofs[0] < nodes_[b].dofs[0]; });
-  std::vector<DofNode> unique;
-  for (unsigned int i = 0; i < order.size(); ++i)
-    if (i == 0 || nodes_[order[i]].dofs[0] != nodes_[order[i - 1]].dofs[0])
-      unique.push_back(nodes_[order[i]]);
-  nodes_ = std::move(unique);
+  std::sort(nodes_.begin(), nodes_.end(),
+            [](const DofNode& a, const DofNode& b) { return a.dofs[0] < b.dofs[0]; });
+  dof_to_node_.reserve(3 * nodes_.size());
   for (unsigned int n = 0; n < nodes_.size(); ++n)
     for (unsigned int c = 0; c < 3; ++c)
       dof_to_node_.emplace_back(nodes_[n].dofs[c], n);

@@ -2,6 +2,7 @@
 
 #include "continuum/internal_force.hpp"
 #include "continuum/mesh_import.hpp"
+#include "continuum/omega_max.hpp"
 #include "workbench/error.hpp"
 #include "workbench/gauge_record.hpp"
 #include "workbench/progress.hpp"
@@ -177,10 +178,10 @@ template <int degree> void ExplicitSolver<degree>::choose_time_step() {
 }
 
 template <int degree> double ExplicitSolver<degree>::estimate_omega_max() {
-  // Power iteration on M^-1 K with the Rayleigh quotient x.Kx / x.Mx. K is applied through the
-  // force routine at a displacement amplitude small enough (strain ~1e-9) that every law is in
-  // its elastic range, with the viscosity off.
-  Vector x(u_), y(u_), zero(u_);
+  // K is applied through the force routine at a displacement amplitude small enough (strain
+  // ~1e-9) that every law is in its elastic range, with the viscosity off; the result is scaled
+  // back, so the Lanczos vectors can have any norm.
+  Vector x(u_), zero(u_);
   zero = 0;
   for (const auto i : x.locally_owned_elements())
     x(i) = std::sin(0.7 * double(i) + 0.3) + 0.5 * std::cos(1.3 * double(i));
@@ -188,20 +189,14 @@ template <int degree> double ExplicitSolver<degree>::estimate_omega_max() {
   const double amplitude = 1e-9 * h_min_;
   ForceOptions lin;
   lin.viscosity = false;
-  double lambda = 0;
-  for (int it = 0; it < 30; ++it) { // ~30 give omega_max to a few % (DESIGN.md)
-    x *= amplitude / x.linfty_norm();
-    op_.apply(x, zero, y, lin); // y = K x
-    const double xKx = x * y;
-    scratch_ = x;
-    scratch_.scale(mass_);
-    const double xMx = x * scratch_;
-    lambda = xKx / xMx;
-    y.scale(inv_mass_);
+  const auto stiffness = [&](const Vector& q, Vector& y) {
+    const double scale = amplitude / q.linfty_norm();
+    scratch_.equ(scale, q);
+    op_.apply(scratch_, zero, y, lin);
+    y /= scale;
     rollers_.project(y);
-    x = y;
-  }
-  return std::sqrt(std::max(lambda, 0.0));
+  };
+  return std::sqrt(std::max(lanczos_lambda_max(stiffness, mass_, x), 0.0));
 }
 
 template <int degree> void ExplicitSolver<degree>::set_initial_velocity() {
@@ -238,7 +233,7 @@ template <int degree> void ExplicitSolver<degree>::setup(const sb::Mesh& mesh) {
   if (dt_ > 0.95 * stable_dt_)
     throw sb::InputError(fmt::format(
         "continuum.cfl = {}: dt = {:.4g} s is above the stable limit (0.95 x 2/omega_max = "
-        "{:.4g} s, omega_max by power iteration); use continuum.cfl <= {:.3g}",
+        "{:.4g} s, omega_max by Lanczos); use continuum.cfl <= {:.3g}",
         scene_.continuum.cfl, dt_, 0.95 * stable_dt_,
         scene_.continuum.cfl * 0.95 * stable_dt_ / dt_));
   gauges_.build(
@@ -393,6 +388,7 @@ template <int degree> sb::MethodResult ExplicitSolver<degree>::run() {
     fo.commit = true;
     fo.record_stress = gauge_step || snap_step;
     fo.velocity_step = n == 0 ? 0.5 * dt : dt;
+    fo.rate_from_history = n > 0; // step 0 stores tr eps(u_0) for it
     const NodePairContact::Work contact_work = apply(u_, v_, r_, fo);
     const double q_power = dealii::Utilities::MPI::sum(op_.viscous_power(), comm_);
 

@@ -6,10 +6,11 @@
 //   r_n = f_contact(u_n) - f_int(u_n, v_{n-1/2}),  a_n = M^-1 r_n (rollers projected out),
 //   v_{n+1/2} = v_{n-1/2} + dt a_n   (dt/2 on the first step),   u_{n+1} = u_n + dt v_{n+1/2}.
 // dt = cfl * min_cells(h / c), h = V_cell / A_max_face / degree (the cell's thickness across its
-// largest face, per node spacing), c the law's elastic wave speed.
-// The stable limit 2 / omega_max of M^-1 K (K: the elastic operator, by power iteration through
-// the force routine itself; the kinematic contact adds no stiffness) is checked at setup: a cfl
-// beyond it is refused, with the largest one that is stable.
+// largest face, per node spacing), c the law's elastic wave speed; the default cfl 0.9 is
+// LS-DYNA's (TSSFAC, same h) and gives 0.77 x the stable limit on the headline mesh.
+// The stable limit 2 / omega_max of M^-1 K (K: the elastic operator, by Lanczos through the force
+// routine itself, omega_max.hpp; the kinematic contact adds no stiffness) is checked at setup: a
+// cfl beyond it is refused, with the largest one that is stable.
 #pragma once
 
 #include "continuum/contact.hpp"

@@ -59,16 +59,18 @@ public:
         batch_cell_[b * width + l] = mf_.get_cell_iterator(b, l)->active_cell_index();
     }
     batch_q_power_.assign(mf_.n_cell_batches(), 0.0);
+    volumetric_strain_.assign(std::size_t(mf_.n_cell_batches()) * width * n_q_points, 0.0);
   }
 
   void initialize_dof_vector(Vector& v) const { mf_.initialize_dof_vector(v); }
   const dealii::MatrixFree<3, double>& matrix_free() const { return mf_; }
 
-  /// f = internal force at displacement u and velocity v (v is read only for the viscosity).
+  /// f = internal force at displacement u and velocity v (v is read only for the viscosity, and
+  /// not at all with opt.rate_from_history).
   void apply(const Vector& u, const Vector& v, Vector& f, const ForceOptions& opt) const {
     opt_ = opt;
     velocity_ = &v;
-    const bool with_v = opt.viscosity && model_->viscosity().on;
+    const bool with_v = opt.viscosity && model_->viscosity().on && !opt.rate_from_history;
     if (with_v) v.update_ghost_values();
     const unsigned int n_batches = mf_.n_cell_batches();
     const unsigned int n_threads =
@@ -174,7 +176,8 @@ private:
     using Law = typename M::LawType;
     const ForceOptions& opt = opt_;
     const auto& visc = model_->viscosity();
-    const bool with_v = opt.viscosity && visc.on;
+    const bool viscous = opt.viscosity && visc.on;
+    const bool with_v = viscous && !opt.rate_from_history; // else the rate from the strain history
     const unsigned int lanes = mf_.n_active_entries_per_cell_batch(b);
     phi.reinit(b);
     phi.gather_evaluate(src, dealii::EvaluationFlags::gradients);
@@ -202,9 +205,16 @@ private:
         typename Law::State* updated = &scratch;
         if constexpr (Law::has_state)
           if (opt.commit) updated = &m.states[model_->state_offset(cell[l]) + q];
+        double& vol_prev = volumetric_strain_[(std::size_t(b) * VA::size() + l) * n_q_points + q];
+        const double vol = grad[0][0][l] + grad[1][1][l] + grad[2][2][l];
+        double rate = 0;
+        if (with_v)
+          rate = grad_v[0][0][l] + grad_v[1][1][l] + grad_v[2][2][l];
+        else if (viscous)
+          rate = (vol - vol_prev) / opt.dt;
+        if (opt.commit) vol_prev = vol;
         const PointStress ps =
-            evaluate_point(m.law, old, *updated, lane(grad, l),
-                           with_v ? lane(grad_v, l) : Tensor2(), length[l], visc, opt);
+            evaluate_point(m.law, old, *updated, lane(grad, l), rate, length[l], visc, opt);
         // sigma_total = sigma - q I into the lane, entry by entry (raw entries xx yy zz xy xz yz)
         const Sym2& s = ps.material;
         for (unsigned int d = 0; d < 3; ++d)
@@ -242,7 +252,8 @@ private:
   mutable ForceOptions opt_;
   mutable const Vector* velocity_ = nullptr;
   mutable std::vector<double> batch_q_power_;
-  mutable std::vector<Vector> thread_dst_; // per-thread destinations beyond the first
+  mutable std::vector<double> volumetric_strain_; // tr eps per (batch, lane, point), last commit
+  mutable std::vector<Vector> thread_dst_;        // per-thread destinations beyond the first
 };
 
 } // namespace sb::continuum

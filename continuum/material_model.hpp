@@ -34,6 +34,10 @@ struct ForceOptions {
   bool commit = false;        // store the laws' new states (exactly once per time step)
   bool viscosity = true;      // include q (if the model has it on); off for the stability estimate
   bool record_stress = false; // fill MaterialModel::recorded_stress for the recorded cells
+  // The viscosity's rate tr(grad v_{n-1/2}) from the volumetric strains the last committed step
+  // stored, (tr eps(u_n) - tr eps(u_{n-1})) / dt: the time loop's u_n = u_{n-1} + dt v_{n-1/2}
+  // makes it the same number (to round-off) without gathering and differentiating v. Off: from v.
+  bool rate_from_history = false;
 };
 
 /// Stress at one point: the material's, and the viscous pressure added on top for the force.
@@ -44,14 +48,14 @@ struct PointStress {
   Sym2 total() const { return material - q * dealii::unit_symmetric_tensor<3>(); }
 };
 
+/// `rate` = tr(grad v), 1/s (compression < 0), read only with the viscosity on.
 template <class Law>
 inline PointStress evaluate_point(const Law& law, const typename Law::State& old,
-                                  typename Law::State& updated, const Tensor2& grad_u,
-                                  const Tensor2& grad_v, double length,
-                                  const ViscositySettings& visc, const ForceOptions& opt) {
+                                  typename Law::State& updated, const Tensor2& grad_u, double rate,
+                                  double length, const ViscositySettings& visc,
+                                  const ForceOptions& opt) {
   PointStress out;
   if (opt.viscosity && visc.on) {
-    const double rate = dealii::trace(grad_v);
     if (rate < 0) {
       out.q = law.density() * length *
               (visc.quadratic * length * rate * rate - visc.linear * law.wave_speed() * rate);

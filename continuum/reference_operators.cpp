@@ -52,8 +52,9 @@ void fevalues_internal_force(const dealii::Mapping<3>& mapping,
               if (opt.commit) updated = &m.states[model.state_offset(c) + q];
             }
             const typename Law::State old_copy = *old; // old and updated may alias
-            const PointStress ps = evaluate_point(m.law, old_copy, *updated, grad_u[q], grad_v[q],
-                                                  model.cell_length(c), model.viscosity(), opt);
+            const PointStress ps =
+                evaluate_point(m.law, old_copy, *updated, grad_u[q], dealii::trace(grad_v[q]),
+                               model.cell_length(c), model.viscosity(), opt);
             const dealii::Tensor<2, 3> sigma = ps.total();
             for (unsigned int i = 0; i < n_dofs; ++i)
               local(i) +=

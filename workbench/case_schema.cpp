@@ -78,8 +78,12 @@ const Schema& case_schema() {
     positive(
         s.declare("continuum.mesh_size", T::number, dim::length, "hex mesh size h", "\"1 mm\""));
     between(s.declare("continuum.degree", T::integer, dim::none, "FE_Q degree", "1"), 1, 2);
-    between(s.declare("continuum.cfl", T::number, dim::none, "dt = cfl x min(h/c)", "0.3"), 1e-3,
-            1.0);
+    between(
+        s.declare("continuum.cfl", T::number, dim::none,
+                  "dt = cfl x min(h/c), h = V/A_max/degree; 0.9 (LS-DYNA's TSSFAC) is stable for "
+                  "degree 1, degree 2 needs ~0.65 (setup stops above the stable limit)",
+                  "0.9"),
+        1e-3, 1.0);
     s.declare("continuum.viscosity", T::boolean, dim::none, "artificial bulk viscosity on/off",
               "true");
     non_negative(s.declare("continuum.viscosity_linear", T::number, dim::none,
