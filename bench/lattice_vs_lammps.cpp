@@ -74,7 +74,8 @@ LatticeBytes lattice_bytes(const Lattice& L) {
               bytes(P.mesh_node) + bytes(P.on_surface),
           bytes(B.i) + bytes(B.j) + bytes(B.kn) + bytes(B.ks) + bytes(B.body) + bytes(B.geometry),
           bytes(A.row) + bytes(A.neighbour) + bytes(A.bond) + bytes(A.reverse) + bytes(A.side),
-          bytes(L.stencil.grad) + bytes(L.stencil.grad_reverse) + bytes(L.stencil.rank_deficient),
+          bytes(L.stencil.grad) + bytes(L.stencil.grad_reverse) + bytes(L.stencil.grad_sum) +
+              bytes(L.stencil.rank_deficient),
           bytes(L.boundary.vertex) + bytes(L.boundary.normal)};
 }
 
@@ -86,6 +87,8 @@ constexpr double check_wavelength = 6e-3; // m
 struct Run {
   double seconds = 0;
   std::vector<double> u;
+  LatticeBytes lattice{}; // the solver's lattice (what its configuration keeps)
+  std::size_t state = 0;  // its integrator state
 };
 
 Run run_ours(const Lattice& L, const std::vector<std::string>& laws,
@@ -97,7 +100,7 @@ Run run_ours(const Lattice& L, const std::vector<std::string>& laws,
   const double t0 = now();
   for (long k = 0; k < steps; ++k)
     solver.step();
-  Run r{now() - t0, solver.displacement()};
+  Run r{now() - t0, solver.displacement(), lattice_bytes(solver.lattice()), solver.state_bytes()};
   if (dt) *dt = solver.dt();
   if (ke) *ke = solver.energy().kinetic;
   return r;
@@ -337,20 +340,21 @@ int main(int argc, char** argv) {
               : fs_.shear_form == ShearForm::paper      ? "paper"
                                                         : "no",
               r_full, full.seconds, dt_full);
-  const LatticeBytes lb = lattice_bytes(L);
-  const std::size_t lat = lb.total();
-  // Integrator state allocated by Solver (lattice_solver.cpp): u, v, f (3 each), 1/m, strain and
-  // history stress (6 each), stiffness bound (1) per particle; f_n, f_s (4) per bond.
-  const std::size_t state =
-      n * (3 + 3 + 3 + 1 + 6 + 6 + 1) * sizeof(double) + nb * 4 * sizeof(double);
+  // Memory as each solver holds it (vector capacities): the normal-spring run keeps no strain
+  // stencil and no per-bond forces (its fused pass needs neither).
   const auto per = [&](std::size_t b) { return double(b) / n; };
-  std::printf("memory (B/particle): particles %.0f, bonds %.0f, adjacency %.0f, stencil %.0f, "
-              "boundary %.0f, integrator state %.0f\n",
-              per(lb.particles), per(lb.bonds), per(lb.adjacency), per(lb.stencil),
-              per(lb.boundary), per(state));
-  std::printf("memory: lattice arrays %.0f B/particle + integrator state %.0f B/particle = %.0f "
-              "B/particle (law history and contact not counted); LAMMPS %.0f B/particle\n",
-              per(lat), per(state), per(lat + state), lammps_mb * 1048576.0 / n);
+  const auto memory = [&](const char* what, const Run& r) {
+    const LatticeBytes& lb = r.lattice;
+    std::printf("memory %s (B/particle): particles %.0f, bonds %.0f, adjacency %.0f, stencil %.0f, "
+                "boundary %.0f, integrator state %.0f = %.0f (law history and contact not "
+                "counted)\n",
+                what, per(lb.particles), per(lb.bonds), per(lb.adjacency), per(lb.stencil),
+                per(lb.boundary), per(r.state), per(lb.total() + r.state));
+  };
+  memory("normal springs", normal);
+  memory("full DLSM", full);
+  std::printf("memory: normal springs %.0f B/particle; LAMMPS %.0f B/particle\n",
+              per(normal.lattice.total() + normal.state), lammps_mb * 1048576.0 / n);
   std::printf("bench wall time %.1f s\n", now() - wall0);
   std::printf("normal springs: %.2fx LAMMPS per core\n", r_ns / r_lmp);
   return 0;

@@ -51,6 +51,9 @@ public:
   /// 0 intact .. 1 broken, per bond of the group (index b - begin()).
   virtual double damage(std::size_t b) const = 0;
   virtual std::size_t broken_count() const = 0;
+  /// True when the law is f_n = k_n delta whatever the deformation, with no state: the solver
+  /// may then skip the per-bond sweep and compute the particle forces in one fused pass.
+  virtual bool linear() const = 0;
 
   double dissipated() const { return dissipated_; } // J, accumulated since the start
   std::size_t begin() const { return begin_; }
@@ -106,6 +109,11 @@ inline BondDeformation normal_only_deformation(const BondSweepInput& in, std::si
   return d;
 }
 
+/// Laws that are f_n = k_n delta everywhere declare `static constexpr bool linear = true`.
+template <class Law, class = void> struct IsLinearLaw : std::false_type {};
+template <class Law>
+struct IsLinearLaw<Law, std::void_t<decltype(Law::linear)>> : std::bool_constant<Law::linear> {};
+
 template <class Law> class LawBondGroup final : public BondGroup {
 public:
   LawBondGroup(std::size_t begin, std::size_t end, const LawParameters& p)
@@ -140,6 +148,10 @@ public:
   double damage(std::size_t b) const override {
     if constexpr (Law::stateful) return Law::damage(state_[b - begin_]);
     return 0.0;
+  }
+
+  bool linear() const override {
+    return IsLinearLaw<Law>::value;
   }
 
   std::size_t broken_count() const override {

@@ -16,6 +16,7 @@
 #include "lattice/lattice.hpp"
 
 #include <string>
+#include <vector>
 
 namespace sb::lattice {
 
@@ -30,6 +31,13 @@ const char* shear_form_name(ShearForm form);
 /// also hstress[6p..] = H_p (xx yy zz yz xz xy). Overwrites force (and hstress).
 void gather_bond_forces(ShearForm form, const Lattice& lattice, const BondForces& bond_forces,
                         double* force, double* hstress, int threads);
+
+/// force[3p..] = sum over p's bonds of k_n ((u_k - u_p).n) n: the whole force of a lattice of
+/// linear normal springs (every law linear, shear form none) in one pass over the bonds, no
+/// per-bond results kept. Overwrites force; `scratch` holds the other threads' partial forces
+/// (the sum depends on the thread count at round-off level, never on the schedule).
+void linear_normal_spring_forces(const Lattice& lattice, const double* u, double* force,
+                                 std::vector<double>& scratch, int threads);
 
 /// Adds the conservative multi-body shear forces from H (see above) to force.
 void add_multibody_shear_forces(const Lattice& lattice, const double* hstress, double* force,

@@ -4,6 +4,7 @@
 #include "workbench/error.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -20,9 +21,8 @@ Solver::Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
   u_.assign(3 * n, 0.0);
   v_.assign(3 * n, 0.0);
   f_.assign(3 * n, 0.0);
-  strain_.assign(6 * n, 0.0);
-  hstress_.assign(6 * n, 0.0);
-  bond_forces_.resize(lattice_.bond_count());
+  fused_ = settings_.shear_form == ShearForm::none &&
+           std::all_of(groups_.begin(), groups_.end(), [](const auto& g) { return g->linear(); });
   // Largest tangent stiffness of each body's normal springs relative to k_n.
   std::vector<double> tangent(lattice_.body_names.size(), 1.0);
   for (const auto& g : groups_) {
@@ -32,6 +32,15 @@ Solver::Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
       tangent[lattice_.bonds.body[b]] = std::max(tangent[lattice_.bonds.body[b]], t);
   }
   bonded_bound_ = bonded_stiffness_bound(lattice_, settings_.shear_form, tangent);
+  // What the configuration does not use is not kept: without shear springs no strains and no
+  // strain stencil; with the fused pass the per-bond forces only when the gauges ask.
+  if (settings_.shear_form != ShearForm::none) {
+    strain_.assign(6 * n, 0.0);
+    hstress_.assign(6 * n, 0.0);
+  } else {
+    lattice_.stencil = StrainStencil{};
+  }
+  if (!fused_) bond_forces_.resize(lattice_.bond_count());
   bound_ = time_step_bound(bonded_bound_, {}, lattice_.particles.mass);
   dt_ = dt_prev_ = dt_initial_ = settings_.dt_safety * bound_.dt_critical;
   if (!(dt_ > 0))
@@ -44,24 +53,44 @@ void Solver::update_time_step() {
   dt_ = std::min(dt_, settings_.dt_safety * bound_.dt_critical);
 }
 
-void Solver::compute_forces() {
-  const int nt = settings_.threads;
-  const std::size_t n = lattice_.particle_count();
-  const bool shear = settings_.shear_form != ShearForm::none;
-  if (shear)
-    compute_local_strains(lattice_.adjacency, lattice_.stencil, u_.data(), strain_.data(), n, nt);
+BondSweepInput Solver::sweep_input() const {
   BondSweepInput in;
   in.bonds = &lattice_.bonds;
   in.u = u_.data();
-  in.strain = shear ? strain_.data() : nullptr;
+  in.strain = settings_.shear_form != ShearForm::none ? strain_.data() : nullptr;
   in.time = time_;
   in.dt = dt_prev_;
-  in.threads = nt;
-  for (auto& g : groups_)
-    g->compute(in, bond_forces_);
-  gather_bond_forces(settings_.shear_form, lattice_, bond_forces_, f_.data(), hstress_.data(), nt);
-  if (settings_.shear_form == ShearForm::conservative)
-    add_multibody_shear_forces(lattice_, hstress_.data(), f_.data(), nt);
+  in.threads = settings_.threads;
+  return in;
+}
+
+const BondForces& Solver::bond_forces() const {
+  if (fused_ && bond_forces_step_ != step_) {
+    if (bond_forces_.packed.empty()) bond_forces_.resize(lattice_.bond_count());
+    const BondSweepInput in = sweep_input();
+    for (const auto& g : groups_) // linear, stateless laws: a sweep changes nothing but f
+      g->compute(in, bond_forces_);
+    bond_forces_step_ = step_;
+  }
+  return bond_forces_;
+}
+
+void Solver::compute_forces() {
+  const int nt = settings_.threads;
+  if (fused_) {
+    linear_normal_spring_forces(lattice_, u_.data(), f_.data(), thread_forces_, nt);
+  } else {
+    const std::size_t n = lattice_.particle_count();
+    if (settings_.shear_form != ShearForm::none)
+      compute_local_strains(lattice_.adjacency, lattice_.stencil, u_.data(), strain_.data(), n, nt);
+    const BondSweepInput in = sweep_input();
+    for (auto& g : groups_)
+      g->compute(in, bond_forces_);
+    gather_bond_forces(settings_.shear_form, lattice_, bond_forces_, f_.data(), hstress_.data(),
+                       nt);
+    if (settings_.shear_form == ShearForm::conservative)
+      add_multibody_shear_forces(lattice_, hstress_.data(), f_.data(), nt);
+  }
   if (settings_.contact && contact_.enabled()) {
     if (contact_.update(u_.data())) update_time_step();
     active_contacts_ = contact_.add_forces(u_.data(), f_.data());
@@ -134,6 +163,16 @@ void Solver::step(bool check) {
   if (check || step_ % check_interval == 0) check_stability();
 }
 
+std::size_t Solver::state_bytes() const {
+  std::size_t b = 0;
+  const std::array<const std::vector<double>*, 9> all{
+      &inv_mass_,          &u_, &v_, &f_, &strain_, &hstress_, &bonded_bound_, &thread_forces_,
+      &bond_forces_.packed};
+  for (const auto* v : all)
+    b += v->capacity() * sizeof(double);
+  return b;
+}
+
 EnergyBalance Solver::energy() const {
   EnergyBalance e;
   const std::size_t n = lattice_.particle_count();
@@ -150,12 +189,7 @@ EnergyBalance Solver::energy() const {
   }
   // Rollers zero the constrained components of v_{n+1/2}; so does the step, so the product above
   // is only exact when f is projected too (it is, in compute_forces).
-  BondSweepInput in;
-  in.bonds = &lattice_.bonds;
-  in.u = u_.data();
-  in.strain = settings_.shear_form != ShearForm::none ? strain_.data() : nullptr;
-  in.time = time_;
-  in.threads = settings_.threads;
+  const BondSweepInput in = sweep_input();
   for (const auto& g : groups_) {
     e.spring += g->stored_energy(in);
     e.dissipated += g->dissipated();

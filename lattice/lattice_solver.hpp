@@ -4,7 +4,9 @@
 // One step:  v_{n+1/2} = v_{n-1/2} + dt a_n  (mass-proportional damping c: the implicit-in-v
 //            form [(1 - c dt/2) v + dt a] / (1 + c dt/2)),  u_{n+1} = u_n + dt v_{n+1/2},
 //            then the forces at u_{n+1}: local strains -> bond groups (f_n, f_s per bond) ->
-//            gather per particle (-> conservative multi-body shear) -> contact -> rollers.
+//            gather per particle (-> conservative multi-body shear) -> contact -> rollers;
+//            with every law linear and no shear springs, one fused pass instead of the sweep
+//            and the gather (per-bond forces then computed only when the gauges ask).
 // The time step is safety x the Gershgorin bound (stable_time_step.hpp), printed at start and
 // lowered (never raised) when contact candidates stiffen a particle's row.
 // No allocation happens inside step().
@@ -67,7 +69,11 @@ public:
 
   const Lattice& lattice() const { return lattice_; }
   const std::vector<std::unique_ptr<BondGroup>>& groups() const { return groups_; }
-  const BondForces& bond_forces() const { return bond_forces_; }
+  /// f_n, f_s of every bond at the current step (computed here on demand when the fused
+  /// linear-spring pass skipped the per-bond sweep).
+  const BondForces& bond_forces() const;
+  /// True when every law is linear and the shear form is none: one fused force pass per step.
+  bool fused_linear_springs() const { return fused_; }
   const std::vector<double>& displacement() const { return u_; }
   const std::vector<double>& velocity() const { return v_; } // v_{n-1/2}
   const std::vector<double>& force() const { return f_; }
@@ -76,6 +82,9 @@ public:
   const SolverSettings& settings() const { return settings_; }
 
   EnergyBalance energy() const;
+  /// Memory of the integrator state this solver allocated (vectors' capacity), bytes; the
+  /// lattice's own arrays are lattice()'s (law history and contact not counted).
+  std::size_t state_bytes() const;
   /// Throws RunError if any velocity or force is non-finite or |v| > velocity_limit.
   void check_stability() const;
 
@@ -83,6 +92,7 @@ public:
 
 private:
   void compute_forces();
+  BondSweepInput sweep_input() const;
   void update_time_step();
 
   Lattice lattice_;
@@ -92,7 +102,10 @@ private:
   SurfaceContact contact_;
   std::vector<double> inv_mass_;
   std::vector<double> u_, v_, f_, strain_, hstress_;
-  BondForces bond_forces_;
+  mutable BondForces bond_forces_;
+  mutable long bond_forces_step_ = -1; // step bond_forces_ belongs to (fused pass only)
+  bool fused_ = false;
+  std::vector<double> thread_forces_; // the fused pass's partial forces of threads 1..
   std::vector<double> bonded_bound_;
   TimeStepBound bound_;
   double dt_ = 0, dt_prev_ = 0, dt_initial_ = 0, time_ = 0;

@@ -9,6 +9,7 @@ namespace sb::lattice {
 struct ElasticLaw {
   static constexpr const char* name = "elastic";
   static constexpr bool stateful = false;
+  static constexpr bool linear = true; // f_n = k_n delta at every deformation (fused kernel)
   struct State {};
 
   static SpringResponse respond(const LawParameters&, State&, const BondDeformation& d) {
