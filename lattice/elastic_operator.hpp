@@ -1,11 +1,11 @@
-// The elastic force of a lattice as a linear operator f = -K u, through the same kernels as the
-// time loop (local strains, bond sweep with every spring elastic, gather, multi-body shear).
+// The elastic force of a lattice as a linear operator f = -K u, through the time loop's own
+// pipeline (bonded_forces.hpp) with every spring elastic.
 // Used to check the stiffness (symmetry, definiteness), for static relaxation and power
 // iteration, and by the benchmarks.
 #pragma once
 
 #include "lattice/bond_group.hpp"
-#include "lattice/force_gather.hpp"
+#include "lattice/bonded_forces.hpp"
 #include "lattice/lattice.hpp"
 #include "lattice/law_elastic.hpp"
 
@@ -24,8 +24,7 @@ private:
   const Lattice& L_;
   ShearForm form_;
   int threads_;
-  std::vector<double> strain_, hstress_;
-  BondForces forces_;
+  BondedWork work_;
   LawBondGroup<ElasticLaw> springs_; // every bond, elastic
 };
 

@@ -1,7 +1,7 @@
 #include "lattice/elasticity_measure.hpp"
 
+#include "lattice/bonded_forces.hpp"
 #include "lattice/law_elastic.hpp"
-#include "lattice/strain_sweep.hpp"
 
 namespace sb::lattice {
 
@@ -33,7 +33,7 @@ SymTensor bond_virial_stress(const Lattice& L, const BondForces& f,
 
 BondForces affine_bond_forces(const Lattice& L, const std::array<double, 9>& G, int threads) {
   const std::size_t n = L.particle_count();
-  std::vector<double> u(3 * n), strain(6 * n);
+  std::vector<double> u(3 * n);
   for (std::size_t p = 0; p < n; ++p)
     for (int a = 0; a < 3; ++a) {
       double v = 0;
@@ -41,17 +41,13 @@ BondForces affine_bond_forces(const Lattice& L, const std::array<double, 9>& G, 
         v += G[3 * a + c] * L.particles.position[3 * p + c];
       u[3 * p + a] = v;
     }
-  compute_local_strains(L.adjacency, L.stencil, u.data(), strain.data(), n, threads);
-  BondForces f;
-  f.resize(L.bond_count());
+  BondedWork work(L, ShearForm::conservative);
   LawBondGroup<ElasticLaw> all(0, L.bond_count(), LawParameters{});
   BondSweepInput in;
-  in.bonds = &L.bonds;
   in.u = u.data();
-  in.strain = strain.data();
   in.threads = threads;
-  all.compute(in, f);
-  return f;
+  sweep_bonds(L, ShearForm::conservative, {&all}, in, work);
+  return work.forces;
 }
 
 namespace {

@@ -1,6 +1,5 @@
 #include "lattice/lattice_solver.hpp"
 
-#include "lattice/strain_sweep.hpp"
 #include "workbench/error.hpp"
 
 #include <algorithm>
@@ -21,6 +20,8 @@ Solver::Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
   u_.assign(3 * n, 0.0);
   v_.assign(3 * n, 0.0);
   f_.assign(3 * n, 0.0);
+  for (const auto& g : groups_)
+    group_ptrs_.push_back(g.get());
   fused_ = settings_.shear_form == ShearForm::none &&
            std::all_of(groups_.begin(), groups_.end(), [](const auto& g) { return g->linear(); });
   // Largest tangent stiffness of each body's normal springs relative to k_n.
@@ -34,13 +35,8 @@ Solver::Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
   bonded_bound_ = bonded_stiffness_bound(lattice_, settings_.shear_form, tangent);
   // What the configuration does not use is not kept: without shear springs no strains and no
   // strain stencil; with the fused pass the per-bond forces only when the gauges ask.
-  if (settings_.shear_form != ShearForm::none) {
-    strain_.assign(6 * n, 0.0);
-    hstress_.assign(6 * n, 0.0);
-  } else {
-    lattice_.stencil = StrainStencil{};
-  }
-  if (!fused_) bond_forces_.resize(lattice_.bond_count());
+  if (settings_.shear_form == ShearForm::none) lattice_.stencil = StrainStencil{};
+  if (!fused_) work_ = BondedWork(lattice_, settings_.shear_form);
   bound_ = time_step_bound(bonded_bound_, {}, lattice_.particles.mass);
   dt_ = dt_prev_ = dt_initial_ = settings_.dt_safety * bound_.dt_critical;
   if (!(dt_ > 0))
@@ -57,7 +53,7 @@ BondSweepInput Solver::sweep_input() const {
   BondSweepInput in;
   in.bonds = &lattice_.bonds;
   in.u = u_.data();
-  in.strain = settings_.shear_form != ShearForm::none ? strain_.data() : nullptr;
+  in.strain = settings_.shear_form != ShearForm::none ? work_.strain.data() : nullptr;
   in.time = time_;
   in.dt = dt_prev_;
   in.threads = settings_.threads;
@@ -66,13 +62,12 @@ BondSweepInput Solver::sweep_input() const {
 
 const BondForces& Solver::bond_forces() const {
   if (fused_ && bond_forces_step_ != step_) {
-    if (bond_forces_.packed.empty()) bond_forces_.resize(lattice_.bond_count());
-    const BondSweepInput in = sweep_input();
-    for (const auto& g : groups_) // linear, stateless laws: a sweep changes nothing but f
-      g->compute(in, bond_forces_);
+    if (work_.forces.packed.empty()) work_.forces.resize(lattice_.bond_count());
+    // Linear, stateless laws: a sweep changes nothing but the forces.
+    sweep_bonds(lattice_, settings_.shear_form, group_ptrs_, sweep_input(), work_);
     bond_forces_step_ = step_;
   }
-  return bond_forces_;
+  return work_.forces;
 }
 
 void Solver::compute_forces() {
@@ -80,16 +75,7 @@ void Solver::compute_forces() {
   if (fused_) {
     linear_normal_spring_forces(lattice_, u_.data(), f_.data(), thread_forces_, nt);
   } else {
-    const std::size_t n = lattice_.particle_count();
-    if (settings_.shear_form != ShearForm::none)
-      compute_local_strains(lattice_.adjacency, lattice_.stencil, u_.data(), strain_.data(), n, nt);
-    const BondSweepInput in = sweep_input();
-    for (auto& g : groups_)
-      g->compute(in, bond_forces_);
-    gather_bond_forces(settings_.shear_form, lattice_, bond_forces_, f_.data(), hstress_.data(),
-                       nt);
-    if (settings_.shear_form == ShearForm::conservative)
-      add_multibody_shear_forces(lattice_, hstress_.data(), f_.data(), nt);
+    bonded_forces(lattice_, settings_.shear_form, group_ptrs_, sweep_input(), work_, f_.data());
   }
   if (settings_.contact && contact_.enabled()) {
     if (contact_.update(u_.data())) update_time_step();
@@ -165,9 +151,15 @@ void Solver::step(bool check) {
 
 std::size_t Solver::state_bytes() const {
   std::size_t b = 0;
-  const std::array<const std::vector<double>*, 9> all{
-      &inv_mass_,          &u_, &v_, &f_, &strain_, &hstress_, &bonded_bound_, &thread_forces_,
-      &bond_forces_.packed};
+  const std::array<const std::vector<double>*, 9> all{&inv_mass_,
+                                                      &u_,
+                                                      &v_,
+                                                      &f_,
+                                                      &work_.strain,
+                                                      &work_.hstress,
+                                                      &bonded_bound_,
+                                                      &thread_forces_,
+                                                      &work_.forces.packed};
   for (const auto* v : all)
     b += v->capacity() * sizeof(double);
   return b;

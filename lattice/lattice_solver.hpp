@@ -14,6 +14,7 @@
 
 #include "lattice/bond_gauge.hpp"
 #include "lattice/bond_group.hpp"
+#include "lattice/bonded_forces.hpp"
 #include "lattice/force_gather.hpp"
 #include "lattice/lattice.hpp"
 #include "lattice/rollers.hpp"
@@ -101,9 +102,10 @@ private:
   SolverSettings settings_;
   SurfaceContact contact_;
   std::vector<double> inv_mass_;
-  std::vector<double> u_, v_, f_, strain_, hstress_;
-  mutable BondForces bond_forces_;
-  mutable long bond_forces_step_ = -1; // step bond_forces_ belongs to (fused pass only)
+  std::vector<BondGroup*> group_ptrs_; // groups_, for the pipeline
+  std::vector<double> u_, v_, f_;
+  mutable BondedWork work_;            // strains, H, per-bond forces (mutable: bond_forces())
+  mutable long bond_forces_step_ = -1; // step work_.forces belongs to (fused pass only)
   bool fused_ = false;
   std::vector<double> thread_forces_; // the fused pass's partial forces of threads 1..
   std::vector<double> bonded_bound_;
