@@ -2,6 +2,8 @@
 
 #include "workbench/geometry.hpp"
 
+#include <random>
+
 namespace sb::lattice::test {
 
 std::filesystem::path source_dir() {
@@ -40,6 +42,15 @@ Lattice box_lattice(double lx, double ly, double lz, double h, double E, double 
                     AlphaMode alpha) {
   const Mesh mesh = box_mesh(lx, ly, lz, h);
   return build_lattice(mesh, {{"block", density, E, nu}}, alpha);
+}
+
+std::vector<double> random_velocities(std::size_t particles, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  std::vector<double> v(3 * particles);
+  for (double& x : v)
+    x = U(rng);
+  return v;
 }
 
 } // namespace sb::lattice::test

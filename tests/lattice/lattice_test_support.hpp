@@ -6,6 +6,7 @@
 #include "workbench/mesh.hpp"
 
 #include <filesystem>
+#include <vector>
 
 namespace sb::lattice::test {
 
@@ -21,5 +22,9 @@ Mesh two_box_mesh(double side_a_mm, double side_b_mm, double h_mm, const Vec3& s
 /// The lattice of box_mesh for one material.
 Lattice box_lattice(double lx_mm, double ly_mm, double lz_mm, double h_mm, double E, double nu,
                     double density, AlphaMode alpha = AlphaMode::local);
+
+/// 3 velocity components per particle, each uniform in (-1, 1) m/s from mt19937_64(seed): the
+/// random start of the energy and stability runs.
+std::vector<double> random_velocities(std::size_t particles, unsigned seed);
 
 } // namespace sb::lattice::test

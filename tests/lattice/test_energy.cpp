@@ -8,7 +8,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <random>
 
 namespace sb::lattice {
 namespace {
@@ -27,11 +26,7 @@ Drift run_energy(double nu, ShearForm form, double safety, long steps) {
   s.dt_safety = safety;
   auto groups = make_bond_groups(L, {"elastic"}, {LawParameters{}});
   Solver solver(std::move(L), std::move(groups), {}, s);
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> U(-1.0, 1.0);
-  std::vector<double> v(3 * n);
-  for (double& x : v)
-    x = U(rng);
+  const std::vector<double> v = test::random_velocities(n, 7);
   solver.start(v);
   const double e0 = solver.energy().total();
   Drift d;

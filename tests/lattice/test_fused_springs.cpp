@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 
 namespace sb::lattice {
 namespace {
@@ -28,11 +27,7 @@ Result run(const std::string& law, int threads, long steps) {
   s.threads = threads;
   auto groups = make_bond_groups(L, {law}, {LawParameters{}});
   Solver solver(std::move(L), std::move(groups), {}, s);
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> U(-1.0, 1.0);
-  std::vector<double> v(3 * n);
-  for (double& x : v)
-    x = U(rng);
+  const std::vector<double> v = test::random_velocities(n, 11);
   solver.start(v);
   for (long k = 0; k < steps; ++k)
     solver.step();

@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 #include <string>
 
 namespace sb::lattice {
@@ -21,11 +20,7 @@ TEST(Stability, ATooLargeStepStopsWithOneLineNamingWhereAndWhat) {
   s.velocity_limit = 100.0;
   auto groups = make_bond_groups(L, {"elastic"}, {LawParameters{}});
   Solver solver(std::move(L), std::move(groups), {}, s);
-  std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> U(-1, 1);
-  std::vector<double> v(3 * n);
-  for (double& x : v)
-    x = U(rng);
+  const std::vector<double> v = test::random_velocities(n, 1);
   solver.start(v);
   std::string what;
   try {
