@@ -79,7 +79,7 @@ void Solver::compute_forces() {
   }
   if (settings_.contact && contact_.enabled()) {
     if (contact_.update(u_.data())) update_time_step();
-    active_contacts_ = contact_.add_forces(u_.data(), f_.data());
+    active_contacts_ = contact_.add_forces(u_.data(), f_.data(), nt);
     if (active_contacts_ > 0 && first_contact_ < 0) first_contact_ = time_;
   }
   rollers_.project(f_.data());

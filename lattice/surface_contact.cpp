@@ -122,6 +122,7 @@ SurfaceContact::SurfaceContact(const Lattice& L, double factor) : L_(L), factor_
   comp_hi_.assign(3 * ncomp, 0.0);
   last_gap_.assign(slave_.size(), 0.0);
   last_face_.assign(slave_.size(), -1);
+  hits_.assign(slave_.size(), Hit{});
   cand_row_.assign(slave_.size() + 1, 0);
   bound_.assign(3 * n, 0.0);
   vertex_rows_.assign(3 * n, 0.0);
@@ -360,17 +361,20 @@ bool SurfaceContact::find_contact(const double* u, std::size_t s, Hit& hit) cons
   return found;
 }
 
-std::size_t SurfaceContact::add_forces(const double* u, double* force) {
+std::size_t SurfaceContact::add_forces(const double* u, double* force, int threads) {
   if (!enabled_) return 0;
+  // The search, the costly part, slave by slave in parallel (each reads only its own history);
+  // then the forces, in slave order.
+  const long ns = static_cast<long>(slave_.size());
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 256)
+  for (long s = 0; s < ns; ++s) {
+    Hit& hit = hits_[s];
+    if (cand_row_[s] == cand_row_[s + 1] || !find_contact(u, s, hit)) hit.face = -1;
+  }
   std::size_t active = 0;
   for (std::size_t s = 0; s < slave_.size(); ++s) {
-    if (cand_row_[s] == cand_row_[s + 1]) {
-      last_gap_[s] = 0;
-      last_face_[s] = -1;
-      continue;
-    }
-    Hit hit;
-    if (!find_contact(u, s, hit)) {
+    const Hit& hit = hits_[s];
+    if (hit.face < 0) {
       last_gap_[s] = 0;
       last_face_[s] = -1;
       continue;

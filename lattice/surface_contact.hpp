@@ -36,8 +36,9 @@ public:
   bool enabled() const { return enabled_; }
   /// Rebuilds the candidate list if needed (or when `force` is set); true when it rebuilt.
   bool update(const double* u, bool force = false);
-  /// Adds the penalty forces; returns the number of active contacts.
-  std::size_t add_forces(const double* u, double* force);
+  /// Adds the penalty forces; returns the number of active contacts. The search runs on
+  /// `threads`; the forces are added in slave order (the same sums for any thread count).
+  std::size_t add_forces(const double* u, double* force, int threads = 1);
   /// Penalty energy of the active contacts, J.
   double energy(const double* u) const;
   /// Gershgorin row sums of the contact stiffness, 3 rows per particle, N/m, valid until the
@@ -69,6 +70,7 @@ private:
   double factor_ = 1, depth_ = 0, skin_ = 0, entry_ = 0;
   std::vector<double> last_gap_; // per slave: gap of its contact at the last add_forces (0: none)
   std::vector<int> last_face_;   // per slave: its face then (-1: none)
+  std::vector<Hit> hits_;        // per slave: this add_forces' contact (face -1: none)
   std::vector<int> slave_;       // surface particles
   std::vector<double> slave_normal_; // outward, 3 per slave
   std::vector<int> face_component_;
