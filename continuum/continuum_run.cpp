@@ -46,6 +46,7 @@ sb::MethodResult run(const sb::Scene& scene, const sb::Mesh& mesh, const sb::Run
   options.threads = ctx.threads;
   options.progress = ctx.progress;
   options.comm = MPI_COMM_WORLD;
+  options.cache_dir = ctx.cache_dir;
   auto solver = make_solver(scene, options);
   solver->setup(mesh);
   return solver->run();

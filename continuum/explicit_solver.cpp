@@ -110,13 +110,13 @@ template <int degree> void ExplicitSolver<degree>::make_grid(const sb::Mesh& mes
   const std::set<std::string> separate{scene_.flyer};
   if (dealii::Utilities::MPI::n_mpi_processes(comm_) == 1) {
     tria_ = std::make_unique<dealii::Triangulation<3>>();
-    make_triangulation(mesh, separate, *tria_);
+    make_triangulation(mesh, separate, *tria_, opt_.cache_dir);
     return;
   }
   // Every rank builds the serial mesh (cheap at these sizes), METIS partitions it, and each rank
   // keeps its part plus one layer of ghosts.
   dealii::Triangulation<3> serial;
-  make_triangulation(mesh, separate, serial);
+  make_triangulation(mesh, separate, serial, opt_.cache_dir);
   dealii::GridTools::partition_triangulation(dealii::Utilities::MPI::n_mpi_processes(comm_),
                                              serial);
   const auto description =

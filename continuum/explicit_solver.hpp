@@ -37,6 +37,7 @@ struct SolverOptions {
   bool progress = false;         // dt line and progress line on stderr (rank 0)
   unsigned int energy_every = 0; // record the energy balance every this many steps (0: start, end)
   MPI_Comm comm = MPI_COMM_WORLD;
+  std::filesystem::path cache_dir; // the mesh cache (also keeps the ordered hex cells); empty: none
 };
 
 /// One row of the energy balance, J (all ranks summed).

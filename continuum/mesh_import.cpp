@@ -1,5 +1,6 @@
 #include "continuum/mesh_import.hpp"
 
+#include "continuum/cell_order_cache.hpp"
 #include "workbench/error.hpp"
 
 #include <deal.II/grid/grid_tools.h>
@@ -82,7 +83,8 @@ double snapping_grid(const sb::Mesh& mesh) {
 } // namespace
 
 void make_triangulation(const sb::Mesh& mesh, const std::set<std::string>& separate_bodies,
-                        dealii::Triangulation<3>& tria) {
+                        dealii::Triangulation<3>& tria, const std::filesystem::path& cache_dir,
+                        bool* order_from_cache) {
   if (mesh.kind != sb::MeshKind::hexahedral)
     throw sb::InputError("continuum mesh: needs a hexahedral mesh (got tetrahedra)");
   if (mesh.n_cells() == 0) throw sb::InputError("continuum mesh: the mesh has no cells");
@@ -114,7 +116,8 @@ void make_triangulation(const sb::Mesh& mesh, const std::set<std::string>& separ
     cells[c].material_id = static_cast<dealii::types::material_id>(body);
   }
   dealii::GridTools::invert_all_negative_measure_cells(vertices, cells);
-  dealii::GridTools::consistently_order_cells(cells);
+  const bool cached = consistently_order_cells_cached(cells, cache_dir);
+  if (order_from_cache) *order_from_cache = cached;
   tria.create_triangulation(vertices, cells, dealii::SubCellData());
 
   // Boundary ids from the physical surfaces (interior gauge faces never match a boundary face).

@@ -11,6 +11,7 @@
 
 #include <deal.II/grid/tria.h>
 
+#include <filesystem>
 #include <set>
 #include <string>
 
@@ -24,8 +25,10 @@ inline dealii::types::boundary_id boundary_id_of_surface(int surface_index) {
 /// that is not hexahedral, has no cells, a body index out of range, or bodies that touch without
 /// sharing nodes (coincident but distinct nodes between two bodies, a non-conforming interface);
 /// bodies named in `separate_bodies` (the flyer) may touch others that way, since they meet
-/// through contact, not through shared nodes.
+/// through contact, not through shared nodes. `cache_dir` keeps the consistently ordered cells
+/// (cell_order_cache.hpp; empty: computed every time); `order_from_cache` tells which it was.
 void make_triangulation(const sb::Mesh& mesh, const std::set<std::string>& separate_bodies,
-                        dealii::Triangulation<3>& tria);
+                        dealii::Triangulation<3>& tria, const std::filesystem::path& cache_dir = {},
+                        bool* order_from_cache = nullptr);
 
 } // namespace sb::continuum
