@@ -48,7 +48,7 @@ struct LatticeSettings {
 struct ContinuumSettings {
   double mesh_size = 1e-3; // m
   int degree = 1;
-  double cfl = 0.3;
+  double cfl = 0.9; // as the schema (case_schema.cpp), which every case file goes through
   double viscosity_linear = 0.06;
   double viscosity_quadratic = 1.5;
   bool viscosity = true;

@@ -51,6 +51,7 @@ TEST(EosJ2, OneCellInUniaxialStrainFollowsTheHugoniotWithinOnePercent) {
     sb::Scene scene;
     scene.bodies = {body("copper", "eos_j2", "dynamic")};
     scene.continuum.viscosity = false;
+    scene.continuum.cfl = 0.5; // one free cell: stable only up to cfl 0.67 (the setup checks)
     SolverOptions options;
     options.comm = MPI_COMM_SELF;
     auto solver = make_solver(scene, options);
