@@ -80,8 +80,9 @@ const Schema& case_schema() {
     between(s.declare("continuum.degree", T::integer, dim::none, "FE_Q degree", "1"), 1, 2);
     between(
         s.declare("continuum.cfl", T::number, dim::none,
-                  "dt = cfl x min(h/c), h = V/A_max/degree; 0.9 (LS-DYNA's TSSFAC) is stable for "
-                  "degree 1, degree 2 needs ~0.65 (setup stops above the stable limit)",
+                  "dt = cfl x min(h/c), h = V/A_max/degree; 0.9 (LS-DYNA's TSSFAC) is stable on "
+                  "the shipped degree-1 meshes, degree 2 or a single free cell need ~0.65 "
+                  "(setup stops above the stable limit and says the largest stable cfl)",
                   "0.9"),
         1e-3, 1.0);
     s.declare("continuum.viscosity", T::boolean, dim::none, "artificial bulk viscosity on/off",
