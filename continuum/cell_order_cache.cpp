@@ -32,9 +32,9 @@ std::uint64_t cells_hash(const std::vector<dealii::CellData<3>>& cells) {
   return h;
 }
 
-std::array<unsigned int, 8> sorted_vertices(const std::vector<unsigned int>& v) {
+template <class T> std::array<unsigned int, 8> sorted_vertices(const T* v) {
   std::array<unsigned int, 8> s{};
-  std::copy_n(v.begin(), 8, s.begin());
+  std::copy_n(v, 8, s.begin());
   std::sort(s.begin(), s.end());
   return s;
 }
@@ -52,8 +52,7 @@ bool read_order(const std::filesystem::path& file, std::vector<dealii::CellData<
   if (!in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(4 * v.size())))
     return false;
   for (std::size_t c = 0; c < n; ++c) {
-    std::vector<unsigned int> ordered(v.begin() + 8 * c, v.begin() + 8 * c + 8);
-    if (sorted_vertices(ordered) != sorted_vertices(cells[c].vertices)) return false;
+    if (sorted_vertices(&v[8 * c]) != sorted_vertices(cells[c].vertices.data())) return false;
   }
   for (std::size_t c = 0; c < n; ++c)
     std::copy_n(v.begin() + 8 * c, 8, cells[c].vertices.begin());

@@ -196,7 +196,7 @@ template <int degree> double ExplicitSolver<degree>::estimate_omega_max() {
     y /= scale;
     rollers_.project(y);
   };
-  return std::sqrt(std::max(lanczos_lambda_max(stiffness, mass_, x), 0.0));
+  return std::sqrt(std::max(lanczos_lambda_max(stiffness, mass_, inv_mass_, x), 0.0));
 }
 
 template <int degree> void ExplicitSolver<degree>::set_initial_velocity() {

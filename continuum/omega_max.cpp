@@ -22,10 +22,9 @@ double mass_dot(const DistributedVector& x, const DistributedVector& mass,
 
 double lanczos_lambda_max(
     const std::function<void(const DistributedVector&, DistributedVector&)>& stiffness,
-    const DistributedVector& mass, const DistributedVector& start, unsigned int steps) {
-  DistributedVector inv_mass(mass), q(start), q_prev(start), w(start), scratch(start);
-  for (const auto i : inv_mass.locally_owned_elements())
-    inv_mass(i) = 1.0 / mass(i);
+    const DistributedVector& mass, const DistributedVector& inv_mass,
+    const DistributedVector& start, unsigned int steps) {
+  DistributedVector q(start), q_prev(start), w(start), scratch(start);
   q_prev = 0;
   const double norm0 = std::sqrt(mass_dot(q, mass, q, scratch));
   if (!(norm0 > 0)) return 0;

@@ -15,11 +15,13 @@ namespace sb::continuum {
 
 using DistributedVector = dealii::LinearAlgebra::distributed::Vector<double>;
 
-/// lambda_max(M^-1 K) estimated from `steps` Lanczos steps. `stiffness(x, y)` sets y = K x for
+/// lambda_max(M^-1 K) estimated from `steps` Lanczos steps (M diagonal: `mass`, its inverse
+/// `inv_mass`, as the time loop holds them). `stiffness(x, y)` sets y = K x for
 /// x in the constrained space (rollers) and returns y projected on it too; `start` is any
 /// vector with a component along the top mode (a pseudo-random one). Never above the true value.
 double lanczos_lambda_max(
     const std::function<void(const DistributedVector&, DistributedVector&)>& stiffness,
-    const DistributedVector& mass, const DistributedVector& start, unsigned int steps = 15);
+    const DistributedVector& mass, const DistributedVector& inv_mass,
+    const DistributedVector& start, unsigned int steps = 15);
 
 } // namespace sb::continuum
