@@ -37,6 +37,11 @@ Solver::Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
   // strain stencil; with the fused pass the per-bond forces only when the gauges ask.
   if (settings_.shear_form == ShearForm::none) lattice_.stencil = StrainStencil{};
   if (!fused_) work_ = BondedWork(lattice_, settings_.shear_form);
+  if (fused_ && settings_.threads == 1 && !(settings_.contact && contact_.enabled()) &&
+      rollers_.size() == 0 && settings_.damping == 0) {
+    network_ = std::make_unique<LinearSpringNetwork>(lattice_);
+    lattice_.adjacency = Adjacency{}; // nothing after this point walks the CSR rows
+  }
   bound_ = time_step_bound(bonded_bound_, {}, lattice_.particles.mass);
   dt_ = dt_prev_ = dt_initial_ = settings_.dt_safety * bound_.dt_critical;
   if (!(dt_ > 0))
@@ -50,6 +55,7 @@ void Solver::update_time_step() {
 }
 
 BondSweepInput Solver::sweep_input() const {
+  sync();
   BondSweepInput in;
   in.bonds = &lattice_.bonds;
   in.u = u_.data();
@@ -105,10 +111,27 @@ void Solver::start(const std::vector<double>& velocity) {
     for (int a = 0; a < 3; ++a)
       v_[3 * p + a] -= 0.5 * dt_ * f_[3 * p + a] * inv_mass_[p];
   dt_prev_ = dt_;
+  if (network_) network_->load(u_.data(), v_.data(), f_.data());
+  synced_step_ = 0;
   check_stability();
 }
 
+void Solver::sync() const {
+  if (network_ && synced_step_ != step_) {
+    network_->store(u_.data(), v_.data(), f_.data());
+    synced_step_ = step_;
+  }
+}
+
 void Solver::step(bool check) {
+  if (network_) {
+    network_->step(0.5 * (dt_prev_ + dt_), dt_);
+    dt_prev_ = dt_;
+    time_ += dt_;
+    ++step_;
+    if (check || step_ % check_interval == 0) check_stability();
+    return;
+  }
   const long n = static_cast<long>(lattice_.particle_count());
   const double dt = dt_, kick = 0.5 * (dt_prev_ + dt_);
   const double c = settings_.damping;
@@ -162,10 +185,11 @@ std::size_t Solver::state_bytes() const {
                                                       &work_.forces.packed};
   for (const auto* v : all)
     b += v->capacity() * sizeof(double);
-  return b;
+  return b + (network_ ? network_->bytes() : 0);
 }
 
 EnergyBalance Solver::energy() const {
+  sync();
   EnergyBalance e;
   const std::size_t n = lattice_.particle_count();
   const double c = settings_.damping, dt = dt_;
@@ -192,6 +216,7 @@ EnergyBalance Solver::energy() const {
 }
 
 void Solver::check_stability() const {
+  sync();
   const std::size_t n = lattice_.particle_count();
   const double limit = settings_.velocity_limit;
   int worst = -1;

@@ -6,7 +6,9 @@
 //            then the forces at u_{n+1}: local strains -> bond groups (f_n, f_s per bond) ->
 //            gather per particle (-> conservative multi-body shear) -> contact -> rollers;
 //            with every law linear and no shear springs, one fused pass instead of the sweep
-//            and the gather (per-bond forces then computed only when the gauges ask).
+//            and the gather (per-bond forces then computed only when the gauges ask); and when
+//            besides there is one thread and no contact, rollers or damping, the whole step runs
+//            in a LinearSpringNetwork (its own layout; u, v, f copied back when asked for).
 // The time step is safety x the Gershgorin bound (stable_time_step.hpp), printed at start and
 // lowered (never raised) when contact candidates stiffen a particle's row.
 // No allocation happens inside step().
@@ -17,6 +19,7 @@
 #include "lattice/bonded_forces.hpp"
 #include "lattice/force_gather.hpp"
 #include "lattice/lattice.hpp"
+#include "lattice/linear_spring_network.hpp"
 #include "lattice/rollers.hpp"
 #include "lattice/stable_time_step.hpp"
 #include "lattice/surface_contact.hpp"
@@ -75,9 +78,11 @@ public:
   const BondForces& bond_forces() const;
   /// True when every law is linear and the shear form is none: one fused force pass per step.
   bool fused_linear_springs() const { return fused_; }
-  const std::vector<double>& displacement() const { return u_; }
-  const std::vector<double>& velocity() const { return v_; } // v_{n-1/2}
-  const std::vector<double>& force() const { return f_; }
+  /// True when the step runs in a LinearSpringNetwork (see above).
+  bool spring_network() const { return network_ != nullptr; }
+  const std::vector<double>& displacement() const { return sync(), u_; }
+  const std::vector<double>& velocity() const { return sync(), v_; } // v_{n-1/2}
+  const std::vector<double>& force() const { return sync(), f_; }
   const SurfaceContact& contact() const { return contact_; }
   const RollerConstraints& rollers() const { return rollers_; }
   const SolverSettings& settings() const { return settings_; }
@@ -95,6 +100,8 @@ private:
   void compute_forces();
   BondSweepInput sweep_input() const;
   void update_time_step();
+  /// Copies u, v, f back from the spring network when it holds a newer state.
+  void sync() const;
 
   Lattice lattice_;
   std::vector<std::unique_ptr<BondGroup>> groups_;
@@ -102,8 +109,10 @@ private:
   SolverSettings settings_;
   SurfaceContact contact_;
   std::vector<double> inv_mass_;
-  std::vector<BondGroup*> group_ptrs_; // groups_, for the pipeline
-  std::vector<double> u_, v_, f_;
+  std::vector<BondGroup*> group_ptrs_;    // groups_, for the pipeline
+  mutable std::vector<double> u_, v_, f_; // (mutable: sync())
+  std::unique_ptr<LinearSpringNetwork> network_;
+  mutable long synced_step_ = 0;       // step u_, v_, f_ belong to (with a network)
   mutable BondedWork work_;            // strains, H, per-bond forces (mutable: bond_forces())
   mutable long bond_forces_step_ = -1; // step work_.forces belongs to (fused pass only)
   bool fused_ = false;
