@@ -7,9 +7,10 @@
 //  - shear forms: none (normal springs only) / paper / conservative;
 //  - laws: elastic / brittle / hydro / hydro_rate (the same lattice, laws that never break).
 //
-// The machine may be shared: every figure is the best of `repeats` runs.
+// The machine may be shared: every figure is the best of `repeats` runs, the variants taking
+// turns in each round.
 //
-// usage: lattice_throughput [side_mm=30] [d_mm=1] [steps=200] [threads=1] [repeats=3]
+// usage: lattice_throughput [side_mm=30] [d_mm=1] [steps=200] [threads=1] [repeats=5]
 #include "lattice/elastic_operator.hpp"
 #include "lattice/lattice_build.hpp"
 #include "lattice/lattice_solver.hpp"
@@ -19,6 +20,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <functional>
 #include <random>
 #include <string>
 
@@ -81,41 +83,44 @@ int main(int argc, char** argv) {
   const double d = argc > 2 ? std::atof(argv[2]) : 1.0;
   const int steps = argc > 3 ? std::atoi(argv[3]) : 200;
   const int threads = argc > 4 ? std::atoi(argv[4]) : 1;
-  const int repeats = argc > 5 ? std::atoi(argv[5]) : 3;
-  const auto best = [&](auto&& f) {
-    double r = 0;
-    for (int k = 0; k < repeats; ++k)
-      r = std::max(r, f());
-    return r;
-  };
+  const int repeats = argc > 5 ? std::atoi(argv[5]) : 5;
   const Mesh mesh = generate_mesh(
       std::filesystem::path(SB_SOURCE_DIR) / "tests/lattice/data/box.geo",
       {{"lx", side}, {"ly", side}, {"lz", side}}, d * 1e-3, MeshKind::tetrahedral, {});
   const Lattice L = build_lattice(mesh, {{"block", 2680, 40e9, 0.2}}, AlphaMode::local);
-  std::printf("lattice: %zu particles, %zu bonds (%.1f per particle), %d steps, %d thread(s)\n",
+  std::printf("lattice: %zu particles, %zu bonds (%.1f per particle), %d steps, %d thread(s), "
+              "best of %d interleaved rounds\n",
               L.particle_count(), L.bond_count(), double(L.bond_count()) / L.particle_count(),
-              steps, threads);
-  const double base = best([&] { return run_kernel(L, ShearForm::conservative, steps, threads); });
-  std::printf("%-44s %12.4g bond-updates/cpu-s  (baseline)\n", "bare kernel, conservative shear",
-              base);
-  const auto line = [&](const char* what, double rate) {
-    std::printf("%-44s %12.4g bond-updates/cpu-s  %.3fx baseline\n", what, rate, rate / base);
+              steps, threads, repeats);
+  struct Variant {
+    const char* name;
+    std::function<double()> rate;
+    double best = 0;
   };
-  line("bare kernel, normal springs only",
-       best([&] { return run_kernel(L, ShearForm::none, steps, threads); }));
-  line("bare kernel, paper shear",
-       best([&] { return run_kernel(L, ShearForm::paper, steps, threads); }));
-  line("step, elastic, conservative",
-       best([&] { return run_solver(L, ShearForm::conservative, "elastic", steps, threads); }));
-  line("step, elastic, paper",
-       best([&] { return run_solver(L, ShearForm::paper, "elastic", steps, threads); }));
-  line("step, elastic, normal springs only",
-       best([&] { return run_solver(L, ShearForm::none, "elastic", steps, threads); }));
-  line("step, brittle, conservative",
-       best([&] { return run_solver(L, ShearForm::conservative, "brittle", steps, threads); }));
-  line("step, hydro, conservative",
-       best([&] { return run_solver(L, ShearForm::conservative, "hydro", steps, threads); }));
-  line("step, hydro_rate, conservative",
-       best([&] { return run_solver(L, ShearForm::conservative, "hydro_rate", steps, threads); }));
+  const auto kernel = [&](ShearForm form) {
+    return [&, form] { return run_kernel(L, form, steps, threads); };
+  };
+  const auto step = [&](ShearForm form, const char* law) {
+    return [&, form, law] { return run_solver(L, form, law, steps, threads); };
+  };
+  std::vector<Variant> variants{
+      {"bare kernel, conservative shear", kernel(ShearForm::conservative)},
+      {"bare kernel, normal springs only", kernel(ShearForm::none)},
+      {"bare kernel, paper shear", kernel(ShearForm::paper)},
+      {"step, elastic, conservative", step(ShearForm::conservative, "elastic")},
+      {"step, elastic, paper", step(ShearForm::paper, "elastic")},
+      {"step, elastic, normal springs only", step(ShearForm::none, "elastic")},
+      {"step, brittle, conservative", step(ShearForm::conservative, "brittle")},
+      {"step, hydro, conservative", step(ShearForm::conservative, "hydro")},
+      {"step, hydro_rate, conservative", step(ShearForm::conservative, "hydro_rate")}};
+  // Interleaved rounds: a slow spell of the shared machine hits every variant alike.
+  for (int r = 0; r < repeats; ++r)
+    for (Variant& v : variants)
+      v.best = std::max(v.best, v.rate());
+  const double base = variants[0].best;
+  std::printf("%-44s %12.4g bond-updates/cpu-s  (baseline)\n", variants[0].name, base);
+  for (std::size_t k = 1; k < variants.size(); ++k)
+    std::printf("%-44s %12.4g bond-updates/cpu-s  %.3fx baseline\n", variants[k].name,
+                variants[k].best, variants[k].best / base);
   return 0;
 }

@@ -100,31 +100,40 @@ SB_INLINE void kick_drift(double* record, double* v, const double* inv_mass, lon
 // block's `top` (one past the largest particle its rows touch) is kicked and drifted: its force
 // of the last step is complete by then (that pass has ended), and no row run so far has touched
 // it this step. With kick == 0 and dt == 0 it only recomputes the forces.
-#define SB_STEP_BLOCKS_ARGS                                                                        \
-  double *record, double *v, const double *inv_mass, long n,                                       \
-      const LinearSpringNetwork::Block *blocks, std::size_t block_count,                           \
-      const LinearSpringNetwork::Segment *segments, const int *row, const int *j, const double *w, \
-      double kick, double dt
-SB_INLINE void step_blocks(SB_STEP_BLOCKS_ARGS) {
+struct Arrays {
+  double* record;
+  double* v;
+  const double* inv_mass;
+  long n;
+  const LinearSpringNetwork::Block* blocks;
+  std::size_t block_count;
+  const LinearSpringNetwork::Segment* segments;
+  const int* row;
+  const int* j;
+  const double* w;
+};
+
+SB_INLINE void step_blocks(const Arrays& A, double kick, double dt) {
   long front = 0, s = 0;
-  for (std::size_t b = 0; b < block_count; ++b) {
-    if (blocks[b].top > front) {
-      kick_drift(record, v, inv_mass, front, blocks[b].top, kick, dt);
-      front = blocks[b].top;
+  for (std::size_t b = 0; b < A.block_count; ++b) {
+    if (A.blocks[b].top > front) {
+      kick_drift(A.record, A.v, A.inv_mass, front, A.blocks[b].top, kick, dt);
+      front = A.blocks[b].top;
     }
-    for (; s < blocks[b].segment_end; ++s)
-      dispatch(record, segments[s], row, j, w, std::make_integer_sequence<int, unrolled>{});
+    for (; s < A.blocks[b].segment_end; ++s)
+      dispatch(A.record, A.segments[s], A.row, A.j, A.w,
+               std::make_integer_sequence<int, unrolled>{});
   }
-  kick_drift(record, v, inv_mass, front, n, kick, dt);
+  kick_drift(A.record, A.v, A.inv_mass, front, A.n, kick, dt);
 }
 
 // The two entry points: 4-wide operations as 256-bit AVX2 instructions, or as pairs of SSE2
 // ones. Neither contracts to FMA, so both give the same bits.
-__attribute__((target("avx2"))) void step_blocks_avx2(SB_STEP_BLOCKS_ARGS) {
-  step_blocks(record, v, inv_mass, n, blocks, block_count, segments, row, j, w, kick, dt);
+__attribute__((target("avx2"))) void step_blocks_avx2(const Arrays& A, double kick, double dt) {
+  step_blocks(A, kick, dt);
 }
-void step_blocks_baseline(SB_STEP_BLOCKS_ARGS) {
-  step_blocks(record, v, inv_mass, n, blocks, block_count, segments, row, j, w, kick, dt);
+void step_blocks_baseline(const Arrays& A, double kick, double dt) {
+  step_blocks(A, kick, dt);
 }
 
 } // namespace
@@ -207,9 +216,10 @@ void LinearSpringNetwork::compute_forces() {
 }
 
 void LinearSpringNetwork::step(double kick, double dt) {
-  (avx2_ ? step_blocks_avx2
-         : step_blocks_baseline)(record_, v_, inv_mass_.data(), n_, blocks_.data(), blocks_.size(),
-                                 segments_.data(), row_.data(), j_.data(), w_.data(), kick, dt);
+  const Arrays A{
+      record_,          v_,          inv_mass_.data(), n_,       blocks_.data(), blocks_.size(),
+      segments_.data(), row_.data(), j_.data(),        w_.data()};
+  (avx2_ ? step_blocks_avx2 : step_blocks_baseline)(A, kick, dt);
 }
 
 std::size_t LinearSpringNetwork::bytes() const {
