@@ -32,7 +32,8 @@ Solver::Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
     for (std::size_t b = g->begin(); b < g->end(); ++b)
       tangent[lattice_.bonds.body[b]] = std::max(tangent[lattice_.bonds.body[b]], t);
   }
-  bonded_bound_ = bonded_stiffness_bound(lattice_, settings_.shear_form, tangent);
+  bonded_bound_ =
+      bonded_stiffness_bound(lattice_, settings_.shear_form, tangent, settings_.threads);
   // What the configuration does not use is not kept: without shear springs no strains and no
   // strain stencil; with the fused pass the per-bond forces only when the gauges ask.
   if (settings_.shear_form == ShearForm::none) lattice_.stencil = StrainStencil{};

@@ -24,19 +24,17 @@ Block strain_block(const StencilScalar* g, const double* n, double l) {
   return B;
 }
 
-} // namespace
-
-std::vector<double> bonded_stiffness_bound(const Lattice& L, ShearForm form,
-                                           const std::vector<double>& tangent_factor) {
+// Adds the row sums of bonds [b0, b1) to rows (3 per particle).
+void add_bond_rows(const Lattice& L, ShearForm form, const std::vector<double>& tangent_factor,
+                   std::size_t b0, std::size_t b1, double* rows) {
   const std::size_t n = L.particle_count();
-  std::vector<double> rows(3 * n, 0.0);
   const auto& B = L.bonds;
   const auto& A = L.adjacency;
   const StencilScalar* g = L.stencil.grad.data();
   std::vector<int> slot(n, -1);
   std::vector<int> support;
   std::vector<Block> blocks;
-  for (std::size_t b = 0; b < B.size(); ++b) {
+  for (std::size_t b = b0; b < b1; ++b) {
     const double* nb = B.normal(b);
     const double t = tangent_factor.empty() ? 1.0 : tangent_factor[B.body[b]];
     const double n1 = std::abs(nb[0]) + std::abs(nb[1]) + std::abs(nb[2]);
@@ -87,6 +85,25 @@ std::vector<double> bonded_stiffness_bound(const Lattice& L, ShearForm form,
     for (int p : support)
       slot[p] = -1;
   }
+}
+
+} // namespace
+
+std::vector<double> bonded_stiffness_bound(const Lattice& L, ShearForm form,
+                                           const std::vector<double>& tangent_factor, int threads) {
+  // Fixed chunks of bonds, each into its own rows, summed in chunk order: the same bound for
+  // any thread count.
+  constexpr int chunks = 8;
+  const std::size_t n3 = 3 * L.particle_count(), nb = L.bond_count();
+  std::vector<double> partial(chunks * n3, 0.0);
+#pragma omp parallel for num_threads(std::max(1, threads)) schedule(dynamic, 1)
+  for (int c = 0; c < chunks; ++c)
+    add_bond_rows(L, form, tangent_factor, nb * c / chunks, nb * (c + 1) / chunks,
+                  partial.data() + n3 * c);
+  std::vector<double> rows(partial.begin(), partial.begin() + n3);
+  for (int c = 1; c < chunks; ++c)
+    for (std::size_t r = 0; r < n3; ++r)
+      rows[r] += partial[n3 * c + r];
   return rows;
 }
 

@@ -20,8 +20,10 @@ namespace sb::lattice {
 
 /// Gershgorin row sums of the bonded stiffness, 3 rows per particle. `tangent_factor[body]` bounds
 /// the tangent stiffness of that body's normal springs relative to k_n (1 for every law here).
+/// The result does not depend on `threads`.
 std::vector<double> bonded_stiffness_bound(const Lattice& lattice, ShearForm form,
-                                           const std::vector<double>& tangent_factor);
+                                           const std::vector<double>& tangent_factor,
+                                           int threads = 1);
 
 struct TimeStepBound {
   double omega_max = 0;   // rad/s (upper bound)
