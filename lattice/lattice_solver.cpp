@@ -85,7 +85,7 @@ void Solver::compute_forces() {
     bonded_forces(lattice_, settings_.shear_form, group_ptrs_, sweep_input(), work_, f_.data());
   }
   if (settings_.contact && contact_.enabled()) {
-    if (contact_.update(u_.data())) update_time_step();
+    if (contact_.update(u_.data(), false, nt)) update_time_step();
     active_contacts_ = contact_.add_forces(u_.data(), f_.data(), nt);
     if (active_contacts_ > 0 && first_contact_ < 0) first_contact_ = time_;
   }
@@ -100,7 +100,7 @@ void Solver::start(const std::vector<double>& velocity) {
   time_ = 0;
   step_ = 0;
   if (settings_.contact && contact_.enabled()) {
-    contact_.update(u_.data(), true);
+    contact_.update(u_.data(), true, settings_.threads);
     update_time_step();
   }
   compute_forces();

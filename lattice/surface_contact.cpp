@@ -125,8 +125,6 @@ SurfaceContact::SurfaceContact(const Lattice& L, double factor) : L_(L), factor_
   hits_.assign(slave_.size(), Hit{});
   cand_row_.assign(slave_.size() + 1, 0);
   bound_.assign(3 * n, 0.0);
-  vertex_rows_.assign(3 * n, 0.0);
-  mark_.assign(n, -1);
 }
 
 double SurfaceContact::pair_stiffness(std::size_t s, int f) const {
@@ -135,7 +133,19 @@ double SurfaceContact::pair_stiffness(std::size_t s, int f) const {
   return 0.5 * factor_ * std::min(mean_kn_[slave_[s]], k_face);
 }
 
-bool SurfaceContact::update(const double* u, bool force) {
+bool SurfaceContact::near_other(const double* lo, const double* hi, int own) const {
+  const int ncomp = static_cast<int>(comp_lo_.size() / 3);
+  for (int c = 0; c < ncomp; ++c) {
+    if (c == own) continue;
+    bool overlap = true;
+    for (int a = 0; a < 3; ++a)
+      overlap = overlap && lo[a] <= comp_hi_[3 * c + a] && hi[a] >= comp_lo_[3 * c + a];
+    if (overlap) return true;
+  }
+  return false;
+}
+
+bool SurfaceContact::update(const double* u, bool force, int threads) {
   if (!enabled_) return false;
   if (!force && rebuilds_ > 0) {
     double max2 = 0;
@@ -158,7 +168,6 @@ bool SurfaceContact::update(const double* u, bool force) {
   // Bounding boxes of the components (current positions of their slaves): a face or slave far
   // from every other component cannot touch one before the next rebuild, so it is left out.
   const double grow = depth_ + skin_, h = cell_size_;
-  const int ncomp = static_cast<int>(comp_lo_.size() / 3);
   std::fill(comp_lo_.begin(), comp_lo_.end(), std::numeric_limits<double>::max());
   std::fill(comp_hi_.begin(), comp_hi_.end(), std::numeric_limits<double>::lowest());
   for (std::size_t s = 0; s < slave_.size(); ++s) {
@@ -170,95 +179,137 @@ bool SurfaceContact::update(const double* u, bool force) {
       comp_hi_[3 * c + a] = std::max(comp_hi_[3 * c + a], x[a] + grow);
     }
   }
-  // Does the box [lo, hi] meet the box of a component other than `own`?
-  const auto near_other = [&](const double* lo3, const double* hi3, int own) {
-    for (int c = 0; c < ncomp; ++c) {
-      if (c == own) continue;
-      bool overlap = true;
-      for (int a = 0; a < 3; ++a)
-        overlap = overlap && lo3[a] <= comp_hi_[3 * c + a] && hi3[a] >= comp_lo_[3 * c + a];
-      if (overlap) return true;
-    }
-    return false;
-  };
-  cells_.clear();
-  double half_extent = 0;
   std::vector<double>& lo = box_lo_;
   std::vector<double>& hi = box_hi_;
   lo.resize(L_.boundary.vertex.size());
   hi.resize(L_.boundary.vertex.size());
-  for (std::size_t f = 0; f < L_.boundary.vertex.size() / 3; ++f) {
-    for (int a = 0; a < 3; ++a) {
-      lo[3 * f + a] = std::numeric_limits<double>::max();
-      hi[3 * f + a] = std::numeric_limits<double>::lowest();
-    }
-    for (int k = 0; k < 3; ++k) {
-      double x[3];
-      current(L_, u, L_.boundary.vertex[3 * f + k], x);
+  const int nt = std::max(1, threads);
+  scans_.resize(nt);
+  const long nf = static_cast<long>(L_.boundary.vertex.size() / 3);
+  double half_extent = 0;
+  // Contiguous face ranges, one per thread: concatenated in order they are in face order.
+#pragma omp parallel for num_threads(nt) schedule(static, 1) reduction(max : half_extent)
+  for (int t = 0; t < nt; ++t) {
+    auto& cells = scans_[t].cells;
+    cells.clear();
+    for (long f = nf * t / nt; f < nf * (t + 1) / nt; ++f) {
       for (int a = 0; a < 3; ++a) {
-        lo[3 * f + a] = std::min(lo[3 * f + a], x[a] - grow);
-        hi[3 * f + a] = std::max(hi[3 * f + a], x[a] + grow);
+        lo[3 * f + a] = std::numeric_limits<double>::max();
+        hi[3 * f + a] = std::numeric_limits<double>::lowest();
       }
+      for (int k = 0; k < 3; ++k) {
+        double x[3];
+        current(L_, u, L_.boundary.vertex[3 * f + k], x);
+        for (int a = 0; a < 3; ++a) {
+          lo[3 * f + a] = std::min(lo[3 * f + a], x[a] - grow);
+          hi[3 * f + a] = std::max(hi[3 * f + a], x[a] + grow);
+        }
+      }
+      if (!near_other(&lo[3 * f], &hi[3 * f], face_component_[f])) continue;
+      // One entry per face, in the cell of its box centre; slaves look at the 27 cells around
+      // theirs, which covers every grown box as long as its half-extent is below the cell size.
+      long key[3];
+      for (int a = 0; a < 3; ++a) {
+        key[a] = static_cast<long>(std::floor(0.5 * (lo[3 * f + a] + hi[3 * f + a]) / h));
+        half_extent = std::max(half_extent, 0.5 * (hi[3 * f + a] - lo[3 * f + a]));
+      }
+      cells.emplace_back(cell_key(key[0], key[1], key[2]), static_cast<int>(f));
     }
-    if (!near_other(&lo[3 * f], &hi[3 * f], face_component_[f])) continue;
-    // One entry per face, in the cell of its box centre; slaves look at the 27 cells around
-    // theirs, which covers every grown box as long as its half-extent is below the cell size.
-    long key[3];
-    for (int a = 0; a < 3; ++a) {
-      key[a] = static_cast<long>(std::floor(0.5 * (lo[3 * f + a] + hi[3 * f + a]) / h));
-      half_extent = std::max(half_extent, 0.5 * (hi[3 * f + a] - lo[3 * f + a]));
-    }
-    cells_.emplace_back(cell_key(key[0], key[1], key[2]), static_cast<int>(f));
   }
+  cells_.clear();
+  for (const auto& scan : scans_)
+    cells_.insert(cells_.end(), scan.cells.begin(), scan.cells.end());
   std::sort(cells_.begin(), cells_.end());
   if (half_extent > h) {
     // A face larger than the cells (a coarse region): grow the cells and start again.
     cell_size_ = 1.01 * half_extent;
     --rebuilds_;
-    return update(u, true);
+    return update(u, true, threads);
   }
 
+  // The slaves in contiguous ranges per thread, then merged in slave order.
+  const std::size_t ns = slave_.size();
+#pragma omp parallel for num_threads(nt) schedule(static, 1)
+  for (int t = 0; t < nt; ++t)
+    scan_slaves(u, ns * t / nt, ns * (t + 1) / nt, scans_[t]);
   cand_face_.clear();
   std::fill(bound_.begin(), bound_.end(), 0.0);
-  for (std::size_t s = 0; s < slave_.size(); ++s) {
-    cand_row_[s] = static_cast<int>(cand_face_.size());
-    const int p = slave_[s];
-    double x[3];
-    current(L_, u, p, x);
-    if (!near_other(x, x, L_.particles.component[p])) continue;
-    const long ci = std::floor(x[0] / h), cj = std::floor(x[1] / h), ck = std::floor(x[2] / h);
-    double slave_rows[3] = {0, 0, 0};
-    touched_.clear();
-    for (int cell = 0; cell < 27; ++cell) {
-      const std::uint64_t key =
-          cell_key(ci + cell % 3 - 1, cj + (cell / 3) % 3 - 1, ck + cell / 9 - 1);
-      auto it = std::lower_bound(cells_.begin(), cells_.end(), std::make_pair(key, -1));
-      for (; it != cells_.end() && it->first == key; ++it) {
-        const int f = it->second;
-        if (face_component_[f] == L_.particles.component[p]) continue;
-        const double* nf = &L_.boundary.normal[3 * f];
-        const double* ns = &slave_normal_[3 * s];
-        if (nf[0] * ns[0] + nf[1] * ns[1] + nf[2] * ns[2] > kFacing) continue;
-        bool inside = true;
+  std::size_t s = 0;
+  for (const SlaveScan& scan : scans_) {
+    int f0 = 0, v0 = 0;
+    for (std::size_t k = 0; k < scan.face_end.size(); ++k, ++s) {
+      cand_row_[s] = static_cast<int>(cand_face_.size());
+      cand_face_.insert(cand_face_.end(), scan.faces.begin() + f0,
+                        scan.faces.begin() + scan.face_end[k]);
+      f0 = scan.face_end[k];
+      const int p = slave_[s];
+      for (int a = 0; a < 3; ++a)
+        bound_[3 * p + a] += scan.rows[3 * k + a];
+      for (; v0 < scan.vertex_end[k]; ++v0)
         for (int a = 0; a < 3; ++a)
-          inside = inside && x[a] >= lo[3 * f + a] && x[a] <= hi[3 * f + a];
-        if (!inside) continue;
-        // Only faces the slave can reach before the next rebuild become candidates.
-        if (add_to_bound(s, f, x, u, slave_rows)) cand_face_.push_back(f);
-      }
-    }
-    for (int a = 0; a < 3; ++a)
-      bound_[3 * p + a] += slave_rows[a];
-    for (int v : touched_) {
-      for (int a = 0; a < 3; ++a) {
-        bound_[3 * v + a] += vertex_rows_[3 * v + a];
-        vertex_rows_[3 * v + a] = 0.0;
-      }
-      mark_[v] = -1;
+          bound_[3 * scan.vertex[v0] + a] += scan.vertex_rows[3 * v0 + a];
     }
   }
   cand_row_[slave_.size()] = static_cast<int>(cand_face_.size());
   return true;
+}
+
+void SurfaceContact::scan_slaves(const double* u, std::size_t s0, std::size_t s1,
+                                 SlaveScan& scan) const {
+  const std::size_t n = L_.particle_count();
+  if (scan.mark.size() != n) {
+    scan.mark.assign(n, -1);
+    scan.scratch_rows.assign(3 * n, 0.0);
+  }
+  scan.faces.clear();
+  scan.face_end.clear();
+  scan.vertex.clear();
+  scan.vertex_end.clear();
+  scan.vertex_rows.clear();
+  scan.rows.clear();
+  const double h = cell_size_;
+  const std::vector<double>& lo = box_lo_;
+  const std::vector<double>& hi = box_hi_;
+  for (std::size_t s = s0; s < s1; ++s) {
+    const int p = slave_[s];
+    double x[3];
+    current(L_, u, p, x);
+    double slave_rows[3] = {0, 0, 0};
+    const std::size_t first_vertex = scan.vertex.size();
+    if (near_other(x, x, L_.particles.component[p])) {
+      const long ci = std::floor(x[0] / h), cj = std::floor(x[1] / h), ck = std::floor(x[2] / h);
+      for (int cell = 0; cell < 27; ++cell) {
+        const std::uint64_t key =
+            cell_key(ci + cell % 3 - 1, cj + (cell / 3) % 3 - 1, ck + cell / 9 - 1);
+        auto it = std::lower_bound(cells_.begin(), cells_.end(), std::make_pair(key, -1));
+        for (; it != cells_.end() && it->first == key; ++it) {
+          const int f = it->second;
+          if (face_component_[f] == L_.particles.component[p]) continue;
+          const double* nf = &L_.boundary.normal[3 * f];
+          const double* nsl = &slave_normal_[3 * s];
+          if (nf[0] * nsl[0] + nf[1] * nsl[1] + nf[2] * nsl[2] > kFacing) continue;
+          bool inside = true;
+          for (int a = 0; a < 3; ++a)
+            inside = inside && x[a] >= lo[3 * f + a] && x[a] <= hi[3 * f + a];
+          if (!inside) continue;
+          // Only faces the slave can reach before the next rebuild become candidates.
+          if (add_to_bound(s, f, x, u, slave_rows, scan)) scan.faces.push_back(f);
+        }
+      }
+    }
+    scan.face_end.push_back(static_cast<int>(scan.faces.size()));
+    scan.rows.insert(scan.rows.end(), slave_rows, slave_rows + 3);
+    // The touched vertices' rows (max over this slave's faces), in the order first touched.
+    for (std::size_t k = first_vertex; k < scan.vertex.size(); ++k) {
+      const int v = scan.vertex[k];
+      for (int a = 0; a < 3; ++a) {
+        scan.vertex_rows.push_back(scan.scratch_rows[3 * v + a]);
+        scan.scratch_rows[3 * v + a] = 0.0;
+      }
+      scan.mark[v] = -1;
+    }
+    scan.vertex_end.push_back(static_cast<int>(scan.vertex.size()));
+  }
 }
 
 // Gershgorin rows of slave s touching face f at some moment before the next rebuild. Within a
@@ -268,7 +319,7 @@ bool SurfaceContact::update(const double* u, bool force) {
 // the rows 2 k w_v |n_a| |n|_1 (w_v <= its coordinate now + skin / altitude_v); the normal may
 // rotate a little from the face's current normal (allowance 0.15 per component).
 bool SurfaceContact::add_to_bound(std::size_t s, int f, const double* x, const double* u,
-                                  double* slave_rows) {
+                                  double* slave_rows, SlaveScan& scan) const {
   FaceFrame F;
   if (!face_frame(L_, u, &L_.boundary.vertex[3 * f], x, F)) return false;
   if (F.gap > skin_ || F.gap < -depth_ - skin_) return false;
@@ -296,12 +347,12 @@ bool SurfaceContact::add_to_bound(std::size_t s, int f, const double* x, const d
   for (int v = 0; v < 3; ++v) {
     const int q = L_.boundary.vertex[3 * f + v];
     const double wmax = std::min(1.0, std::max(0.0, w[v]) + reach[v] + kBarycentricTol);
-    if (mark_[q] != static_cast<int>(s)) {
-      mark_[q] = static_cast<int>(s);
-      touched_.push_back(q);
+    if (scan.mark[q] != static_cast<int>(s)) {
+      scan.mark[q] = static_cast<int>(s);
+      scan.vertex.push_back(q);
     }
     for (int a2 = 0; a2 < 3; ++a2)
-      vertex_rows_[3 * q + a2] = std::max(vertex_rows_[3 * q + a2], wmax * rows[a2]);
+      scan.scratch_rows[3 * q + a2] = std::max(scan.scratch_rows[3 * q + a2], wmax * rows[a2]);
   }
   return true;
 }

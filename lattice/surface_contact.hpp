@@ -34,8 +34,10 @@ public:
 
   /// True when at least two bonded components have surfaces (else the contact does nothing).
   bool enabled() const { return enabled_; }
-  /// Rebuilds the candidate list if needed (or when `force` is set); true when it rebuilt.
-  bool update(const double* u, bool force = false);
+  /// Rebuilds the candidate list if needed (or when `force` is set); true when it rebuilt. The
+  /// faces and slaves are scanned on `threads`; candidates and bounds are merged in slave order
+  /// (the same list and bound for any thread count).
+  bool update(const double* u, bool force = false, int threads = 1);
   /// Adds the penalty forces; returns the number of active contacts. The search runs on
   /// `threads`; the forces are added in slave order (the same sums for any thread count).
   std::size_t add_forces(const double* u, double* force, int threads = 1);
@@ -59,10 +61,25 @@ private:
   bool find_contact(const double* u, std::size_t slave, Hit& hit) const;
   bool test_face(const double* u, const double* x, int face, double last_gap, bool was_in_contact,
                  Hit& hit, double& jump) const;
-  /// Adds what slave s touching face f could contribute to the bound; false when it cannot
-  /// touch f before the next rebuild (then f is no candidate).
+  /// What one thread's share of the slaves found in a rebuild: per slave (in order) its
+  /// candidate faces, its own bound rows and the rows it gives the face vertices it may touch.
+  struct SlaveScan {
+    std::vector<int> faces, face_end;      // candidates; end of each slave's run
+    std::vector<int> vertex, vertex_end;   // touched vertices; end of each slave's run
+    std::vector<double> vertex_rows, rows; // 3 per touched vertex; 3 per slave
+    std::vector<double> scratch_rows;      // 3 per particle: one slave's rows per vertex
+    std::vector<int> mark;                 // per particle: the slave that last touched it
+    std::vector<std::pair<std::uint64_t, int>> cells; // this thread's faces for the cell list
+  };
+  /// Does the box [lo, hi] meet the (grown) box of a component other than `own`?
+  bool near_other(const double* lo, const double* hi, int own) const;
+  /// Scans slaves [s0, s1) against the cell list into `scan`.
+  void scan_slaves(const double* u, std::size_t s0, std::size_t s1, SlaveScan& scan) const;
+  /// Adds what slave s touching face f could contribute to the bound (slave_rows, and the
+  /// vertices' rows in scan); false when it cannot touch f before the next rebuild (then f is no
+  /// candidate).
   bool add_to_bound(std::size_t slave, int face, const double* x, const double* u,
-                    double* slave_rows);
+                    double* slave_rows, SlaveScan& scan) const;
   double pair_stiffness(std::size_t slave, int face) const;
 
   const Lattice& L_;
@@ -83,8 +100,7 @@ private:
   std::vector<double> box_lo_, box_hi_;   // grown face bounding boxes, 3 per face
   std::vector<double> comp_lo_, comp_hi_; // grown bounding boxes of the components
   std::vector<double> bound_;             // 3 rows per particle
-  std::vector<double> vertex_rows_;       // scratch: rows one slave gives each vertex
-  std::vector<int> mark_, touched_;
+  std::vector<SlaveScan> scans_;          // one per thread of the last rebuild
   std::size_t rebuilds_ = 0;
   double cell_size_ = 0;
 };
