@@ -14,7 +14,8 @@
 //    taken in order of length, and each length has its own fully unrolled loop;
 //  - the kick and drift of a particle happen in the same pass, just before the first block whose
 //    rows read it, so each record is loaded once per step.
-// Together 1.6-1.9x the fused 3n pass; none of them alone gives more than 1.25x.
+// Together 1.5-2.1x the fused 3n pass on the headline lattice; none of them alone gave more
+// than 1.25x in the measurements that led here (session notes of issue 3).
 // The kernel is written once with GCC vector types and compiled twice, for AVX2 and for the
 // library's baseline (x86-64-v2), picked at construction from the CPU; neither uses FMA, so
 // both give the same bits (tests/lattice/test_fused_springs.cpp checks it).
