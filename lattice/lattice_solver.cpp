@@ -99,6 +99,8 @@ void Solver::start(const std::vector<double>& velocity) {
   std::fill(u_.begin(), u_.end(), 0.0);
   time_ = 0;
   step_ = 0;
+  synced_step_ = 0;       // u_, v_, f_ are the current state from here on
+  bond_forces_step_ = -1; // per-bond forces of an earlier start are stale
   if (settings_.contact && contact_.enabled()) {
     contact_.update(u_.data(), true, settings_.threads);
     update_time_step();
@@ -113,7 +115,6 @@ void Solver::start(const std::vector<double>& velocity) {
       v_[3 * p + a] -= 0.5 * dt_ * f_[3 * p + a] * inv_mass_[p];
   dt_prev_ = dt_;
   if (network_) network_->load(u_.data(), v_.data(), f_.data());
-  synced_step_ = 0;
   check_stability();
 }
 

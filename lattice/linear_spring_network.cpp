@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <fmt/format.h>
 #include <numeric>
+#include <stdexcept>
 
 namespace sb::lattice {
 
@@ -140,6 +142,9 @@ void step_blocks_baseline(const Arrays& A, double kick, double dt) {
 
 LinearSpringNetwork::LinearSpringNetwork(const Lattice& L, int block, bool allow_avx2)
     : avx2_(allow_avx2 && __builtin_cpu_supports("avx2")) {
+  if (block < 1)
+    throw std::invalid_argument(
+        fmt::format("LinearSpringNetwork: block = {}, expected >= 1", block));
   n_ = static_cast<long>(L.particle_count());
   const long nb = static_cast<long>(L.bond_count());
   storage_.reset(new double[12 * n_ + 8]());
