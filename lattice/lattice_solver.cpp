@@ -126,16 +126,20 @@ void Solver::sync() const {
 }
 
 void Solver::step(bool check) {
-  if (network_) {
-    network_->step(0.5 * (dt_prev_ + dt_), dt_);
-    dt_prev_ = dt_;
-    time_ += dt_;
-    ++step_;
-    if (check || step_ % check_interval == 0) check_stability();
-    return;
-  }
-  const long n = static_cast<long>(lattice_.particle_count());
   const double dt = dt_, kick = 0.5 * (dt_prev_ + dt_);
+  if (network_)
+    network_->step(kick, dt); // kick, drift and the new forces in one pass
+  else
+    kick_drift(kick, dt);
+  dt_prev_ = dt;
+  time_ += dt;
+  ++step_;
+  if (!network_) compute_forces();
+  if (check || step_ % check_interval == 0) check_stability();
+}
+
+void Solver::kick_drift(double kick, double dt) {
+  const long n = static_cast<long>(lattice_.particle_count());
   const double c = settings_.damping;
   double* v = v_.data();
   double* u = u_.data();
@@ -167,11 +171,6 @@ void Solver::step(bool check) {
       }
   }
   rollers_.project_drift(v, u, dt);
-  dt_prev_ = dt;
-  time_ += dt;
-  ++step_;
-  compute_forces();
-  if (check || step_ % check_interval == 0) check_stability();
 }
 
 std::size_t Solver::state_bytes() const {

@@ -98,6 +98,8 @@ public:
 
 private:
   void compute_forces();
+  /// v += kick a (with the damping), u += dt v, rollers' constrained components taken back.
+  void kick_drift(double kick, double dt);
   BondSweepInput sweep_input() const;
   void update_time_step();
   /// Copies u, v, f back from the spring network when it holds a newer state.

@@ -179,43 +179,17 @@ bool SurfaceContact::update(const double* u, bool force, int threads) {
       comp_hi_[3 * c + a] = std::max(comp_hi_[3 * c + a], x[a] + grow);
     }
   }
-  std::vector<double>& lo = box_lo_;
-  std::vector<double>& hi = box_hi_;
-  lo.resize(L_.boundary.vertex.size());
-  hi.resize(L_.boundary.vertex.size());
+  box_lo_.resize(L_.boundary.vertex.size());
+  box_hi_.resize(L_.boundary.vertex.size());
   const int nt = std::max(1, threads);
   scans_.resize(nt);
   const long nf = static_cast<long>(L_.boundary.vertex.size() / 3);
   double half_extent = 0;
   // Contiguous face ranges, one per thread: concatenated in order they are in face order.
 #pragma omp parallel for num_threads(nt) schedule(static, 1) reduction(max : half_extent)
-  for (int t = 0; t < nt; ++t) {
-    auto& cells = scans_[t].cells;
-    cells.clear();
-    for (long f = nf * t / nt; f < nf * (t + 1) / nt; ++f) {
-      for (int a = 0; a < 3; ++a) {
-        lo[3 * f + a] = std::numeric_limits<double>::max();
-        hi[3 * f + a] = std::numeric_limits<double>::lowest();
-      }
-      for (int k = 0; k < 3; ++k) {
-        double x[3];
-        current(L_, u, L_.boundary.vertex[3 * f + k], x);
-        for (int a = 0; a < 3; ++a) {
-          lo[3 * f + a] = std::min(lo[3 * f + a], x[a] - grow);
-          hi[3 * f + a] = std::max(hi[3 * f + a], x[a] + grow);
-        }
-      }
-      if (!near_other(&lo[3 * f], &hi[3 * f], face_component_[f])) continue;
-      // One entry per face, in the cell of its box centre; slaves look at the 27 cells around
-      // theirs, which covers every grown box as long as its half-extent is below the cell size.
-      long key[3];
-      for (int a = 0; a < 3; ++a) {
-        key[a] = static_cast<long>(std::floor(0.5 * (lo[3 * f + a] + hi[3 * f + a]) / h));
-        half_extent = std::max(half_extent, 0.5 * (hi[3 * f + a] - lo[3 * f + a]));
-      }
-      cells.emplace_back(cell_key(key[0], key[1], key[2]), static_cast<int>(f));
-    }
-  }
+  for (int t = 0; t < nt; ++t)
+    half_extent =
+        std::max(half_extent, scan_faces(u, nf * t / nt, nf * (t + 1) / nt, grow, scans_[t].cells));
   cells_.clear();
   for (const auto& scan : scans_)
     cells_.insert(cells_.end(), scan.cells.begin(), scan.cells.end());
@@ -252,6 +226,41 @@ bool SurfaceContact::update(const double* u, bool force, int threads) {
   }
   cand_row_[slave_.size()] = static_cast<int>(cand_face_.size());
   return true;
+}
+
+// Grown boxes of faces [f0, f1) and, for those near another component, their cell entries;
+// returns the largest half-extent of those boxes.
+double SurfaceContact::scan_faces(const double* u, long f0, long f1, double grow,
+                                  std::vector<std::pair<std::uint64_t, int>>& cells) {
+  const double h = cell_size_;
+  double* lo = box_lo_.data();
+  double* hi = box_hi_.data();
+  double half_extent = 0;
+  cells.clear();
+  for (long f = f0; f < f1; ++f) {
+    for (int a = 0; a < 3; ++a) {
+      lo[3 * f + a] = std::numeric_limits<double>::max();
+      hi[3 * f + a] = std::numeric_limits<double>::lowest();
+    }
+    for (int k = 0; k < 3; ++k) {
+      double x[3];
+      current(L_, u, L_.boundary.vertex[3 * f + k], x);
+      for (int a = 0; a < 3; ++a) {
+        lo[3 * f + a] = std::min(lo[3 * f + a], x[a] - grow);
+        hi[3 * f + a] = std::max(hi[3 * f + a], x[a] + grow);
+      }
+    }
+    if (!near_other(&lo[3 * f], &hi[3 * f], face_component_[f])) continue;
+    // One entry per face, in the cell of its box centre; slaves look at the 27 cells around
+    // theirs, which covers every grown box as long as its half-extent is below the cell size.
+    long key[3];
+    for (int a = 0; a < 3; ++a) {
+      key[a] = static_cast<long>(std::floor(0.5 * (lo[3 * f + a] + hi[3 * f + a]) / h));
+      half_extent = std::max(half_extent, 0.5 * (hi[3 * f + a] - lo[3 * f + a]));
+    }
+    cells.emplace_back(cell_key(key[0], key[1], key[2]), static_cast<int>(f));
+  }
+  return half_extent;
 }
 
 void SurfaceContact::scan_slaves(const double* u, std::size_t s0, std::size_t s1,

@@ -73,6 +73,10 @@ private:
   };
   /// Does the box [lo, hi] meet the (grown) box of a component other than `own`?
   bool near_other(const double* lo, const double* hi, int own) const;
+  /// Grown boxes of faces [f0, f1) (into box_lo_, box_hi_) and the cell entries of those near
+  /// another component; returns their largest half-extent.
+  double scan_faces(const double* u, long f0, long f1, double grow,
+                    std::vector<std::pair<std::uint64_t, int>>& cells);
   /// Scans slaves [s0, s1) against the cell list into `scan`.
   void scan_slaves(const double* u, std::size_t s0, std::size_t s1, SlaveScan& scan) const;
   /// Adds what slave s touching face f could contribute to the bound (slave_rows, and the
