@@ -91,6 +91,9 @@ struct Lattice {
   std::size_t particle_count() const { return particles.size(); }
   std::size_t bond_count() const { return bonds.size(); }
   double mean_bond_length() const;
+  /// Mean over the bonded particles of the distance to the nearest bonded neighbour, m (the
+  /// Delaunay lattice bonds every particle to its nearest neighbour).
+  double mean_nearest_spacing() const;
 };
 
 } // namespace sb::lattice

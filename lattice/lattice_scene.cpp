@@ -25,7 +25,7 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
   m.settings.threads = std::max(1, threads);
 
   const Mesh mesh = generate_mesh(scene.geometry, scene.geometry_parameters, ls.particle_size,
-                                  MeshKind::tetrahedral, cache_dir);
+                                  MeshKind::tetrahedral, cache_dir, ls.realization);
   std::vector<BodyElastic> elastic;
   for (const auto& g : mesh.bodies) {
     const int s = scene.body_index(g.name);
@@ -44,7 +44,8 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
   m.relaxation_kappa.assign(elastic.size(), 1.0);
   if (alpha == AlphaMode::relaxed) {
     // One calibration per Poisson ratio (kappa does not depend on E or density).
-    const Mesh cube = calibration_cube_mesh(ls.particle_size, cache_dir);
+    // The cube is the same kind of lattice as the scene's: the same realization of its mesher.
+    const Mesh cube = calibration_cube_mesh(ls.particle_size, cache_dir, 10, ls.realization);
     std::vector<std::pair<double, double>> done; // (nu, kappa)
     for (std::size_t b = 0; b < elastic.size(); ++b) {
       double kappa = 0;

@@ -17,7 +17,9 @@ nlohmann::json describe_model(const Scene& scene, const SceneModel& m, int threa
   j["tets"] = m.build.tets;
   j["inverted_tets"] = m.build.inverted_tets;
   j["mean_bond_length_m"] = L.mean_bond_length();
+  j["mean_nearest_spacing_m"] = L.mean_nearest_spacing();
   j["particle_size_m"] = scene.lattice.particle_size;
+  j["realization"] = scene.lattice.realization;
   j["alpha_mode"] = scene.lattice.alpha_mode;
   j["shear_form"] = scene.lattice.shear_form;
   j["bonded_components"] =

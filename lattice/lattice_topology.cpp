@@ -3,6 +3,8 @@
 #include "lattice/strain_stencil.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace sb::lattice {
@@ -62,6 +64,22 @@ double Lattice::mean_bond_length() const {
   for (std::size_t b = 0; b < bonds.size(); ++b)
     sum += bonds.length(b);
   return sum / static_cast<double>(bonds.size());
+}
+
+double Lattice::mean_nearest_spacing() const {
+  const std::size_t n = particle_count();
+  if (n == 0 || bonds.size() == 0) return 0.0;
+  std::vector<double> nearest(n, std::numeric_limits<double>::infinity());
+  for (std::size_t b = 0; b < bonds.size(); ++b) {
+    const double l = bonds.length(b);
+    for (int p : {bonds.i[b], bonds.j[b]})
+      nearest[static_cast<std::size_t>(p)] = std::min(nearest[static_cast<std::size_t>(p)], l);
+  }
+  double sum = 0;
+  std::size_t counted = 0;
+  for (double l : nearest)
+    if (std::isfinite(l)) sum += l, ++counted;
+  return counted ? sum / static_cast<double>(counted) : 0.0;
 }
 
 void permute_particles(Lattice& L, const std::vector<int>& order) {

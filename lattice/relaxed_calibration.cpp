@@ -49,7 +49,8 @@ Physical Volume("cube") = {out[1]};
 
 } // namespace
 
-Mesh calibration_cube_mesh(double d, const std::filesystem::path& cache_dir, double cells) {
+Mesh calibration_cube_mesh(double d, const std::filesystem::path& cache_dir, double cells,
+                           long realization) {
   const std::filesystem::path dir =
       cache_dir.empty() ? std::filesystem::temp_directory_path() : cache_dir;
   std::filesystem::create_directories(dir);
@@ -59,7 +60,8 @@ Mesh calibration_cube_mesh(double d, const std::filesystem::path& cache_dir, dou
     const std::string have((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (have != kCubeGeo) write_file_atomically(geo, std::string(kCubeGeo));
   }
-  return generate_mesh(geo, {{"side", cells * d * 1e3}}, d, MeshKind::tetrahedral, cache_dir);
+  return generate_mesh(geo, {{"side", cells * d * 1e3}}, d, MeshKind::tetrahedral, cache_dir,
+                       realization);
 }
 
 RelaxationCalibration measure_relaxation(const Mesh& cube, double nu, int threads) {

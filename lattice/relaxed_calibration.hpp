@@ -24,8 +24,9 @@ struct RelaxationCalibration {
 
 /// The calibration cube (side `cells` x d) meshed like the scenes (Delaunay tets of size d),
 /// through the workbench's generate_mesh; its .geo is written into cache_dir (or the system's
-/// temporary folder when cache_dir is empty).
-Mesh calibration_cube_mesh(double d, const std::filesystem::path& cache_dir, double cells = 10);
+/// temporary folder when cache_dir is empty). `realization` as in generate_mesh.
+Mesh calibration_cube_mesh(double d, const std::filesystem::path& cache_dir, double cells = 10,
+                           long realization = 0);
 
 /// kappa_M of a lattice of the cube with Poisson ratio nu (independent of E and density).
 RelaxationCalibration measure_relaxation(const Mesh& cube, double nu, int threads = 1);

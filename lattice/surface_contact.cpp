@@ -74,13 +74,6 @@ SurfaceContact::SurfaceContact(const Lattice& L, double factor) : L_(L), factor_
   skin_ = 0.25 * d;
   entry_ = 0.25 * d;
   cell_size_ = 2.0 * d;
-  mean_kn_.assign(n, 0.0);
-  for (std::size_t p = 0; p < n; ++p) {
-    const int r0 = L.adjacency.row[p], r1 = L.adjacency.row[p + 1];
-    for (int q = r0; q < r1; ++q)
-      mean_kn_[p] += L.bonds.kn[L.adjacency.bond[q]];
-    if (r1 > r0) mean_kn_[p] /= (r1 - r0);
-  }
   // Per-particle outward normals (area weighted) from the outward-ordered boundary faces.
   std::vector<double> pn(3 * n, 0.0);
   const auto& X = L.particles.position;
@@ -112,6 +105,19 @@ SurfaceContact::SurfaceContact(const Lattice& L, double factor) : L_(L), factor_
       slave_normal_.push_back(pn[3 * p + a] / len);
     components.push_back(L.particles.component[p]);
   }
+  // Each surface particle's own normal stiffness: how stiffly its bonds hold it to its body along
+  // its outward normal n_p, sum over its bonds of k_n (n_b . n_p)^2.
+  normal_k_.assign(n, 0.0);
+  for (std::size_t s = 0; s < slave_.size(); ++s) {
+    const int p = slave_[s];
+    const double* np = &slave_normal_[3 * s];
+    for (int q = L.adjacency.row[p]; q < L.adjacency.row[p + 1]; ++q) {
+      const int b = L.adjacency.bond[q];
+      const double* nb = L.bonds.normal(static_cast<std::size_t>(b));
+      const double c = nb[0] * np[0] + nb[1] * np[1] + nb[2] * np[2];
+      normal_k_[p] += L.bonds.kn[b] * c * c;
+    }
+  }
   std::sort(components.begin(), components.end());
   enabled_ = std::unique(components.begin(), components.end()) - components.begin() > 1;
   u_at_build_.assign(3 * slave_.size(), 0.0);
@@ -129,8 +135,8 @@ SurfaceContact::SurfaceContact(const Lattice& L, double factor) : L_(L), factor_
 
 double SurfaceContact::pair_stiffness(std::size_t s, int f) const {
   const int* v = &L_.boundary.vertex[3 * f];
-  const double k_face = (mean_kn_[v[0]] + mean_kn_[v[1]] + mean_kn_[v[2]]) / 3.0;
-  return 0.5 * factor_ * std::min(mean_kn_[slave_[s]], k_face);
+  const double k_face = (normal_k_[v[0]] + normal_k_[v[1]] + normal_k_[v[2]]) / 3.0;
+  return 0.5 * factor_ * std::min(normal_k_[slave_[s]], k_face);
 }
 
 bool SurfaceContact::near_other(const double* lo, const double* hi, int own) const {

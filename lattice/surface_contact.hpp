@@ -10,8 +10,13 @@
 // by a, b, c by the barycentric weights of the projection, energy 1/2 k g^2. Only faces facing
 // the slave (n_p . n_f < -0.3 with n_p the particle's outward surface normal) are considered, so a
 // flyer rim particle is not caught by the specimen's lateral faces. Both sides are slaves in
-// turn (symmetric), each with half the pair stiffness k = factor x min(mean k_n of the two
-// sides), so a flush contact carries factor x k_n per particle pair.
+// turn (symmetric), each with half the pair stiffness k = factor x min(K_slave, mean K of the
+// face's vertices), where K_p = sum over p's bonds of k_n (n_b . n_p)^2 is how stiffly a surface
+// particle is held to its own body along its outward normal. With factor 1 a flush contact is
+// as stiff as the bonds behind it: the contact layer is like one more layer of the body, so it
+// neither ramps the impact (a contact of one bond's k_n, about K/6, took ~1.2 us to rise on the
+// wide confined bar at d = 1 mm) nor shortens the stable step much (the surface particle's row,
+// which misses half the bulk's bonds, gains about K).
 //
 // Contact is continuous in time: a slave starts a contact only within entry = d/4 of the
 // surface and keeps it on faces whose gap differs from its last one by less than that.
@@ -95,7 +100,7 @@ private:
   std::vector<int> slave_;       // surface particles
   std::vector<double> slave_normal_; // outward, 3 per slave
   std::vector<int> face_component_;
-  std::vector<double> mean_kn_;    // per particle: mean k_n of its bonds
+  std::vector<double> normal_k_;   // per surface particle: sum k_n (n_b . n_p)^2 of its bonds
   std::vector<double> u_at_build_; // 3 per slave
   // Candidate list, CSR over slaves.
   std::vector<int> cand_row_, cand_face_;

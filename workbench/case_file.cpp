@@ -101,6 +101,7 @@ Scene read_case(const fs::path& case_file, const std::vector<std::string>& overr
   L.dt_safety = t.number("lattice.dt_safety");
   L.porosity = t.number("lattice.porosity");
   L.seed = t.integer("lattice.seed");
+  L.realization = t.integer("lattice.realization");
   L.porous_bodies = t.string_list("lattice.porous_bodies");
   for (const auto& b : L.porous_bodies)
     if (s.body_index(b) < 0)

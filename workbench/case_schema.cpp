@@ -51,11 +51,15 @@ const Schema& case_schema() {
               "surfaces with zero normal displacement (uniaxial strain)", "[]");
 
     positive(s.declare("lattice.particle_size", T::number, dim::length,
-                       "DLSM particle size d (= tet mesh size)", "\"1 mm\""));
+                       "DLSM particle size d = the tet mesh size (the paper's: ~1e5 particles at "
+                       "1 mm on its plate; the mean bond length is ~1.28 d, the mean nearest "
+                       "spacing ~0.89 d, both printed by `check`)",
+                       "\"1 mm\""));
     s.declare("lattice.alpha", T::string, dim::none,
               "lattice coefficient alpha3D: local (per particle), global (Eq. 7 per body) or "
-              "relaxed (local, stiffened by the measured non-affine relaxation 1/kappa_M)",
-              "\"local\"")
+              "relaxed (local, stiffened by the measured non-affine relaxation 1/kappa_M: the "
+              "mode whose ensemble mean converges to the card, README 'Lattice accuracy')",
+              "\"relaxed\"")
         .choices = {"local", "global", "relaxed"};
     s.declare("lattice.shear", T::string, dim::none, "multi-body shear force form",
               "\"conservative\"")
@@ -68,12 +72,19 @@ const Schema& case_schema() {
     por.min = 0.0;
     por.max = 0.9;
     s.declare("lattice.seed", T::integer, dim::none, "random seed for porosity", "1");
+    non_negative(s.declare("lattice.realization", T::integer, dim::none,
+                           "which lattice of this particle size: r >= 1 moves every node by a "
+                           "seeded random step (mesh_realization.hpp), r = 0 is gmsh's mesh as is; "
+                           "`run --realizations N` runs r = 1 ... N",
+                           "1"));
     s.declare("lattice.porous_bodies", T::string_list, dim::none,
               "bodies that lose particles to porosity ([] = every body but the flyer)", "[]");
     non_negative(s.declare("lattice.damping", T::number, per_time,
                            "mass-proportional damping coefficient (0 = none)", "0.0"));
     positive(s.declare("lattice.contact_stiffness_factor", T::number, dim::none,
-                       "contact spring stiffness / normal spring stiffness", "1.0"));
+                       "contact spring / the normal stiffness K_p = sum k_n (n_b . n_p)^2 with "
+                       "which a surface particle is held to its body (surface_contact.hpp)",
+                       "1.0"));
 
     positive(
         s.declare("continuum.mesh_size", T::number, dim::length, "hex mesh size h", "\"1 mm\""));

@@ -29,11 +29,30 @@ std::vector<std::pair<std::string, std::string>> pairs_of(const std::vector<std:
   return p;
 }
 
-nlohmann::json diff(double a, double b) {
+/// a - b, in absolute terms and in % of b; with the 95 % CI half-width `ci` of a (an ensemble
+/// mean) also that half-width in % of b.
+nlohmann::json diff(double a, double b, std::optional<double> ci) {
   nlohmann::json d;
   d["abs"] = a - b;
   if (b != 0) d["pct"] = 100.0 * (a - b) / std::abs(b);
+  if (ci) {
+    d["ci95_half_width"] = *ci;
+    if (b != 0) d["ci95_pct"] = 100.0 * *ci / std::abs(b);
+  }
   return d;
+}
+
+/// The 95 % CI half-width of figure `q` of a source that is an ensemble of realizations (its
+/// "ensemble" block, ensemble.hpp), at `level` (the gauges or one between_gauges entry).
+std::optional<double> ensemble_ci(const nlohmann::json* level, const std::string& q) {
+  if (!level || !level->contains(q) || !(*level)[q].is_object()) return std::nullopt;
+  return number_at((*level)[q], "ci95_half_width");
+}
+
+const nlohmann::json* ensemble_of(const nlohmann::json* figures, const std::string& part) {
+  if (!figures || !figures->contains("ensemble") || !(*figures)["ensemble"].contains(part))
+    return nullptr;
+  return &(*figures)["ensemble"][part];
 }
 
 // Value formatting by quantity: times in us, stresses in GPa, speeds in m/s.
@@ -55,8 +74,8 @@ std::string display_quantity(const std::string& q, double v, const char* micro) 
 }
 
 const std::vector<std::string>& compared_gauge_quantities() {
-  static const std::vector<std::string> q = {"arrival_s", "peak_Pa", "plateau_Pa", "rise_time_s",
-                                             "pulse_duration_s"};
+  static const std::vector<std::string> q = {
+      "arrival_s", "peak_Pa", "plateau_Pa", "plateau_window_Pa", "rise_time_s", "pulse_duration_s"};
   return q;
 }
 
@@ -84,14 +103,17 @@ nlohmann::json differences(const nlohmann::json& summary) {
     const auto* fa = figures_of(summary, a);
     const auto* fb = figures_of(summary, b);
     const std::string label = a + "-" + b;
+    const nlohmann::json* ea = ensemble_of(fa, "gauges");
     for (const auto& [g, ja] : (*fa)["gauges"].items()) {
       if (!(*fb)["gauges"].contains(g)) continue;
       const auto& jb = (*fb)["gauges"][g];
+      const nlohmann::json* eg = ea && ea->contains(g) ? &(*ea)[g] : nullptr;
       for (const auto& q : compared_gauge_quantities()) {
         const auto va = number_at(ja, q), vb = number_at(jb, q);
-        if (va && vb) out["gauges"][g][q][label] = diff(*va, *vb);
+        if (va && vb) out["gauges"][g][q][label] = diff(*va, *vb, ensemble_ci(eg, q));
       }
     }
+    const nlohmann::json* ep = ensemble_of(fa, "between_gauges");
     const auto& pa = (*fa)["between_gauges"];
     const auto& pb = (*fb)["between_gauges"];
     for (size_t i = 0; i < pa.size() && i < pb.size(); ++i) {
@@ -101,7 +123,8 @@ nlohmann::json differences(const nlohmann::json& summary) {
       entry["pair"] = label;
       for (const auto& q : compared_pair_quantities()) {
         const auto va = number_at(pa[i], q), vb = number_at(pb[i], q);
-        if (va && vb) entry[q] = diff(*va, *vb);
+        const nlohmann::json* ei = ep && i < ep->size() ? &(*ep)[i] : nullptr;
+        if (va && vb) entry[q] = diff(*va, *vb, ensemble_ci(ei, q));
       }
       out["between_gauges"].push_back(entry);
     }
@@ -138,6 +161,7 @@ std::string comparison_table(const nlohmann::json& summary) {
           const auto& x = d["gauges"][g][q][label];
           row += fmt::format(" {:>13} ({:>+6.2f}%)", display_quantity(q, x["abs"].get<double>()),
                              x.value("pct", 0.0));
+          if (x.contains("ci95_pct")) row += fmt::format(" +-{:.2f}%", x["ci95_pct"].get<double>());
         } else {
           row += fmt::format(" {:>22}", "-");
         }

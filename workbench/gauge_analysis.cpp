@@ -156,6 +156,22 @@ std::optional<double> pulse_duration(const std::vector<double>& t, const std::ve
   return analyse_gauge(t, s).pulse_duration;
 }
 
+double window_plateau(const std::vector<double>& t, const std::vector<double>& s, double arrival,
+                      double duration) {
+  check_signal(t, s);
+  if (!(duration > 0) || !std::isfinite(duration))
+    bad_signal("plateau window: pulse duration " + std::to_string(duration) + " s, expected > 0");
+  const double from = arrival + kPlateauWindowFrom * duration;
+  const double to = arrival + kPlateauWindowTo * duration;
+  std::vector<double> window;
+  for (size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= from && t[i] <= to) window.push_back(s[i]);
+  if (window.empty())
+    bad_signal("plateau window: no sample between " + std::to_string(from) + " and " +
+               std::to_string(to) + " s");
+  return median_of(std::move(window));
+}
+
 double wave_speed(double z1, double t1, double z2, double t2) {
   const double c = (z2 - z1) / (t2 - t1);
   if (!std::isfinite(c) || !(c > 0))

@@ -54,6 +54,16 @@ double plateau_stress(const std::vector<double>& time, const std::vector<double>
 std::optional<double> pulse_duration(const std::vector<double>& time,
                                      const std::vector<double>& stress);
 
+/// Fractions of the pulse duration T between which window_plateau takes its median.
+constexpr double kPlateauWindowFrom = 0.15, kPlateauWindowTo = 0.80;
+
+/// The plateau of a pulse of known duration T (a flyer's round trip 2 L / c_L): the median of the
+/// samples from arrival + 0.15 T to arrival + 0.80 T. Unlike the flattest-run plateau it does not
+/// look for a flat part, so a ramp or a slow rise shows as a low value instead of being skipped.
+/// Throws InputError when T <= 0 or no sample lies in the window.
+double window_plateau(const std::vector<double>& time, const std::vector<double>& stress,
+                      double arrival, double duration);
+
 /// Speed of a wave seen at z1 at t1 and at z2 at t2: (z2 - z1) / (t2 - t1). Throws InputError
 /// unless it is finite and positive (the wave must run from gauge 1 to gauge 2).
 double wave_speed(double z1, double t1, double z2, double t2);

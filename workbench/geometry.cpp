@@ -4,6 +4,7 @@
 
 #include "workbench/error.hpp"
 #include "workbench/mesh_cache.hpp"
+#include "workbench/mesh_realization.hpp"
 #include "workbench/text.hpp"
 
 #include <gmsh.h>
@@ -313,7 +314,7 @@ Mesh extract_mesh(const std::filesystem::path& geo, MeshKind kind) {
 }
 
 Mesh run_gmsh(const std::filesystem::path& geo, const std::vector<GeoConstant>& constants,
-              const std::map<std::string, double>& values, MeshKind kind) {
+              const std::map<std::string, double>& values, MeshKind kind, long realization) {
   GmshSession session;
   // ONELAB values set before the file is parsed replace the DefineConstant defaults.
   std::map<std::string, std::string> onelab_of;
@@ -331,6 +332,10 @@ Mesh run_gmsh(const std::filesystem::path& geo, const std::vector<GeoConstant>& 
   }
   call_gmsh(geo, "mesh the geometry", [&] {
     QuietStdout quiet;
+    if (realization != 0) { // the surface mesh, moved, then the volume on it
+      gmsh::model::mesh::generate(2);
+      perturb_surface_mesh(realization);
+    }
     gmsh::model::mesh::generate(3);
   });
   Mesh mesh;
@@ -349,7 +354,9 @@ std::vector<std::string> geometry_parameter_names(const std::filesystem::path& g
 
 Mesh generate_mesh(const std::filesystem::path& geo,
                    const std::map<std::string, double>& parameters, double size_m, MeshKind kind,
-                   const std::filesystem::path& cache_dir) {
+                   const std::filesystem::path& cache_dir, long realization) {
+  if (realization != 0 && kind != MeshKind::tetrahedral)
+    throw InputError(geo.string() + ": realizations apply to tetrahedral meshes only");
   const std::string text = read_text(geo);
   const std::vector<GeoConstant> constants = parse_define_constants(text);
   auto find = [&](const std::string& name) {
@@ -394,11 +401,14 @@ Mesh generate_mesh(const std::filesystem::path& geo,
     std::string key = std::string(kCacheFormat) + "\n" + GMSH_API_VERSION + "\n" + text + "\n";
     for (const auto& [name, value] : values)
       key += name + "=" + number_text(value) + "\n";
+    if (realization != 0) // the perturbation's version and amplitude are part of the mesh
+      key += "realization=" + std::to_string(realization) + " " + kRealizationVersion + " " +
+             number_text(kRealizationAmplitude) + "\n";
     cache_file = cache_dir /
                  (geo.stem().string() + "-" + kind_name(kind) + "-" + fnv1a_hex(key) + ".sbmesh");
     if (auto cached = read_mesh_cache(cache_file)) return *cached;
   }
-  Mesh mesh = run_gmsh(geo, constants, values, kind);
+  Mesh mesh = run_gmsh(geo, constants, values, kind, realization);
   if (!cache_file.empty()) {
     try {
       write_mesh_cache(cache_file, mesh);

@@ -21,11 +21,13 @@ namespace sb {
 /// physical group as a face (interior gauge planes included), and one GaugePlane per surface.
 /// With a non-empty cache_dir the mesh is read from / written to a binary file there, keyed by a
 /// hash of (file content, parameters, size, kind); a hit does not run gmsh.
+/// `realization` r >= 1 (tetrahedra only) moves the nodes to the r-th seeded lattice of this size
+/// (mesh_realization.hpp) before caching; 0 is gmsh's mesh as meshed.
 /// Throws sb::InputError (one line) for a missing file, an unknown parameter, a meshing failure,
 /// a volume in no physical group or a mesh that is not all tetrahedra / all hexahedra.
 Mesh generate_mesh(const std::filesystem::path& geo,
                    const std::map<std::string, double>& parameters, double size_m, MeshKind kind,
-                   const std::filesystem::path& cache_dir);
+                   const std::filesystem::path& cache_dir, long realization = 0);
 
 /// The names of the constants the .geo file declares with DefineConstant (file order), i.e. the
 /// keys a case may override. Throws sb::InputError if the file cannot be read.

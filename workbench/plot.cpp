@@ -24,9 +24,13 @@ void render_plot(const Plot& plot, const std::filesystem::path& stem) {
   std::string data;
   for (const auto& s : plot.series) {
     data += "# " + s.label + "\n";
+    const bool band = !s.y_high.empty();
     for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
-      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]))
-        data += fmt::format("{:.9e} {:.9e}\n", s.x[i], s.y[i]);
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
+        data += fmt::format("{:.9e} {:.9e}", s.x[i], s.y[i]);
+        if (band) data += fmt::format(" {:.9e}", i < s.y_high.size() ? s.y_high[i] : s.y[i]);
+        data += "\n";
+      }
     data += "\n\n";
   }
   const auto dat = stem.string() + ".dat";
@@ -34,8 +38,12 @@ void render_plot(const Plot& plot, const std::filesystem::path& stem) {
 
   std::string plot_cmd = "plot ";
   for (size_t i = 0; i < plot.series.size(); ++i)
-    plot_cmd += fmt::format("{}{} index {} with {} lw 2 title {}", i ? ", " : "", quoted(dat), i,
-                            plot.series[i].style, quoted(plot.series[i].label));
+    plot_cmd += plot.series[i].y_high.empty()
+                    ? fmt::format("{}{} index {} with {} lw 2 title {}", i ? ", " : "", quoted(dat),
+                                  i, plot.series[i].style, quoted(plot.series[i].label))
+                    : fmt::format("{}{} index {} using 1:2:3 with filledcurves fs transparent "
+                                  "solid 0.25 noborder title {}",
+                                  i ? ", " : "", quoted(dat), i, quoted(plot.series[i].label));
   std::string common = fmt::format("set title {}\nset xlabel {}\nset ylabel {}\nset grid\n"
                                    "set key outside right top\n",
                                    quoted(plot.title), quoted(plot.xlabel), quoted(plot.ylabel));

@@ -12,6 +12,7 @@ struct Series {
   std::string label;
   std::vector<double> x, y;
   std::string style = "lines"; // gnuplot style: "lines", "points", "linespoints"
+  std::vector<double> y_high;  // when set: a shaded band between y (low) and y_high
 };
 
 struct Plot {

@@ -75,12 +75,24 @@ std::string shown(const std::string& pointer, double v) {
 }
 } // namespace
 
-std::string html_number(const nlohmann::json& summary, const std::string& pointer) {
+std::string html_number(const nlohmann::json& summary, const std::string& pointer,
+                        const std::string& ci_pointer) {
   const nlohmann::json::json_pointer p(pointer);
   if (!summary.contains(p) || !summary[p].is_number()) return "<td>-</td>";
   const double v = summary[p].get<double>();
-  return fmt::format("<td class=\"num\" data-key=\"{}\" data-value=\"{:.17g}\">{}</td>", pointer, v,
-                     shown(pointer, v));
+  std::string ci;
+  if (!ci_pointer.empty()) {
+    const nlohmann::json::json_pointer c(ci_pointer);
+    if (summary.contains(c) && summary[c].is_number()) {
+      const double h = summary[c].get<double>();
+      ci = fmt::format(
+          " <span class=\"ci\" data-key=\"{}\" data-value=\"{:.17g}\">&plusmn; {}</span>",
+          ci_pointer, h,
+          ends_with(pointer, "/pct") ? fmt::format("{:.2f} %", h) : shown(pointer, h));
+    }
+  }
+  return fmt::format("<td class=\"num\" data-key=\"{}\" data-value=\"{:.17g}\">{}{}</td>", pointer,
+                     v, shown(pointer, v), ci);
 }
 
 std::string html_page(const std::string& title, const std::string& body) {
@@ -127,7 +139,14 @@ void write_compare_report(const fs::path& dir, const nlohmann::json& summary,
         } catch (const std::out_of_range&) {
           continue;
         }
-        p.series.push_back(history_series(src.record, g, src.name));
+        if (src.low && src.high) { // the envelope of the realizations, under their mean
+          Series band = history_series(*src.low, g, "");
+          band.y_high = history_series(*src.high, g, "").y;
+          band.label = fmt::format("{} envelope of {} realizations", src.name, src.realizations);
+          p.series.push_back(band);
+        }
+        p.series.push_back(history_series(
+            src.record, g, src.low ? src.name + " (mean of the realizations)" : src.name));
       }
       render_plot(p, plots / ("history_" + gauge));
       body += html_figure(plots / ("history_" + gauge + ".png"), "Stress history at " + gauge);
@@ -150,7 +169,8 @@ void write_compare_report(const fs::path& dir, const nlohmann::json& summary,
       for (const auto& q : compared_gauge_quantities()) {
         body += "<tr><td>" + g + "</td><td>" + q + "</td>";
         for (const auto& s : src)
-          body += html_number(summary, pointer_of(s, "gauges/" + g + "/" + q));
+          body += html_number(summary, pointer_of(s, "gauges/" + g + "/" + q),
+                              pointer_of(s, "ensemble/gauges/" + g + "/" + q + "/ci95_half_width"));
         body += "</tr>\n";
       }
   }
@@ -166,8 +186,8 @@ void write_compare_report(const fs::path& dir, const nlohmann::json& summary,
       for (const auto& [pair, unused] : pairs.items()) {
         const std::string base = "/differences/gauges/" + g + "/" + q + "/" + pair;
         body += "<tr><td>" + g + "</td><td>" + q + "</td><td>" + pair + "</td>" +
-                html_number(summary, base + "/abs") + html_number(summary, base + "/pct") +
-                "</tr>\n";
+                html_number(summary, base + "/abs") +
+                html_number(summary, base + "/pct", base + "/ci95_pct") + "</tr>\n";
       }
   body += "</table>\n";
 

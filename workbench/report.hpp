@@ -9,14 +9,18 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace sb {
 
 struct ReportSource {
-  std::string name; // "exact", "lattice", "continuum", "experiment"
-  GaugeRecord record;
+  std::string name;               // "exact", "lattice", "continuum", "experiment"
+  GaugeRecord record;             // for an ensemble: the mean history
+  std::optional<GaugeRecord> low; // for an ensemble: the envelope (min and max over the runs)
+  std::optional<GaugeRecord> high;
+  int realizations = 1;
 };
 
 /// Plots (PNG + SVG under dir/plots/) and dir/report.html for one scene run by several methods.
@@ -27,8 +31,11 @@ void write_compare_report(const std::filesystem::path& dir, const nlohmann::json
 /// A figure section: the PNG embedded, the SVG linked beside it.
 std::string html_figure(const std::filesystem::path& png, const std::string& caption);
 
-/// <td> for a number at `pointer` in summary.json, shown in the unit its key ends with.
-std::string html_number(const nlohmann::json& summary, const std::string& pointer);
+/// <td> for a number at `pointer` in summary.json, shown in the unit its key ends with; with a
+/// `ci_pointer` that exists (an ensemble's 95 % CI half-width) the cell shows "value +-
+/// half-width".
+std::string html_number(const nlohmann::json& summary, const std::string& pointer,
+                        const std::string& ci_pointer = "");
 
 /// The page frame around `body`.
 std::string html_page(const std::string& title, const std::string& body);

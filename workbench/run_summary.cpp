@@ -7,8 +7,20 @@
 
 namespace sb {
 
+namespace {
+/// The flyer's round trip 2 L / c_L, the duration of the elastic pulse it launches (0 when the
+/// scene has no flyer body).
+double flyer_round_trip(const Scene& scene) {
+  const int f = scene.body_index(scene.flyer);
+  if (f < 0) return 0;
+  const Body& b = scene.bodies[static_cast<size_t>(f)];
+  return 2 * (b.z_max - b.z_min) / longitudinal_wave_speed(b.elastic, b.material.density);
+}
+} // namespace
+
 nlohmann::json gauge_figures(const Scene& scene, const GaugeRecord& record) {
   nlohmann::json out = nlohmann::json::object();
+  const double round_trip = flyer_round_trip(scene);
   std::vector<std::optional<GaugeMetrics>> metrics;
   for (size_t g = 0; g < record.names.size(); ++g) {
     nlohmann::json j;
@@ -19,6 +31,13 @@ nlohmann::json gauge_figures(const Scene& scene, const GaugeRecord& record) {
       j["peak_time_s"] = m.peak_time;
       j["plateau_Pa"] = m.plateau;
       j["rise_time_s"] = m.rise_time;
+      if (round_trip > 0) {
+        try {
+          j["plateau_window_Pa"] =
+              window_plateau(record.time, record.stress[g], m.arrival_time, round_trip);
+        } catch (const InputError&) { // the record ends before the window: no such figure
+        }
+      }
       if (m.pulse_duration) j["pulse_duration_s"] = *m.pulse_duration;
       metrics.push_back(m);
     } catch (const InputError& e) {

@@ -8,7 +8,9 @@
 
 namespace sb {
 
-/// Per gauge: arrival (50 % of peak), peak, plateau, rise time, pulse duration; and the wave speed
+/// Per gauge: arrival (50 % of peak), peak, plateau (flattest run), plateau_window (median over
+/// 15-80 % of the flyer's round trip after the arrival, gauge_analysis.hpp), rise time, pulse
+/// duration; and the wave speed
 /// and Hugoniot point between consecutive gauges in the same material. Gauges whose signal never
 /// rises get "signal": "none" instead of numbers (no NaN in the results).
 nlohmann::json gauge_figures(const Scene& scene, const GaugeRecord& record);

@@ -269,6 +269,50 @@ TEST(Geometry, CacheHitReturnsTheStoredMeshWithoutMeshing) {
   EXPECT_EQ(fourth.nodes, first.nodes);
 }
 
+// Realizations (mesh_realization.hpp): a seed gives another lattice of the same size (other
+// positions, the same count within 2 %: the "statistically equivalent"), the same seed
+// gives the same lattice bit for bit, and every surface stays where the geometry puts it.
+TEST(Geometry, RealizationsAreOtherLatticesOfTheSameSizeAndReproduce) {
+  const Mesh r0 = generate_mesh(kBar, {}, 1 * mm, MeshKind::tetrahedral, "", 0);
+  const Mesh r1 = generate_mesh(kBar, {}, 1 * mm, MeshKind::tetrahedral, "", 1);
+  const Mesh r1_again = generate_mesh(kBar, {}, 1 * mm, MeshKind::tetrahedral, "", 1);
+  const Mesh r2 = generate_mesh(kBar, {}, 1 * mm, MeshKind::tetrahedral, "", 2);
+  EXPECT_EQ(r1_again.nodes, r1.nodes);
+  EXPECT_EQ(r1_again.cells, r1.cells);
+  EXPECT_NE(r1.nodes, r2.nodes);
+  EXPECT_NE(r1.nodes, r0.nodes);
+  const double n1 = static_cast<double>(r1.nodes.size()), n2 = static_cast<double>(r2.nodes.size());
+  EXPECT_NEAR(n2 / n1, 1.0, 0.02);
+  // Interior nodes differ, not just the moved surface nodes: count nodes of r2 with a node of r1
+  // closer than 1 um (a node that gmsh placed the same in both).
+  std::size_t shared = 0;
+  for (const Vec3& a : r2.nodes)
+    for (const Vec3& b : r1.nodes)
+      if (std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]) < 1e-6) {
+        ++shared;
+        break;
+      }
+  EXPECT_LT(static_cast<double>(shared) / n2, 0.5) << shared << " of " << n2 << " nodes shared";
+  // The gauge plane is still the plane z = 2 mm (nodes moved within it), volumes are exact.
+  for (const Mesh* m : {&r1, &r2}) {
+    const int s = m->surface_index("gauge_plane_1");
+    for (std::size_t f = 0; f < m->face_surface.size(); ++f)
+      if (m->face_surface[f] == s)
+        for (int k = 0; k < 3; ++k)
+          EXPECT_NEAR(m->nodes[m->faces[3 * f + k]][2], 2 * mm, 1e-15);
+    for (std::size_t b = 0; b < m->bodies.size(); ++b)
+      EXPECT_NEAR(body_volume(*m, static_cast<int>(b)) / body_volume(r0, static_cast<int>(b)), 1,
+                  1e-12);
+  }
+  // A realization is part of the cache key, and hexahedra have none.
+  TempDir dir;
+  const Mesh c1 = generate_mesh(kBar, {}, 1 * mm, MeshKind::tetrahedral, dir.path, 1);
+  const Mesh c2 = generate_mesh(kBar, {}, 1 * mm, MeshKind::tetrahedral, dir.path, 2);
+  EXPECT_EQ(c1.nodes, r1.nodes);
+  EXPECT_EQ(c2.nodes, r2.nodes);
+  EXPECT_THROW(generate_mesh(kBar, {}, 1 * mm, MeshKind::hexahedral, "", 1), InputError);
+}
+
 TEST(Geometry, ParameterNamesAreTheDefineConstants) {
   using V = std::vector<std::string>;
   EXPECT_EQ(geometry_parameter_names(kPlate),

@@ -4,6 +4,7 @@
 #include "workbench/cli/launcher.hpp"
 #include "workbench/cli/methods.hpp"
 #include "workbench/compare.hpp"
+#include "workbench/ensemble.hpp"
 #include "workbench/error.hpp"
 #include "workbench/geometry.hpp"
 #include "workbench/history_error.hpp"
@@ -28,7 +29,8 @@ constexpr double kExactInterval = 1e-9; // s, rows of the exact history
 Mesh method_mesh(const Scene& s, MeshKind kind, const fs::path& cache) {
   const double size =
       kind == MeshKind::tetrahedral ? s.lattice.particle_size : s.continuum.mesh_size;
-  return generate_mesh(s.geometry, s.geometry_parameters, size, kind, cache);
+  return generate_mesh(s.geometry, s.geometry_parameters, size, kind, cache,
+                       kind == MeshKind::tetrahedral ? s.lattice.realization : 0);
 }
 
 nlohmann::json exact_json(const Scene& s, const SceneReference& ref) {
@@ -130,6 +132,92 @@ int analytic(const Options& o) {
 
 namespace {
 
+struct MethodRun {
+  GaugeRecord gauges;
+  nlohmann::json summary; // the method's own keys, its gauge figures and history errors
+};
+
+// Runs one method of scene s into `dir` (dir/gauges.csv) and reduces its gauges to figures.
+MethodRun run_one(const Scene& s, const Options& o, const std::string& name, const fs::path& dir,
+                  const std::optional<GaugeRecord>& exact) {
+  const bool writer = launcher_rank() == 0;
+  RunContext ctx;
+  ctx.out_dir = dir;
+  ctx.cache_dir = o.cache_dir;
+  ctx.threads = o.threads;
+  ctx.progress = !o.quiet && writer;
+  if (writer) fs::create_directories(ctx.out_dir);
+  const auto t0 = std::chrono::steady_clock::now();
+  MethodResult r = method_entry(name).run(s, ctx);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (writer) write_gauge_csv(r.gauges, ctx.out_dir / "gauges.csv");
+  nlohmann::json j = r.summary;
+  if (!j.contains("wall_time_s")) j["wall_time_s"] = wall;
+  const nlohmann::json fig = gauge_figures(s, r.gauges);
+  j["gauges"] = fig["gauges"];
+  j["between_gauges"] = fig["between_gauges"];
+  if (exact) j["history_error"] = history_errors(*exact, r.gauges);
+  if (writer)
+    fmt::print("{}: {} steps, dt = {:.4g} ns, wall {:.2f} s -> {}\n", name, j.value("steps", 0L),
+               j.value("dt_s", 0.0) * 1e9, wall, (ctx.out_dir / "gauges.csv").string());
+  return {r.gauges, j};
+}
+
+// The lattice over realizations r0 ... r0 + N - 1 (r0 = the scene's lattice.realization), each into
+// DIR/lattice/r<r>/; DIR/lattice/gauges.csv is the mean history, gauges_low.csv / gauges_high.csv
+// its envelope. The summary's figures are the ensemble means; "ensemble" holds mean, sd, 95 % CI
+// and every run's value of each figure, "runs" each run's own summary.
+nlohmann::json run_realizations(const Scene& s, const Options& o,
+                                const std::optional<GaugeRecord>& exact,
+                                std::vector<ReportSource>* records) {
+  const long r0 = s.lattice.realization;
+  if (r0 < 1)
+    throw InputError(fmt::format("--realizations {}: lattice.realization = {} is gmsh's mesh as "
+                                 "is, not one of a family; set lattice.realization >= 1",
+                                 o.realizations, r0));
+  std::vector<GaugeRecord> histories;
+  std::vector<nlohmann::json> gauges, pairs, errors, runs;
+  double wall = 0;
+  for (long r = r0; r < r0 + o.realizations; ++r) {
+    std::vector<std::string> overrides = o.overrides;
+    overrides.push_back(fmt::format("lattice.realization={}", r));
+    const Scene sr = load_scene(o.case_file, overrides, o.cache_dir);
+    if (!o.quiet)
+      fmt::print(stderr, "lattice realization {} ({} of {})\n", r, r - r0 + 1, o.realizations);
+    const fs::path dir = o.out / "lattice" / fmt::format("r{}", r);
+    MethodRun run = run_one(sr, o, "lattice", dir, exact);
+    write_file_atomically(dir / "scene.toml", sr.resolved_toml);
+    histories.push_back(run.gauges);
+    gauges.push_back(run.summary["gauges"]);
+    pairs.push_back(run.summary["between_gauges"]);
+    if (run.summary.contains("history_error")) errors.push_back(run.summary["history_error"]);
+    wall += run.summary.value("wall_time_s", 0.0);
+    run.summary["realization"] = r;
+    runs.push_back(run.summary);
+  }
+  const RecordEnvelope env = record_envelope(histories, s.output.gauge_interval);
+  write_gauge_csv(env.mean, o.out / "lattice" / "gauges.csv");
+  write_gauge_csv(env.low, o.out / "lattice" / "gauges_low.csv");
+  write_gauge_csv(env.high, o.out / "lattice" / "gauges_high.csv");
+  nlohmann::json j;
+  nlohmann::json e;
+  e["realizations"] = {r0, r0 + o.realizations - 1};
+  e["gauges"] = ensemble_figures(gauges);
+  e["between_gauges"] = ensemble_figures(pairs);
+  if (errors.size() == runs.size()) e["history_error"] = ensemble_figures(errors);
+  j["gauges"] = ensemble_means(e["gauges"]);
+  j["between_gauges"] = ensemble_means(e["between_gauges"]);
+  if (e.contains("history_error")) j["history_error"] = ensemble_means(e["history_error"]);
+  j["ensemble"] = e;
+  j["runs"] = runs;
+  j["wall_time_s"] = wall;
+  for (const char* key : {"steps", "dt_s", "particles", "bonds"})
+    if (runs.front().contains(key)) j[key] = runs.front()[key];
+  if (records)
+    records->push_back({"lattice", env.mean, env.low, env.high, static_cast<int>(o.realizations)});
+  return j;
+}
+
 // Runs the exact reference and each chosen method into o.out; returns summary.json's content.
 nlohmann::json run_methods(const Scene& s, const Options& o, const std::vector<std::string>& chosen,
                            std::vector<ReportSource>* records) {
@@ -164,30 +252,15 @@ nlohmann::json run_methods(const Scene& s, const Options& o, const std::vector<s
   }
   for (size_t i = 0; i < chosen.size(); ++i) {
     const std::string& name = chosen[i];
-    RunContext ctx;
-    ctx.out_dir = o.out / name;
-    ctx.cache_dir = o.cache_dir;
-    ctx.threads = o.threads;
-    ctx.progress = !o.quiet && writer;
-    if (writer) fs::create_directories(ctx.out_dir);
-    if (ctx.progress) fmt::print(stderr, "method {} of {}: {}\n", i + 1, chosen.size(), name);
-    const auto t0 = std::chrono::steady_clock::now();
-    MethodResult r = method_entry(name).run(s, ctx);
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    write_gauges(r.gauges, ctx.out_dir / "gauges.csv");
-    nlohmann::json j = r.summary;
-    if (!j.contains("wall_time_s")) j["wall_time_s"] = wall;
-    const nlohmann::json fig = gauge_figures(s, r.gauges);
-    j["gauges"] = fig["gauges"];
-    j["between_gauges"] = fig["between_gauges"];
-    if (exact) j["history_error"] = history_errors(*exact, r.gauges);
-    summary["methods"][name] = j;
+    if (writer && !o.quiet) fmt::print(stderr, "method {} of {}: {}\n", i + 1, chosen.size(), name);
+    if (name == "lattice" && o.realizations > 1) {
+      summary["methods"][name] = run_realizations(s, o, exact, records);
+    } else {
+      MethodRun r = run_one(s, o, name, o.out / name, exact);
+      summary["methods"][name] = r.summary;
+      if (records) records->push_back({name, r.gauges});
+    }
     write_text(o.out / "summary.json", summary.dump(2) + "\n");
-    if (writer)
-      fmt::print("{}: {} steps, dt = {:.4g} ns, wall {:.2f} s -> {}\n", name, j.value("steps", 0L),
-                 j.value("dt_s", 0.0) * 1e9, wall, (ctx.out_dir / "gauges.csv").string());
-    if (records) records->push_back({name, r.gauges});
   }
   if (!s.experiment_gauges.empty()) {
     const GaugeRecord exp = read_gauge_csv(s.experiment_gauges);

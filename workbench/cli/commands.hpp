@@ -14,6 +14,7 @@ struct Options {
   std::filesystem::path out;
   std::string method;
   int threads = 1;
+  long realizations = 1; // run/compare: lattice realizations (ensemble when > 1)
   bool quiet = false;
 };
 

@@ -44,12 +44,17 @@ int main(int argc, char** argv) {
   run->add_option("--out", o.out, "output folder")->required();
   run->add_option("--threads", o.threads, "threads for every method")->check(CLI::PositiveNumber);
   run->add_flag("--quiet", o.quiet, "no progress line");
+  const char* realizations_doc = "lattice realizations r0 ... r0+N-1 (r0 = lattice.realization): "
+                                 "each run's results, their mean, sd and 95 % CI";
+  run->add_option("--realizations", o.realizations, realizations_doc)->check(CLI::PositiveNumber);
   auto* compare = app.add_subcommand("compare", "exact + every method, differences, report.html");
   add_case(compare);
   compare->add_option("--out", o.out, "output folder")->required();
   compare->add_option("--threads", o.threads, "threads for every method")
       ->check(CLI::PositiveNumber);
   compare->add_flag("--quiet", o.quiet, "no progress line");
+  compare->add_option("--realizations", o.realizations, realizations_doc)
+      ->check(CLI::PositiveNumber);
   std::vector<std::string> vary;
   int jobs = 1;
   auto* sweep = app.add_subcommand("sweep", "run a grid of scenes, one table, studies, report");

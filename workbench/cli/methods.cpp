@@ -19,11 +19,17 @@ namespace {
 std::string lattice_description(const nlohmann::json& j) {
   std::string out;
   out += fmt::format(
-      "  lattice at d = {:.3f} mm ({} alpha, {} shear): {} particles, {} bonds; dt = {:.4g} "
-      "ns, about {} steps\n",
-      j["particle_size_m"].get<double>() * 1e3, j["alpha_mode"].get<std::string>(),
-      j["shear_form"].get<std::string>(), j["particles"].get<size_t>(), j["bonds"].get<size_t>(),
+      "  lattice at d = {:.3f} mm, realization {} ({} alpha, {} shear): {} particles, {} bonds; "
+      "dt = {:.4g} ns, about {} steps\n",
+      j["particle_size_m"].get<double>() * 1e3, j["realization"].get<long>(),
+      j["alpha_mode"].get<std::string>(), j["shear_form"].get<std::string>(),
+      j["particles"].get<size_t>(), j["bonds"].get<size_t>(),
       j["time_step"]["dt_s"].get<double>() * 1e9, j["steps_estimate"].get<long>());
+  out += fmt::format("    mean bond length {:.3f} mm, mean nearest spacing {:.3f} mm (requested "
+                     "d = {:.3f} mm is the tet mesh size)\n",
+                     j["mean_bond_length_m"].get<double>() * 1e3,
+                     j["mean_nearest_spacing_m"].get<double>() * 1e3,
+                     j["particle_size_m"].get<double>() * 1e3);
   const auto& por = j["porosity"];
   if (por["requested"].get<double>() > 0)
     out += fmt::format("    porosity {:.4f} achieved (requested {:.4f}) in {}\n",
