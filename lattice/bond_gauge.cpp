@@ -8,7 +8,18 @@
 
 namespace sb::lattice {
 
-BondGauges::BondGauges(const Lattice& L, const std::vector<GaugeDefinition>& gauges, double slab) {
+GaugeKind parse_gauge_kind(const std::string& text) {
+  if (text == "slab") return GaugeKind::slab;
+  if (text == "plane") return GaugeKind::plane;
+  if (text == "virial") return GaugeKind::virial;
+  throw InputError(fmt::format("lattice.gauge = \"{}\": expected slab | plane | virial", text));
+}
+
+BondGauges::BondGauges(const Lattice& L, const std::vector<GaugeDefinition>& gauges, double slab,
+                       GaugeKind kind) {
+  if (kind == GaugeKind::plane) slab = 0;
+  if (kind == GaugeKind::virial && !(slab > 0))
+    throw InputError("lattice.gauge = \"virial\" needs a slab of positive thickness");
   const auto& X = L.particles.position;
   row_.push_back(0);
   for (const auto& g : gauges) {
@@ -33,10 +44,21 @@ BondGauges::BondGauges(const Lattice& L, const std::vector<GaugeDefinition>& gau
       double r2 = 0;
       for (int a = 0; a < 3; ++a)
         r2 += (mid[a] - zm * n[a]) * (mid[a] - zm * n[a]);
-      if (r2 > g.radius * g.radius) continue;
       const double lo = std::min(zi, zj), hi = std::max(zi, zj);
       double fraction;
-      if (slab > 0)
+      if (kind == GaugeKind::virial) { // half a bond per end inside the cylinder
+        const auto inside = [&](int p, double z) {
+          double q2 = 0;
+          for (int a = 0; a < 3; ++a) {
+            const double r = X[3 * p + a] - g.center[a] - z * n[a];
+            q2 += r * r;
+          }
+          return std::abs(z) <= 0.5 * slab && q2 <= g.radius * g.radius;
+        };
+        fraction = 0.5 * (inside(i, zi) + inside(j, zj)) * (hi - lo) / slab;
+      } else if (r2 > g.radius * g.radius) {
+        continue;
+      } else if (slab > 0)
         fraction = std::max(0.0, std::min(hi, 0.5 * slab) - std::max(lo, -0.5 * slab)) / slab;
       else
         fraction = (lo <= 0 && hi > 0) ? 1.0 : 0.0;
@@ -47,6 +69,20 @@ BondGauges::BondGauges(const Lattice& L, const std::vector<GaugeDefinition>& gau
       if (sign == 0) continue;
       bond_.push_back(static_cast<int>(b));
       weight_.push_back(sign * fraction);
+    }
+    if (kind == GaugeKind::virial) { // V = the particles' own volumes, not A_g h
+      double volume = 0;
+      for (std::size_t p = 0; p < L.particle_count(); ++p) {
+        double z = 0, q2 = 0;
+        for (int a = 0; a < 3; ++a)
+          z += (X[3 * p + a] - g.center[a]) * n[a];
+        for (int a = 0; a < 3; ++a) {
+          const double r = X[3 * p + a] - g.center[a] - z * n[a];
+          q2 += r * r;
+        }
+        if (std::abs(z) <= 0.5 * slab && q2 <= g.radius * g.radius) volume += L.particles.volume[p];
+      }
+      area_.back() = volume / slab;
     }
     row_.push_back(bond_.size());
     if (row_.back() == row_[row_.size() - 2])

@@ -12,6 +12,13 @@
 // exactly the bond-virial stress of the slab; h = 0 gives the literal Eq. 8 with a half-open cut
 // (one end at or below the plane, the other strictly above). Bonds count when their midpoint
 // lies within the gauge radius of the plane's centre.
+//
+// Kinds (lattice.gauge): `slab` (the default, above), `plane` (the literal Eq. 8, h = 0) and
+// `virial`: the particle virial of the slab, sigma = (1/V) sum over the particles p in the disk's
+// cylinder of height h of 1/2 sum over p's bonds of (r_b . n_A)(F_b . n_A), V = the sum of those
+// particles' own (nodal) volumes, i.e. each bond with weight (ends inside) / 2 x
+// |(x_j - x_i) . n_A| / h over an area V / h. For a homogeneous stress all three
+// agree; they differ in which bonds count near the slab's faces.
 #pragma once
 
 #include "lattice/bond_group.hpp"
@@ -30,10 +37,16 @@ struct GaugeDefinition {
   double radius = 0; // m
 };
 
+enum class GaugeKind { slab, plane, virial };
+
+/// "slab" | "plane" | "virial"; anything else throws InputError naming lattice.gauge.
+GaugeKind parse_gauge_kind(const std::string& text);
+
 class BondGauges {
 public:
   /// Throws InputError for a gauge with radius <= 0 or that cuts no bond.
-  BondGauges(const Lattice& lattice, const std::vector<GaugeDefinition>& gauges, double slab);
+  BondGauges(const Lattice& lattice, const std::vector<GaugeDefinition>& gauges, double slab,
+             GaugeKind kind = GaugeKind::slab);
 
   std::size_t size() const { return names_.size(); }
   const std::vector<std::string>& names() const { return names_; }

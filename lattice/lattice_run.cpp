@@ -32,7 +32,7 @@ MethodResult run(const Scene& scene, const RunContext& ctx) {
   const double setup_lattice = seconds_since(t0);
 
   auto groups = make_bond_groups(model.lattice, model.laws, model.parameters);
-  const BondGauges gauges(model.lattice, model.gauges, model.gauge_slab);
+  const BondGauges gauges(model.lattice, model.gauges, model.gauge_slab, model.gauge_kind);
   Solver solver(std::move(model.lattice), std::move(groups), std::move(model.rollers),
                 model.settings);
   if (ctx.progress)
@@ -136,6 +136,7 @@ MethodResult run(const Scene& scene, const RunContext& ctx) {
   for (std::size_t g = 0; g < gauges.size(); ++g)
     gauge_setup.push_back({{"name", gauges.names()[g]},
                            {"bonds_cut", gauges.bonds_cut(g)},
+                           {"kind", scene.lattice.gauge_kind},
                            {"slab_m", model.gauge_slab}});
   summary["gauge_setup"] = gauge_setup;
   summary["snapshots"] = snapshots.count();

@@ -16,6 +16,7 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
   const LatticeSettings& ls = scene.lattice;
   const AlphaMode alpha = parse_alpha_mode(ls.alpha_mode);
   m.settings.shear_form = parse_shear_form(ls.shear_form);
+  m.gauge_kind = parse_gauge_kind(ls.gauge_kind);
   if (!(ls.dt_safety > 0) || ls.dt_safety > 1)
     throw InputError(
         fmt::format("lattice.dt_safety = {}: expected 0 < dt_safety <= 1", ls.dt_safety));

@@ -28,7 +28,8 @@ struct SceneModel {
   std::vector<LawParameters> parameters;  // per lattice body
   RollerConstraints rollers;
   std::vector<GaugeDefinition> gauges;
-  double gauge_slab = 0;                // m (bond_gauge.hpp)
+  double gauge_slab = 0; // m (bond_gauge.hpp)
+  GaugeKind gauge_kind = GaugeKind::slab;
   std::vector<double> relaxation_kappa; // per lattice body: kappa_M ("relaxed" alpha; else 1)
   std::vector<double> initial_velocity; // 3 per particle
   SolverSettings settings;

@@ -32,9 +32,8 @@ namespace sb::lattice {
 struct SolverSettings {
   ShearForm shear_form = ShearForm::conservative;
   double dt_safety = 0.5;
-  double damping = 0.0; // 1/s, mass proportional
-  double contact_stiffness_factor =
-      1.0; // penalty = factor x K_p (surface_contact.hpp), softer side
+  double damping = 0.0;                  // 1/s, mass proportional
+  double contact_stiffness_factor = 2.0; // penalty = factor x K_p (surface_contact.hpp)
   bool contact = true;
   int threads = 1;
   double velocity_limit = 0.0; // m/s; |v| above it (or non-finite) is an instability

@@ -98,6 +98,7 @@ Scene read_case(const fs::path& case_file, const std::vector<std::string>& overr
   L.particle_size = t.number("lattice.particle_size");
   L.alpha_mode = t.string("lattice.alpha");
   L.shear_form = t.string("lattice.shear");
+  L.gauge_kind = t.string("lattice.gauge");
   L.dt_safety = t.number("lattice.dt_safety");
   L.porosity = t.number("lattice.porosity");
   L.seed = t.integer("lattice.seed");

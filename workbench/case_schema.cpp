@@ -61,6 +61,11 @@ const Schema& case_schema() {
               "mode whose ensemble mean converges to the card, README 'Lattice accuracy')",
               "\"relaxed\"")
         .choices = {"local", "global", "relaxed"};
+    s.declare("lattice.gauge", T::string, dim::none,
+              "stress gauge: slab (Eq. 8 averaged over the planes within d of the gauge plane), "
+              "plane (the literal Eq. 8) or virial (particle virial of the slab's particles)",
+              "\"slab\"")
+        .choices = {"slab", "plane", "virial"};
     s.declare("lattice.shear", T::string, dim::none, "multi-body shear force form",
               "\"conservative\"")
         .choices = {"conservative", "paper"};
@@ -83,8 +88,9 @@ const Schema& case_schema() {
                            "mass-proportional damping coefficient (0 = none)", "0.0"));
     positive(s.declare("lattice.contact_stiffness_factor", T::number, dim::none,
                        "contact spring / the normal stiffness K_p = sum k_n (n_b . n_p)^2 with "
-                       "which a surface particle is held to its body (surface_contact.hpp)",
-                       "1.0"));
+                       "which a surface particle is held to its body (surface_contact.hpp); 2 is "
+                       "the softest that gives the bulk front's own rise (README)",
+                       "2.0"));
 
     positive(
         s.declare("continuum.mesh_size", T::number, dim::length, "hex mesh size h", "\"1 mm\""));

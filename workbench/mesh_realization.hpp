@@ -20,7 +20,7 @@ namespace sb {
 /// Bump when the perturbation changes: cached realizations are then meshed again.
 constexpr const char* kRealizationVersion = "surface-perturb-1";
 /// Largest step, in units of a node's shortest surface edge.
-constexpr double kRealizationAmplitude = 0.25;
+constexpr double kRealizationAmplitude = 0.1;
 
 struct RealizationReport {
   std::size_t moved = 0;    // surface nodes moved (full or half step)

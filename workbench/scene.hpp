@@ -37,14 +37,14 @@ struct LatticeSettings {
   double particle_size = 1e-3;             // m
   std::string alpha_mode = "relaxed";      // "local" | "global" | "relaxed" (as the schema)
   std::string shear_form = "conservative"; // "conservative" | "paper"
+  std::string gauge_kind = "slab";         // "slab" | "plane" | "virial" (bond_gauge.hpp)
   double dt_safety = 0.5;
   double porosity = 0.0;
   long seed = 1;        // porosity's random draws
   long realization = 1; // which lattice of this size (mesh_realization.hpp); 0 = gmsh's mesh
   std::vector<std::string> porous_bodies; // empty: every body but the flyer
   double damping = 0.0;                   // 1/s, mass-proportional; 0 = none
-  double contact_stiffness_factor =
-      1.0; // contact spring = factor x normal stiffness K (softer side)
+  double contact_stiffness_factor = 2.0;  // x K_p (surface_contact.hpp), as the schema
 };
 
 struct ContinuumSettings {

@@ -67,8 +67,8 @@ double at(const nlohmann::json& row, const std::string& key) {
 // Fig. 6: the dynamic elastic set carries the wave faster, by the ratio of the longitudinal wave
 // speeds sqrt(M_dyn / M_qs) = 5338.3 / 4072.3 = 1.311 (card values, c_L = sqrt(M / rho)).
 // The figure is the mean ratio over 4 lattice realizations at d = 0.5 mm (each realization gives
-// both sets on the same lattice). Measured with the default (relaxed) alpha: 1.357 (runs 1.358,
-// 1.354, 1.358, 1.358: +3.5 %, c_qs +1.9 %, c_dyn +5.5 %); with local alpha 1.347 (+2.7 %). The
+// both sets on the same lattice). Measured with the default (relaxed) alpha: 1.357 (runs 1.356,
+// 1.358, 1.359, 1.356: +3.5 %, c_qs +2.1 %, c_dyn +5.7 %); with local alpha 1.347 (+2.8 %). The
 // gauges are 12 d apart and the front rises over ~3 d, so a 50 %-of-peak arrival travels with the
 // lattice's short-wave (affine) stiffness rather than the relaxed one the calibration matches,
 // and the two sets differ in it (k_s > 0 at nu 0.20, k_s < 0 at nu 0.31). Tolerance 4 %: the

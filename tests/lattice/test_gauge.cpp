@@ -21,11 +21,19 @@ TEST(Gauge, ReadsTheVirialStressOfAHomogeneousCompression) {
   const BondForces f = affine_bond_forces(L, {0, 0, 0, 0, 0, 0, 0, 0, -1e-3}, 1); // eps_zz < 0
   const SymTensor virial = bond_virial_stress(L, f, interior_particles(L));
   const GaugeDefinition g{"mid", {6e-3, 6e-3, 6.1e-3}, {0, 0, 1}, 4e-3};
-  std::vector<double> slab, plane;
+  std::vector<double> slab, plane, particles, plane_kind;
   BondGauges(L, {g}, L.mean_bond_length()).evaluate(L, f, slab);
   BondGauges(L, {g}, 0.0).evaluate(L, f, plane);
-  std::printf("[gauge] virial sigma_zz %.4g Pa, gauge (slab) %.4g Pa, gauge (plane) %.4g Pa\n",
-              -virial[2], slab[0], plane[0]);
+  BondGauges(L, {g}, L.mean_bond_length(), GaugeKind::virial).evaluate(L, f, particles);
+  BondGauges(L, {g}, L.mean_bond_length(), GaugeKind::plane).evaluate(L, f, plane_kind);
+  std::printf("[gauge] virial sigma_zz %.4g Pa, gauge (slab) %.4g Pa, gauge (plane) %.4g Pa, "
+              "gauge (particle virial) %.4g Pa\n",
+              -virial[2], slab[0], plane[0], particles[0]);
+  EXPECT_EQ(plane_kind, plane); // the plane kind is the slab of thickness 0
+  // The particle virial of the slab's particles over their own volumes: the same sampling as the
+  // slab (its particles' bonds), 3 %. (Over A_g h instead of their volumes it read -6.4 % here:
+  // the cylinder's particle count fluctuates.)
+  EXPECT_NEAR(particles[0] / -virial[2], 1.0, 0.03);
   // Compression positive: the gauge reads -sigma_zz. The slab averages ~30 bonds per mm^2 over
   // the disk, a single plane fewer: 3 % and 6 % are the sampling noise of one gmsh lattice.
   EXPECT_GT(slab[0], 0);
@@ -37,6 +45,10 @@ TEST(Gauge, RejectsAPlaneThatCutsNoBond) {
   const Lattice L = test::box_lattice(4, 4, 4, 1.0, 40e9, 0.2, 2680);
   EXPECT_THROW(BondGauges(L, {{"out", {0, 0, 50e-3}, {0, 0, 1}, 1e-3}}, 0.0), InputError);
   EXPECT_THROW(BondGauges(L, {{"zero", {2e-3, 2e-3, 2e-3}, {0, 0, 1}, 0.0}}, 0.0), InputError);
+  EXPECT_THROW(
+      BondGauges(L, {{"mid", {2e-3, 2e-3, 2e-3}, {0, 0, 1}, 1e-3}}, 0.0, GaugeKind::virial),
+      InputError);
+  EXPECT_THROW(parse_gauge_kind("virial2"), InputError);
 }
 
 // Rollers: the particles on a roller face get one constrained direction (its normal), those on

@@ -65,6 +65,10 @@ int main(int argc, char** argv) {
   sweep->add_option("--out", o.out, "output folder")->required();
   sweep->add_option("--method", o.method, "lattice | continuum | all")->default_val("all");
   sweep->add_option("--jobs", jobs, "runs at a time")->check(CLI::PositiveNumber);
+  sweep
+      ->add_option("--realizations", o.realizations,
+                   "lattice: each point an ensemble of N realizations (mean, sd, 95 % CI)")
+      ->check(CLI::PositiveNumber);
   app.add_subcommand("keys", "list every case key");
 
   try {

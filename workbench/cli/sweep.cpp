@@ -44,15 +44,24 @@ nlohmann::json table_row(const SweepJob& job, const nlohmann::json& m) {
     if (m.contains(k)) row[k] = m[k];
   if (m.contains("gauges"))
     for (const auto& [g, f] : m["gauges"].items())
-      for (const char* q : {"arrival_s", "peak_Pa", "plateau_Pa", "rise_time_s"})
+      for (const char* q :
+           {"arrival_s", "peak_Pa", "plateau_Pa", "plateau_window_Pa", "rise_time_s"}) {
         if (f.contains(q)) row[g + "." + q] = f[q];
+        // An ensemble's figure is its mean; its 95 % CI half-width goes beside it.
+        const nlohmann::json::json_pointer ci("/ensemble/gauges/" + g + "/" + q +
+                                              "/ci95_half_width");
+        if (m.contains(ci)) row[g + "." + q + "_ci95"] = m[ci];
+      }
   if (m.contains("history_error"))
     for (const auto& [g, e] : m["history_error"].items())
       row[g + ".history_error"] = e;
   if (m.contains("between_gauges") && !m["between_gauges"].empty()) {
     const auto& p = m["between_gauges"][0];
-    for (const auto& q : compared_pair_quantities())
+    for (const auto& q : compared_pair_quantities()) {
       if (p.contains(q)) row["hugoniot." + q] = p[q];
+      const nlohmann::json::json_pointer ci("/ensemble/between_gauges/0/" + q + "/ci95_half_width");
+      if (m.contains(ci)) row["hugoniot." + q + "_ci95"] = m[ci];
+    }
   }
   return row;
 }
@@ -104,7 +113,10 @@ int sweep(const Options& o, std::vector<std::string> vary, int parallel) {
     for (const auto& m : chosen) {
       SweepJob j = job;
       j.method = m;
-      j.dir = o.out / "runs" / (m + "-" + fnv1a_hex(s.resolved_toml + m));
+      j.realizations = m == "lattice" ? o.realizations : 1;
+      const std::string ensemble =
+          j.realizations > 1 ? fmt::format(" x{} realizations", j.realizations) : "";
+      j.dir = o.out / "runs" / (m + "-" + fnv1a_hex(s.resolved_toml + m + ensemble));
       jobs.push_back(j);
     }
   }

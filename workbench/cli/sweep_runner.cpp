@@ -55,6 +55,10 @@ pid_t spawn(const SweepJob& job, const fs::path& case_file, const fs::path& cach
     args.push_back("--set");
     args.push_back(o);
   }
+  if (job.realizations > 1) {
+    args.push_back("--realizations");
+    args.push_back(std::to_string(job.realizations));
+  }
   const pid_t pid = fork();
   if (pid < 0) throw RunError("sweep: fork failed");
   if (pid == 0) {

@@ -14,6 +14,7 @@ struct SweepJob {
   std::vector<std::pair<std::string, std::string>> point; // varied key -> value text
   std::vector<std::string> overrides;                     // every --set of this run
   std::string method;
+  long realizations = 1;     // lattice: an ensemble of this many realizations per point
   std::filesystem::path dir; // runs/<method>-<hash of the resolved scene>
 };
 
