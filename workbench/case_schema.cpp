@@ -53,7 +53,7 @@ const Schema& case_schema() {
     positive(s.declare("lattice.particle_size", T::number, dim::length,
                        "DLSM particle size d = the tet mesh size (the paper's: ~1e5 particles at "
                        "1 mm on its plate; the mean bond length is ~1.28 d, the mean nearest "
-                       "spacing ~0.89 d, both printed by `check`)",
+                       "spacing ~0.95 d, both printed by `check`)",
                        "\"1 mm\""));
     s.declare("lattice.alpha", T::string, dim::none,
               "lattice coefficient alpha3D: local (per particle), global (Eq. 7 per body) or "

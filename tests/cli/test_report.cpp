@@ -49,7 +49,7 @@ TEST(Report, CompareReportRendersAndShowsSummaryNumbers) {
   const std::string log = capture(exe.string() + " compare " +
                                       (root / "cases/verification/confined_bar.toml").string() +
                                       " --set 'lattice.particle_size=2 mm' --set "
-                                      "'continuum.mesh_size=2 mm' --quiet --out " +
+                                      "'continuum.mesh_size=2 mm' --realizations 3 --quiet --out " +
                                       out.string(),
                                   &code);
   ASSERT_EQ(code, 0) << log;
@@ -80,5 +80,15 @@ TEST(Report, CompareReportRendersAndShowsSummaryNumbers) {
   }
   // Per gauge 5 quantities x 3 sources, plus differences and costs: dozens of numbers.
   EXPECT_GE(checked, 30u);
+  // The lattice is an ensemble of 3 realizations: its figures carry +- their 95 % CI (checked
+  // against summary.json with the rest above) and its histories are drawn as a band.
+  EXPECT_NE(
+      dom.find("data-key=\"/methods/lattice/ensemble/gauges/gauge1/peak_Pa/ci95_half_width\""),
+      std::string::npos);
+  EXPECT_NE(dom.find("/ci95_pct\""), std::string::npos);
+  std::ifstream gp(out / "plots" / "history_gauge1.gp");
+  const std::string script((std::istreambuf_iterator<char>(gp)), std::istreambuf_iterator<char>());
+  EXPECT_NE(script.find("filledcurves"), std::string::npos);
+  EXPECT_NE(script.find("lattice envelope of 3 realizations"), std::string::npos);
   fs::remove_all(out);
 }
