@@ -32,6 +32,23 @@ BondGauges::BondGauges(const Lattice& L, const std::vector<GaugeDefinition>& gau
     names_.push_back(g.name);
     normal_.insert(normal_.end(), n, n + 3);
     area_.push_back(M_PI * g.radius * g.radius);
+    // virial: the particles within slab / 2 of the plane and the gauge radius of its axis.
+    std::vector<unsigned char> in_cylinder;
+    double cylinder_volume = 0;
+    if (kind == GaugeKind::virial) {
+      in_cylinder.assign(L.particle_count(), 0);
+      for (std::size_t p = 0; p < L.particle_count(); ++p) {
+        double z = 0, q2 = 0;
+        for (int a = 0; a < 3; ++a)
+          z += (X[3 * p + a] - g.center[a]) * n[a];
+        for (int a = 0; a < 3; ++a) {
+          const double r = X[3 * p + a] - g.center[a] - z * n[a];
+          q2 += r * r;
+        }
+        in_cylinder[p] = std::abs(z) <= 0.5 * slab && q2 <= g.radius * g.radius;
+        if (in_cylinder[p]) cylinder_volume += L.particles.volume[p];
+      }
+    }
     for (std::size_t b = 0; b < L.bond_count(); ++b) {
       const int i = L.bonds.i[b], j = L.bonds.j[b];
       double zi = 0, zj = 0, mid[3];
@@ -47,15 +64,7 @@ BondGauges::BondGauges(const Lattice& L, const std::vector<GaugeDefinition>& gau
       const double lo = std::min(zi, zj), hi = std::max(zi, zj);
       double fraction;
       if (kind == GaugeKind::virial) { // half a bond per end inside the cylinder
-        const auto inside = [&](int p, double z) {
-          double q2 = 0;
-          for (int a = 0; a < 3; ++a) {
-            const double r = X[3 * p + a] - g.center[a] - z * n[a];
-            q2 += r * r;
-          }
-          return std::abs(z) <= 0.5 * slab && q2 <= g.radius * g.radius;
-        };
-        fraction = 0.5 * (inside(i, zi) + inside(j, zj)) * (hi - lo) / slab;
+        fraction = 0.5 * (in_cylinder[i] + in_cylinder[j]) * (hi - lo) / slab;
       } else if (r2 > g.radius * g.radius) {
         continue;
       } else if (slab > 0)
@@ -70,20 +79,8 @@ BondGauges::BondGauges(const Lattice& L, const std::vector<GaugeDefinition>& gau
       bond_.push_back(static_cast<int>(b));
       weight_.push_back(sign * fraction);
     }
-    if (kind == GaugeKind::virial) { // V = the particles' own volumes, not A_g h
-      double volume = 0;
-      for (std::size_t p = 0; p < L.particle_count(); ++p) {
-        double z = 0, q2 = 0;
-        for (int a = 0; a < 3; ++a)
-          z += (X[3 * p + a] - g.center[a]) * n[a];
-        for (int a = 0; a < 3; ++a) {
-          const double r = X[3 * p + a] - g.center[a] - z * n[a];
-          q2 += r * r;
-        }
-        if (std::abs(z) <= 0.5 * slab && q2 <= g.radius * g.radius) volume += L.particles.volume[p];
-      }
-      area_.back() = volume / slab;
-    }
+    if (kind == GaugeKind::virial) // V = the particles' own volumes, not A_g h
+      area_.back() = cylinder_volume / slab;
     row_.push_back(bond_.size());
     if (row_.back() == row_[row_.size() - 2])
       throw InputError(fmt::format("gauge '{}': no bond of the lattice crosses its plane within "

@@ -1,5 +1,6 @@
 // Measures of a Mesh: body volumes, surface areas and the plane of a surface (for gauges).
 #include "workbench/geometry.hpp"
+#include "workbench/vec3.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,19 +11,6 @@
 
 namespace sb {
 namespace {
-
-Vec3 sub(const Vec3& a, const Vec3& b) {
-  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double dot(const Vec3& a, const Vec3& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-double norm(const Vec3& a) {
-  return std::sqrt(dot(a, a));
-}
 
 // Volume of a trilinear hexahedron (gmsh/VTK node order) as the integral of det J over the unit
 // cube. det J has degree <= 2 in each reference coordinate, so 2 Gauss points per direction are

@@ -1,6 +1,7 @@
 #include "workbench/mesh_realization.hpp"
 
 #include "workbench/error.hpp"
+#include "workbench/vec3.hpp"
 
 #include <gmsh.h>
 
@@ -17,19 +18,8 @@
 namespace sb {
 namespace {
 
-using Vec = std::array<double, 3>;
-
-Vec sub(const Vec& a, const Vec& b) {
-  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-Vec cross(const Vec& a, const Vec& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double dot(const Vec& a, const Vec& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-Vec unit(const Vec& a) {
-  const double l = std::sqrt(dot(a, a));
+Vec3 unit(const Vec3& a) {
+  const double l = norm(a);
   return {a[0] / l, a[1] / l, a[2] / l};
 }
 
@@ -44,12 +34,13 @@ constexpr int kTriangle = 2; // gmsh element type
 /// The triangles of one surface with the positions of their nodes, and per interior node the
 /// triangles around it and its shortest edge.
 struct SurfacePatch {
-  std::vector<std::size_t> node_tag;        // every node of the triangles
-  std::vector<Vec> x;                       // their positions
-  std::vector<std::array<int, 3>> triangle; // local node indices
-  std::vector<Vec> normal0;                 // (b - a) x (c - a) as meshed
-  std::vector<std::vector<int>> around;     // triangles per local node
-  std::vector<double> shortest;             // shortest edge per local node
+  std::vector<std::size_t> node_tag;          // every node of the triangles
+  std::vector<Vec3> x;                        // their positions
+  std::vector<std::array<int, 3>> triangle;   // local node indices
+  std::vector<Vec3> normal0;                  // (b - a) x (c - a) as meshed
+  std::vector<std::vector<int>> around;       // triangles per local node
+  std::vector<double> shortest;               // shortest edge per local node
+  std::unordered_map<std::size_t, int> local; // node tag -> local index
 };
 
 SurfacePatch read_patch(int tag) {
@@ -57,7 +48,7 @@ SurfacePatch read_patch(int tag) {
   std::vector<std::size_t> tags;
   std::vector<double> xyz, uv;
   gmsh::model::mesh::getNodes(tags, xyz, uv, 2, tag, /*includeBoundary=*/true, false);
-  std::unordered_map<std::size_t, int> local;
+  auto& local = p.local;
   for (std::size_t i = 0; i < tags.size(); ++i) {
     local[tags[i]] = static_cast<int>(i);
     p.node_tag.push_back(tags[i]);
@@ -79,7 +70,7 @@ SurfacePatch read_patch(int tag) {
     p.normal0.push_back(cross(sub(p.x[v[1]], p.x[v[0]]), sub(p.x[v[2]], p.x[v[0]])));
     for (int a = 0; a < 3; ++a) {
       p.around[v[a]].push_back(static_cast<int>(t));
-      const Vec e = sub(p.x[v[a]], p.x[v[(a + 1) % 3]]);
+      const Vec3 e = sub(p.x[v[a]], p.x[v[(a + 1) % 3]]);
       const double len = std::sqrt(dot(e, e));
       p.shortest[v[a]] = std::min(p.shortest[v[a]], len);
       p.shortest[v[(a + 1) % 3]] = std::min(p.shortest[v[(a + 1) % 3]], len);
@@ -92,7 +83,7 @@ SurfacePatch read_patch(int tag) {
 bool triangles_ok(const SurfacePatch& p, int i) {
   for (int t : p.around[i]) {
     const auto& v = p.triangle[t];
-    const Vec n = cross(sub(p.x[v[1]], p.x[v[0]]), sub(p.x[v[2]], p.x[v[0]]));
+    const Vec3 n = cross(sub(p.x[v[1]], p.x[v[0]]), sub(p.x[v[2]], p.x[v[0]]));
     if (!(dot(n, p.normal0[t]) >= 0.25 * dot(p.normal0[t], p.normal0[t]))) return false;
   }
   return true;
@@ -100,9 +91,8 @@ bool triangles_ok(const SurfacePatch& p, int i) {
 
 } // namespace
 
-RealizationReport perturb_surface_mesh(long r) {
-  RealizationReport report;
-  if (r == 0) return report;
+void perturb_surface_mesh(long r) {
+  if (r == 0) return;
   if (r < 0) throw InputError("lattice.realization = " + std::to_string(r) + ": expected >= 0");
   // Seeded from r alone (times a fixed odd constant, so that nearby r give unrelated streams).
   std::mt19937_64 rng(static_cast<std::uint64_t>(r) * 0x9E3779B97F4A7C15ull);
@@ -115,14 +105,11 @@ RealizationReport perturb_surface_mesh(long r) {
     gmsh::model::mesh::getNodes(inner, xyz, uv, 2, tag, /*includeBoundary=*/false, true);
     if (inner.empty()) continue;
     SurfacePatch p = read_patch(tag);
-    std::unordered_map<std::size_t, int> local;
-    for (std::size_t i = 0; i < p.node_tag.size(); ++i)
-      local[p.node_tag[i]] = static_cast<int>(i);
     std::vector<std::size_t> order(inner.size());
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](auto a, auto b) { return inner[a] < inner[b]; });
     for (std::size_t k : order) {
-      const int i = local.at(inner[k]);
+      const int i = p.local.at(inner[k]);
       double a, b;
       do {
         a = symmetric_unit(rng);
@@ -131,17 +118,17 @@ RealizationReport perturb_surface_mesh(long r) {
       const std::vector<double> uv0 = {uv[2 * k], uv[2 * k + 1]};
       std::vector<double> jac;
       gmsh::model::getDerivative(2, tag, uv0, jac);
-      const Vec xu{jac[0], jac[1], jac[2]}, xv{jac[3], jac[4], jac[5]};
-      const Vec t1 = unit(xu), t2 = cross(unit(cross(xu, xv)), t1);
+      const Vec3 xu{jac[0], jac[1], jac[2]}, xv{jac[3], jac[4], jac[5]};
+      const Vec3 t1 = unit(xu), t2 = cross(unit(cross(xu, xv)), t1);
       // Parametric step of the tangent step delta: least squares J duv = delta.
       const double guu = dot(xu, xu), guv = dot(xu, xv), gvv = dot(xv, xv);
       const double det = guu * gvv - guv * guv;
-      const Vec x0 = p.x[i];
+      const Vec3 x0 = p.x[i];
       bool moved = false;
       for (double scale : {1.0, 0.5}) {
         const double len = scale * kRealizationAmplitude * p.shortest[i];
-        const Vec delta{len * (a * t1[0] + b * t2[0]), len * (a * t1[1] + b * t2[1]),
-                        len * (a * t1[2] + b * t2[2])};
+        const Vec3 delta{len * (a * t1[0] + b * t2[0]), len * (a * t1[1] + b * t2[1]),
+                         len * (a * t1[2] + b * t2[2])};
         const double ru = dot(xu, delta), rv = dot(xv, delta);
         const std::vector<double> uv1 = {uv0[0] + (gvv * ru - guv * rv) / det,
                                          uv0[1] + (guu * rv - guv * ru) / det};
@@ -155,10 +142,8 @@ RealizationReport perturb_surface_mesh(long r) {
         }
       }
       if (!moved) p.x[i] = x0;
-      ++(moved ? report.moved : report.rejected);
     }
   }
-  return report;
 }
 
 } // namespace sb

@@ -13,8 +13,6 @@
 // Internal to geometry.cpp (it works on the gmsh model of a GmshSession).
 #pragma once
 
-#include <cstddef>
-
 namespace sb {
 
 /// Bump when the perturbation changes: cached realizations are then meshed again.
@@ -22,15 +20,10 @@ constexpr const char* kRealizationVersion = "surface-perturb-1";
 /// Largest step, in units of a node's shortest surface edge.
 constexpr double kRealizationAmplitude = 0.1;
 
-struct RealizationReport {
-  std::size_t moved = 0;    // surface nodes moved (full or half step)
-  std::size_t rejected = 0; // nodes whose step (and half step) would flatten a triangle
-};
-
 /// Moves the surface nodes of the current gmsh model's 2D mesh for realization r (r = 0:
 /// nothing). The draws come from a generator seeded with r, taken surface by surface and node by
 /// node in tag order, so a realization is reproduced bit for bit. Throws std::string (gmsh's way)
 /// or InputError for r < 0.
-RealizationReport perturb_surface_mesh(long r);
+void perturb_surface_mesh(long r);
 
 } // namespace sb
