@@ -62,7 +62,10 @@ void NodePairContact::build(const NodeTable& table, const dealii::Mapping<3>& ma
   std::sort(all.begin(), all.end(),
             [](const FaceNode& a, const FaceNode& b) { return a.dof < b.dof; });
 
-  const double tol = 1e-6 * h_min, bucket = 0.5 * h_min;
+  // Facing nodes of the two separately meshed faces coincide up to gmsh's round-off, which
+  // grows with the mesh's extent, not its size: a tolerance of 1e-3 of the smallest cell pairs
+  // them at every mesh size and is far below any two distinct nodes' distance.
+  const double tol = 1e-3 * h_min, bucket = 0.5 * h_min;
   auto key = [&](double x, double y) {
     return std::make_pair(std::llround(std::floor(x / bucket)),
                           std::llround(std::floor(y / bucket)));

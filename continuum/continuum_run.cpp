@@ -1,7 +1,9 @@
 #include "continuum/continuum_run.hpp"
 
 #include "continuum/explicit_solver.hpp"
+#include "continuum/law_registry.hpp"
 #include "workbench/geometry.hpp"
+#include "workbench/scene_checks.hpp"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/multithread_info.h>
@@ -36,6 +38,14 @@ void ensure_mpi() {
     MPI_Finalized(&finalized);
     if (!finalized) MPI_Finalize();
   });
+}
+
+std::vector<std::string> validate(const sb::Scene& scene) {
+  LawContext ctx;
+  ctx.lattice_reference_length = scene.lattice.particle_size;
+  for (const auto& b : scene.bodies)
+    ContinuumLaws::make(b, ctx); // throws InputError naming the body, the law and the card key
+  return sb::resolution_warnings(scene, "continuum.mesh_size", scene.continuum.mesh_size, "cells");
 }
 
 sb::MethodResult run(const sb::Scene& scene, const sb::Mesh& mesh, const sb::RunContext& ctx) {

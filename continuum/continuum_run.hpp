@@ -17,6 +17,11 @@ namespace sb::continuum {
 /// Throws sb::InputError for bad input, sb::RunError when the run goes unstable.
 sb::MethodResult run(const sb::Scene& scene, const sb::RunContext& ctx);
 
+/// Reads every body's law from its card as run() will, without meshing: throws InputError for a
+/// parameter the law needs and the card lacks, or a mesh size larger than a body (for `check`
+/// and before any method runs); returns the warnings (a body resolved by fewer than 3 cells).
+std::vector<std::string> validate(const sb::Scene& scene);
+
 /// The same on a mesh the caller already has (tests, benchmarks, hand-made meshes).
 sb::MethodResult run(const sb::Scene& scene, const sb::Mesh& mesh, const sb::RunContext& ctx);
 

@@ -5,6 +5,7 @@
 #include "continuum/omega_max.hpp"
 #include "workbench/error.hpp"
 #include "workbench/gauge_record.hpp"
+#include "workbench/interrupt.hpp"
 #include "workbench/progress.hpp"
 
 #include <deal.II/base/mpi.templates.h>
@@ -28,6 +29,8 @@
 namespace sb::continuum {
 
 namespace {
+
+constexpr unsigned long kInterruptCheckInterval = 20; // steps between looks at SIGINT / SIGTERM
 
 template <int degree> class ExplicitSolver final : public Solver {
 public:
@@ -89,6 +92,7 @@ private:
   double contact_dissipated_ = 0; // -(work of the contact forces), through step n
   double contact_pending_ = 0;    // the part of it that belongs to the interval after t_n
   double setup_seconds_ = 0;
+  unsigned long steps_done_ = 0; // the run's last step (below n_steps when interrupted)
   std::vector<EnergyRow> energy_;
   std::vector<std::pair<double, std::string>> pvd_records_;
 };
@@ -364,9 +368,9 @@ template <int degree> sb::MethodResult ExplicitSolver<degree>::run() {
   const double interval = scene_.output.gauge_interval > 0 ? scene_.output.gauge_interval : dt;
   const double snap = scene_.output.snapshot_interval;
   const unsigned long n_steps = static_cast<unsigned long>(std::ceil(end / dt - 1e-9));
-  unsigned long next_row = 0, snaps = 0;
-  double prev_t = -1;
-  std::vector<double> prev_values, row(record.names.size());
+  unsigned long snaps = 0;
+  sb::GaugeResampler rows(interval, end);
+  bool sampled_last_step = false;
   Vector v_before(v_);
   energy_.clear();
   viscous_work_ = 0;
@@ -376,10 +380,13 @@ template <int degree> sb::MethodResult ExplicitSolver<degree>::run() {
 
   for (unsigned long n = 0;; ++n) {
     const double t = n * dt;
-    const double next_out = next_row * interval;
-    const bool gauge_step = !record.names.empty() && t + dt > next_out * (1 - 1e-12);
+    const bool gauge_step = !record.names.empty() && rows.wants(t, dt);
     const bool snap_step = snap > 0 && t >= snaps * snap - 1e-9 * dt;
-    const bool last = n >= n_steps;
+    // SIGINT / SIGTERM: this step is the last (every rank together: any rank's signal counts).
+    const bool stop = n % kInterruptCheckInterval == 0 &&
+                      dealii::Utilities::MPI::max(sb::interrupt_requested() ? 1 : 0, comm_) > 0;
+    const bool last = n >= n_steps || stop;
+    if (last) steps_done_ = n;
     const bool energy_step =
         n == 0 || last || (opt_.energy_every > 0 && n % opt_.energy_every == 0);
     ForceOptions fo;
@@ -412,20 +419,12 @@ template <int degree> sb::MethodResult ExplicitSolver<degree>::run() {
     if (gauge_step) {
       const std::vector<double> values =
           gauges_.read(model_.recorded_stress(), model_.record_slots(), v_before, v_);
-      while (next_row * interval <= std::min(t, end) + 1e-9 * dt) {
-        const double tr = next_row * interval;
-        const double w = (prev_t >= 0 && t > prev_t) ? (tr - prev_t) / (t - prev_t) : 1.0;
-        for (std::size_t g = 0; g < row.size(); ++g)
-          row[g] = w >= 1.0 ? values[g] : (1 - w) * prev_values[g] + w * values[g];
+      rows.add(t, dt, values, sampled_last_step, [&](double tr, const std::vector<double>& row) {
         record.add_row(tr, row);
         if (csv) csv->write_row(tr, row);
-        ++next_row;
-      }
-      prev_t = t;
-      prev_values = values;
-    } else {
-      prev_t = -1;
+      });
     }
+    sampled_last_step = gauge_step;
     if (last) break;
     u_.add(dt, v_);
 
@@ -443,7 +442,8 @@ template <int degree> sb::MethodResult ExplicitSolver<degree>::run() {
   s["dt_s"] = dt_;
   s["dt_stable_s"] = stable_dt_;
   s["cfl"] = scene_.continuum.cfl;
-  s["steps"] = n_steps;
+  s["steps"] = steps_done_;
+  s["interrupted"] = steps_done_ < n_steps;
   s["wall_time_s"] = seconds_since(t0) + setup_seconds_;
   s["setup_time_s"] = setup_seconds_;
   s["mpi_ranks"] = dealii::Utilities::MPI::n_mpi_processes(comm_);

@@ -1,11 +1,14 @@
 #include "lattice/lattice_run.hpp"
 
+#include "lattice/lattice_checks.hpp"
 #include "lattice/lattice_scene.hpp"
 #include "lattice/lattice_snapshots.hpp"
 #include "lattice/lattice_solver.hpp"
 #include "lattice/lattice_summary.hpp"
+#include "lattice/law_parameters.hpp"
 #include "workbench/error.hpp"
 #include "workbench/gauge_record.hpp"
+#include "workbench/interrupt.hpp"
 #include "workbench/progress.hpp"
 
 #include <chrono>
@@ -13,6 +16,13 @@
 #include <fmt/format.h>
 
 namespace sb::lattice {
+std::vector<std::string> validate(const Scene& scene) {
+  for (const auto& b : scene.bodies) // law parameters scale with d; their checks do not
+    resolve_law_parameters(b, b.lattice_law.empty() ? "elastic" : b.lattice_law,
+                           scene.lattice.particle_size);
+  return scene_warnings(scene);
+}
+
 nlohmann::json describe(const Scene& scene, const std::filesystem::path& cache_dir) {
   SceneModel model = build_scene_model(scene, cache_dir, 1);
   nlohmann::json j = describe_model(scene, model, 1);
@@ -20,7 +30,9 @@ nlohmann::json describe(const Scene& scene, const std::filesystem::path& cache_d
   Solver solver(std::move(model.lattice), std::move(groups), std::move(model.rollers),
                 model.settings);
   j["time_step"] = time_step_json(solver);
-  j["steps_estimate"] = static_cast<long>(std::ceil(scene.end_time / solver.dt()));
+  j["steps_estimate"] = estimated_steps(scene, solver);
+  j["dt_in_contact_s"] = std::min(solver.dt(), solver.dt_in_flush_contact());
+  j["warnings"] = run_length_warnings(scene, solver);
   return j;
 }
 
@@ -44,28 +56,37 @@ MethodResult run(const Scene& scene, const RunContext& ctx) {
                scene.lattice.dt_safety, solver.bound().dt_critical * 1e9, scene.lattice.shear_form,
                scene.lattice.alpha_mode);
 
+  const std::vector<std::string> warnings = run_length_warnings(scene, solver);
+  for (const auto& w : warnings)
+    fmt::print(stderr, "shockbench: warning: {}\n", w);
+
   MethodResult result;
   result.method = "lattice";
   result.gauges.names = gauges.names();
   GaugeCsvStream csv(ctx.out_dir / "gauges.csv", gauges.names());
   SnapshotWriter snapshots(ctx.out_dir, scene.output.snapshot_interval);
   std::vector<double> values;
-  double last_row = -1;
-  const auto write_row = [&] {
+  // Rows at multiples of output.gauge_interval, interpolated between the steps around them.
+  GaugeResampler rows(scene.output.gauge_interval, scene.end_time);
+  long sampled_step = -2;
+  const auto sample = [&] {
+    solver.check_stability();
     gauges.evaluate(solver.lattice(), solver.bond_forces(), values);
     for (double v : values)
       if (!std::isfinite(v)) solver.check_stability(); // throws with the particle's story
-    csv.write_row(solver.time(), values);
-    result.gauges.add_row(solver.time(), values);
-    last_row = solver.time();
+    rows.add(solver.time(), solver.dt(), values, sampled_step == solver.steps() - 1,
+             [&](double t, const std::vector<double>& row) {
+               csv.write_row(t, row);
+               result.gauges.add_row(t, row);
+             });
+    sampled_step = solver.steps();
   };
 
   const auto t_loop = Clock::now();
   solver.start(model.initial_velocity);
   const EnergyBalance e0 = solver.energy();
   ProgressLine progress("lattice", ctx.progress, scene.end_time);
-  const double interval = scene.output.gauge_interval;
-  write_row();
+  sample();
   if (snapshots.due(0)) snapshots.write(solver);
   // Energy balance at 20 moments of the run (each costs about one force evaluation).
   nlohmann::json energy_history = nlohmann::json::array();
@@ -77,13 +98,14 @@ MethodResult run(const Scene& scene, const RunContext& ctx) {
     energy_history.push_back(e);
   };
   record_energy();
+  bool interrupted = false;
   while (solver.time() < scene.end_time * (1 - 1e-12)) {
     solver.step();
-    const bool last = solver.time() >= scene.end_time * (1 - 1e-12);
-    // A row whenever the next step would leave more than `interval` since the last one.
-    if (last || solver.time() - last_row + solver.dt() > interval * (1 + 1e-9)) {
-      solver.check_stability();
-      write_row();
+    if (rows.wants(solver.time(), solver.dt())) sample();
+    // SIGINT / SIGTERM: stop at the end of this step; the rows so far are flushed.
+    if (interrupt_requested()) {
+      interrupted = true;
+      break;
     }
     if (snapshots.due(solver.time())) snapshots.write(solver);
     if (solver.time() >= next_energy) {
@@ -97,6 +119,7 @@ MethodResult run(const Scene& scene, const RunContext& ctx) {
   const EnergyBalance e1 = solver.energy();
 
   summary["method"] = "lattice";
+  summary["interrupted"] = interrupted;
   summary["threads"] = threads;
   summary["steps"] = solver.steps();
   summary["end_time_s"] = solver.time();
@@ -140,6 +163,7 @@ MethodResult run(const Scene& scene, const RunContext& ctx) {
                            {"slab_m", model.gauge_slab}});
   summary["gauge_setup"] = gauge_setup;
   summary["snapshots"] = snapshots.count();
+  summary["warnings"] = warnings;
   result.summary = summary;
   return result;
 }

@@ -19,6 +19,11 @@ MethodResult run(const Scene& scene, const RunContext& ctx);
 
 /// Sizes of the lattice the scene would run (particles, bonds per body, dt) without running it,
 /// for `shockbench check`.
+/// Resolves every body's lattice law from its card as run() will (throws InputError naming the
+/// body and the card key) and checks the particle size against the bodies, without building the
+/// lattice; returns the warnings (lattice_checks.hpp).
+std::vector<std::string> validate(const Scene& scene);
+
 nlohmann::json describe(const Scene& scene, const std::filesystem::path& cache_dir);
 
 } // namespace sb::lattice

@@ -50,6 +50,13 @@ Solver::Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
                                  settings_.dt_safety, bound_.dt_critical));
 }
 
+double Solver::dt_in_flush_contact() const {
+  if (!(settings_.contact && contact_.enabled())) return dt_;
+  const TimeStepBound b =
+      time_step_bound(bonded_bound_, contact_.flush_bound(), lattice_.particles.mass);
+  return settings_.dt_safety * b.dt_critical;
+}
+
 void Solver::update_time_step() {
   bound_ = time_step_bound(bonded_bound_, contact_.stiffness_bound(), lattice_.particles.mass);
   dt_ = std::min(dt_, settings_.dt_safety * bound_.dt_critical);
@@ -242,14 +249,26 @@ void Solver::check_stability() const {
   const std::string what =
       finite ? fmt::format("|v| = {:.4g} m/s exceeds the limit {:.4g} m/s", worst_v, limit)
              : std::string("has a non-finite velocity or force");
+  const int bonds = lattice_.adjacency.row.empty()
+                        ? -1
+                        : lattice_.adjacency.row[worst + 1] - lattice_.adjacency.row[worst];
+  // The advice follows what was measured: a time step too large grows the fastest mode of every
+  // particle at once from round-off (non-finite soon after); a particle that runs away alone
+  // while its neighbours stay bounded is a mechanism or a law, and a smaller step only delays it.
+  const std::string advice =
+      !finite ? fmt::format("if lowering lattice.dt_safety (now {}) does not move the failure, the "
+                            "cause is the model, not the step",
+                            settings_.dt_safety)
+              : fmt::format("a particle running away alone is not a time-step instability "
+                            "(lowering lattice.dt_safety, now {}, only delays it): look at its "
+                            "bonds and law; with nu > 0.36 the conservative shear (now '{}') is "
+                            "indefinite",
+                            settings_.dt_safety, shear_form_name(settings_.shear_form));
   throw RunError(fmt::format(
-      "lattice: unstable at step {} (t = {:.6g} us): particle {} (mesh node {}), now at "
-      "({:.4g}, {:.4g}, {:.4g}) mm, in body '{}' {}; lower lattice.dt_safety (now {}) or, with nu "
-      "> 0.25 "
-      "(k_s < 0), check the shear form (now '{}')",
-      step_, time_ * 1e6, worst, lattice_.particles.mesh_node[worst], x[0] * 1e3, x[1] * 1e3,
-      x[2] * 1e3, lattice_.body_names[lattice_.particles.body[worst]], what, settings_.dt_safety,
-      shear_form_name(settings_.shear_form)));
+      "lattice: unstable at step {} (t = {:.6g} us): particle {} (mesh node {}, {} bonds), now at "
+      "({:.4g}, {:.4g}, {:.4g}) mm, in body '{}' {}; {}",
+      step_, time_ * 1e6, worst, lattice_.particles.mesh_node[worst], bonds, x[0] * 1e3, x[1] * 1e3,
+      x[2] * 1e3, lattice_.body_names[lattice_.particles.body[worst]], what, advice));
 }
 
 } // namespace sb::lattice

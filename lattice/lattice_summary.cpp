@@ -32,7 +32,9 @@ nlohmann::json describe_model(const Scene& scene, const SceneModel& m, int threa
                    {"achieved", m.porosity.achieved},
                    {"eligible_particles", m.porosity.eligible},
                    {"removed", m.porosity.removed},
-                   {"orphans_removed", m.porosity.orphans},
+                   {"mechanisms_removed", m.porosity.orphans},
+                   {"detached_removed", m.porosity.detached},
+                   {"detached_clusters", m.porosity.clusters},
                    {"seed", scene.lattice.seed},
                    {"bodies", m.porous_bodies}};
   j["rollers"] = {{"surfaces", scene.roller_surfaces}, {"particles", m.rollers.size()}};

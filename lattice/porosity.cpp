@@ -3,12 +3,100 @@
 #include "lattice/lattice_topology.hpp"
 #include "workbench/error.hpp"
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <cstdint>
 #include <fmt/format.h>
+#include <map>
 #include <random>
 
 namespace sb::lattice {
+namespace {
+
+// Does kept particle p have at least kMinBonds kept bonds spanning 3D?
+bool held_in_3d(const Lattice& L, const std::vector<unsigned char>& keep, std::size_t p) {
+  const auto& A = L.adjacency;
+  const double* x = &L.particles.position[3 * p];
+  Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+  int count = 0;
+  for (int q = A.row[p]; q < A.row[p + 1]; ++q) {
+    const int j = A.neighbour[q];
+    if (!keep[j]) continue;
+    Eigen::Vector3d n(L.particles.position[3 * j] - x[0], L.particles.position[3 * j + 1] - x[1],
+                      L.particles.position[3 * j + 2] - x[2]);
+    n.normalize();
+    m += n * n.transpose();
+    ++count;
+  }
+  if (count < kMinBonds) return false;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(m / count, Eigen::EigenvaluesOnly);
+  return eig.eigenvalues()[0] >= kMinBondSpan;
+}
+
+// Removes the porous bodies' mechanisms until none is left (a removal can make its neighbours one);
+// returns how many.
+std::size_t remove_mechanisms(const Lattice& L, const std::vector<unsigned char>& porous_body,
+                              std::vector<unsigned char>& keep) {
+  std::size_t removed = 0;
+  std::vector<int> check;
+  for (std::size_t p = 0; p < L.particle_count(); ++p)
+    if (keep[p]) check.push_back(static_cast<int>(p));
+  while (!check.empty()) {
+    std::vector<int> next;
+    for (int p : check) {
+      if (!keep[p] || !porous_body[L.particles.body[p]] || held_in_3d(L, keep, p)) continue;
+      keep[p] = 0;
+      ++removed;
+      for (int q = L.adjacency.row[p]; q < L.adjacency.row[p + 1]; ++q)
+        if (keep[L.adjacency.neighbour[q]]) next.push_back(L.adjacency.neighbour[q]);
+    }
+    check.swap(next);
+  }
+  return removed;
+}
+
+// Within each bonded body of the lattice before the pores (its components), keeps only the
+// largest connected part of what is left; returns the particles removed, `clusters` the parts.
+std::size_t remove_detached_clusters(const Lattice& L, std::vector<unsigned char>& keep,
+                                     std::size_t& clusters) {
+  const std::size_t n = L.particle_count();
+  std::vector<int> part(n, -1), size, owner; // part of each kept particle; its size; component
+  for (std::size_t s = 0; s < n; ++s) {
+    if (!keep[s] || part[s] >= 0) continue;
+    const int id = static_cast<int>(size.size());
+    size.push_back(0);
+    owner.push_back(L.particles.component[s]);
+    std::vector<int> stack{static_cast<int>(s)};
+    part[s] = id;
+    while (!stack.empty()) {
+      const int p = stack.back();
+      stack.pop_back();
+      ++size[id];
+      for (int q = L.adjacency.row[p]; q < L.adjacency.row[p + 1]; ++q) {
+        const int j = L.adjacency.neighbour[q];
+        if (keep[j] && part[j] < 0) {
+          part[j] = id;
+          stack.push_back(j);
+        }
+      }
+    }
+  }
+  std::map<int, int> largest; // original component -> its largest part
+  for (int id = 0; id < static_cast<int>(size.size()); ++id) {
+    auto it = largest.find(owner[id]);
+    if (it == largest.end() || size[id] > size[it->second]) largest[owner[id]] = id;
+  }
+  std::size_t removed = 0;
+  clusters = size.size() - largest.size();
+  for (std::size_t p = 0; p < n; ++p)
+    if (keep[p] && largest.at(owner[part[p]]) != part[p]) {
+      keep[p] = 0;
+      ++removed;
+    }
+  return removed;
+}
+
+} // namespace
 
 PorosityReport remove_random_particles(Lattice& L, double porosity, long seed,
                                        const std::vector<unsigned char>& porous_body) {
@@ -21,32 +109,37 @@ PorosityReport remove_random_particles(Lattice& L, double porosity, long seed,
     if (porous_body.at(L.particles.body[p])) eligible.push_back(static_cast<int>(p));
   r.eligible = eligible.size();
   if (porosity == 0 || eligible.empty()) return r;
-  const std::size_t count = static_cast<std::size_t>(std::llround(porosity * eligible.size()));
-  // Partial Fisher-Yates: the first `count` entries become a uniform random subset. The index is
-  // drawn as (64-bit draw) mod range, whose bias (< range / 2^64) is negligible.
+  const std::size_t target = static_cast<std::size_t>(std::llround(porosity * eligible.size()));
+  // A full Fisher-Yates shuffle (seeded); the pores are a prefix of it. The index is drawn as
+  // (64-bit draw) mod range, whose bias (< range / 2^64) is negligible.
   std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
-  for (std::size_t k = 0; k < count; ++k) {
+  for (std::size_t k = 0; k + 1 < eligible.size(); ++k) {
     const std::size_t pick = k + static_cast<std::size_t>(rng() % (eligible.size() - k));
     std::swap(eligible[k], eligible[pick]);
   }
-  std::vector<unsigned char> keep(L.particle_count(), 1);
-  for (std::size_t k = 0; k < count; ++k)
-    keep[eligible[k]] = 0;
-  r.removed = count;
-  // Orphans: particles whose every bond led to a removed particle.
-  const auto& A = L.adjacency;
-  for (std::size_t p = 0; p < L.particle_count(); ++p) {
-    if (!keep[p]) continue;
-    bool bonded = false;
-    for (int q = A.row[p]; q < A.row[p + 1] && !bonded; ++q)
-      bonded = keep[A.neighbour[q]];
-    if (!bonded) {
-      keep[p] = 0;
-      ++r.orphans;
-    }
+  // The mechanisms and clusters go with the pores, so fewer are drawn until everything removed
+  // is the requested share (a few passes; each prefix contains the last one's pores).
+  std::vector<unsigned char> keep;
+  std::size_t count = target;
+  for (int pass = 0; pass < 6; ++pass) {
+    keep.assign(L.particle_count(), 1);
+    for (std::size_t k = 0; k < count; ++k)
+      keep[eligible[k]] = 0;
+    r.removed = count;
+    r.orphans = remove_mechanisms(L, porous_body, keep);
+    r.detached = remove_detached_clusters(L, keep, r.clusters);
+    // (Removing a detached cluster takes whole neighbourhoods and leaves no new mechanism.)
+    const std::size_t total = r.removed + r.orphans + r.detached;
+    if (total == target || (total > target && count == 0)) break;
+    const std::size_t extra = total > target ? total - target : 0;
+    const std::size_t next =
+        total > target ? count - std::min(count, extra) : count + (target - total);
+    if (next == count) break;
+    count = next;
   }
   keep_particles(L, keep);
-  r.achieved = static_cast<double>(r.removed + r.orphans) / static_cast<double>(r.eligible);
+  r.achieved =
+      static_cast<double>(r.removed + r.orphans + r.detached) / static_cast<double>(r.eligible);
   return r;
 }
 

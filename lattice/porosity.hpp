@@ -1,8 +1,13 @@
 // Porosity (seed Sec. 3.4): a fraction of the particles of the porous bodies is removed at
 // random (seeded, reproducible on every platform: a 64-bit Mersenne twister drives a
-// Fisher-Yates selection), with their bonds; particles left without any bond go too. The
-// porosity achieved is (removed + orphaned) / particles of the porous bodies before removal
-// (the seed's definition: excavated particles over the particles of the original model).
+// Fisher-Yates selection), with their bonds. What is left may hold mechanisms, which the paper's
+// 0.2 and 0.3 porosity make common (they stopped the headline as "instabilities" that a smaller
+// time step did not cure, the same particle at the same time): a particle held by fewer than
+// kMinBonds bonds, or by bonds that do not span 3D (a flat or linear star), has a direction with
+// no stiffness, and a cluster cut off from its body by the pores floats free. Both are removed,
+// repeatedly until none is left: particles first, then every part of a bonded body but its
+// largest. The porosity achieved is everything removed over the particles of the porous bodies
+// before removal (the seed's definition: excavated particles over the original model's).
 #pragma once
 
 #include "lattice/lattice.hpp"
@@ -16,8 +21,16 @@ struct PorosityReport {
   double achieved = 0;
   std::size_t eligible = 0; // particles of the porous bodies before removal
   std::size_t removed = 0;  // drawn at random
-  std::size_t orphans = 0;  // left without bonds, removed too
+  std::size_t orphans = 0;  // mechanisms: too few bonds, or bonds not spanning 3D
+  std::size_t detached = 0; // in clusters cut off from their body
+  std::size_t clusters = 0; // how many such clusters
 };
+
+/// A particle needs this many bonds ...
+constexpr int kMinBonds = 4;
+/// ... whose directions span 3D: the smallest eigenvalue of the mean n n^T (1/3 for an isotropic
+/// star, 0 for a flat one) at least this.
+constexpr double kMinBondSpan = 0.05;
 
 /// porous_body[b] != 0 marks the bodies that get pores. Throws InputError unless
 /// 0 <= porosity < 1.

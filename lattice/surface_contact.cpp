@@ -139,6 +139,20 @@ double SurfaceContact::pair_stiffness(std::size_t s, int f) const {
   return 0.5 * factor_ * std::min(normal_k_[slave_[s]], k_face);
 }
 
+std::vector<double> SurfaceContact::flush_bound() const {
+  std::vector<double> rows(3 * L_.particle_count(), 0.0);
+  if (!enabled_) return rows;
+  for (std::size_t s = 0; s < slave_.size(); ++s) {
+    const double* n = &slave_normal_[3 * s];
+    const double k = factor_ * normal_k_[slave_[s]]; // slave and vertex: twice one pair's k
+    const double n1 =
+        std::min(std::sqrt(3.0), std::abs(n[0]) + std::abs(n[1]) + std::abs(n[2]) + 0.3);
+    for (int a = 0; a < 3; ++a)
+      rows[3 * slave_[s] + a] += 2.0 * k * std::min(1.0, std::abs(n[a]) + 0.15) * n1;
+  }
+  return rows;
+}
+
 bool SurfaceContact::near_other(const double* lo, const double* hi, int own) const {
   const int ncomp = static_cast<int>(comp_lo_.size() / 3);
   for (int c = 0; c < ncomp; ++c) {

@@ -52,6 +52,11 @@ public:
   /// next rebuild (each slave touches at most one face at a time; see add_to_bound).
   const std::vector<double>& stiffness_bound() const { return bound_; }
 
+  /// Row sums (3 per particle, N/m) of the contact when every surface particle is in contact at
+  /// once, as slave and as a face vertex (twice one pair's stiffness): what the contact adds to
+  /// the stable-step bound once the bodies meet, for the step estimate before a run.
+  std::vector<double> flush_bound() const;
+
   std::size_t rebuilds() const { return rebuilds_; }
   double depth() const { return depth_; }
   double skin() const { return skin_; }

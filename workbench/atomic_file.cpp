@@ -2,6 +2,7 @@
 
 #include "workbench/error.hpp"
 
+#include <cerrno>
 #include <fmt/format.h>
 #include <fstream>
 #include <random>
@@ -31,7 +32,9 @@ void write_file_atomically(const std::filesystem::path& file,
   const auto tmp = temporary_next_to(file);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(fmt::format("{}: cannot open for writing", tmp.string()));
+    if (!out)
+      throw InputError(fmt::format("{}: cannot open for writing: {}", tmp.string(),
+                                   std::generic_category().message(errno)));
     write(out);
     out.flush();
     if (!out) {

@@ -3,6 +3,7 @@
 #include "workbench/case_schema.hpp"
 #include "workbench/error.hpp"
 #include "workbench/geometry.hpp"
+#include "workbench/scene_checks.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -42,8 +43,17 @@ Scene read_case(const fs::path& case_file, const std::vector<std::string>& overr
   if (!fs::exists(s.geometry))
     throw InputError(fmt::format("{}: key 'geometry.file' = \"{}\": file {} not found", label,
                                  t.string("geometry.file"), s.geometry.string()));
-  for (const auto& name : t.instances("geometry.parameters"))
-    s.geometry_parameters[name] = t.number("geometry.parameters." + name) * 1e3; // .geo is in mm
+  s.input_files = {case_file, s.geometry};
+  for (const auto& name : t.instances("geometry.parameters")) {
+    // Every constant of a shockbench .geo is a size (thickness, diameter, gap): positive.
+    const double v = t.number("geometry.parameters." + name);
+    if (!(v > 0))
+      throw InputError(fmt::format("{}: key 'geometry.parameters.{}' = {:g} mm: expected a "
+                                   "positive length (the .geo's constants are thicknesses, "
+                                   "diameters and the flyer's gap)",
+                                   label, name, v * 1e3));
+    s.geometry_parameters[name] = v * 1e3; // .geo is in mm
+  }
 
   const fs::path cards = base / t.string("materials.dir");
   for (const auto& name : t.instances("bodies")) {
@@ -57,6 +67,7 @@ Scene read_case(const fs::path& case_file, const std::vector<std::string>& overr
           fmt::format("{}: key '{}material' = \"{}\": unknown material (cards in {}: {})", label, p,
                       card, cards.string(), list_cards(cards)));
     b.material = read_material_card(card_file);
+    s.input_files.push_back(card_file);
     b.elastic_set = t.string(p + "elastic_set");
     if (b.elastic_set == "default") b.elastic_set = b.material.default_elastic_set;
     try {
@@ -128,6 +139,7 @@ Scene read_case(const fs::path& case_file, const std::vector<std::string>& overr
     if (!fs::exists(s.experiment_gauges))
       throw InputError(fmt::format("{}: key 'experiment.gauges' = \"{}\": file {} not found", label,
                                    t.string("experiment.gauges"), s.experiment_gauges.string()));
+    s.input_files.push_back(s.experiment_gauges);
   }
   s.resolved_toml = t.resolved_toml();
   return s;
@@ -221,6 +233,7 @@ Scene load_scene(const fs::path& case_file, const std::vector<std::string>& over
                       "the body (surface \"{}\" reaches only {:.6g} mm from its centre)",
                       label, g.name, g.radius * 1e3, g.surface, g.plane.extent_radius * 1e3));
   }
+  refuse_impossible_scene(s);
   return s;
 }
 

@@ -2,6 +2,7 @@
 
 #include "workbench/error.hpp"
 
+#include <cerrno>
 #include <fmt/format.h>
 #include <sstream>
 #include <stdexcept>
@@ -93,7 +94,9 @@ GaugeCsvStream::GaugeCsvStream(const std::filesystem::path& file,
                                const std::vector<std::string>& names) {
   if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
   out_.open(file, std::ios::trunc);
-  if (!out_) throw InputError(fmt::format("{}: cannot open for writing", file.string()));
+  if (!out_)
+    throw InputError(fmt::format("{}: cannot open for writing: {}", file.string(),
+                                 std::generic_category().message(errno)));
   out_ << header_line(names);
   out_.flush();
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "workbench/atomic_file.hpp"
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -26,6 +27,41 @@ void write_gauge_csv(const GaugeRecord& r, const std::filesystem::path& file);
 
 /// Reads a gauges.csv written by any method (or an exact history). Throws InputError.
 GaugeRecord read_gauge_csv(const std::filesystem::path& file);
+
+/// The rows of a run's gauges.csv at t = 0, interval, 2 interval, ... <= end, from samples taken at
+/// the solver's own times: each row is the linear interpolation between the samples before and
+/// after it (when those are consecutive steps), so every method writes the same cadence whatever
+/// its time step. A solver samples at step time t whenever wants(t, dt) (the step before a row
+/// and the step that reaches it).
+class GaugeResampler {
+public:
+  GaugeResampler(double interval, double end) : interval_(interval), end_(end) {}
+  double next_time() const { return static_cast<double>(next_) * interval_; }
+  bool wants(double t, double dt) const { return t + dt > next_time() * (1 - 1e-12); }
+  /// Adds the sample (t, values) and calls emit(t_row, row) for every row due by t.
+  /// `consecutive`: the last sample was taken one step before this one (else no interpolation).
+  template <class Emit>
+  void add(double t, double dt, const std::vector<double>& values, bool consecutive, Emit&& emit) {
+    if (!consecutive) prev_t_ = -1;
+    row_.resize(values.size());
+    while (next_time() <= std::min(t, end_) + 1e-9 * dt) {
+      const double tr = next_time();
+      const double w = (prev_t_ >= 0 && t > prev_t_) ? (tr - prev_t_) / (t - prev_t_) : 1.0;
+      for (std::size_t g = 0; g < values.size(); ++g)
+        row_[g] = w >= 1.0 ? values[g] : (1 - w) * prev_[g] + w * values[g];
+      emit(tr, row_);
+      ++next_;
+    }
+    prev_t_ = t;
+    prev_ = values;
+  }
+
+private:
+  double interval_, end_;
+  unsigned long next_ = 0;
+  double prev_t_ = -1;
+  std::vector<double> prev_, row_;
+};
 
 /// Streams rows during a run and flushes each one, so an interrupted run stays readable.
 class GaugeCsvStream {

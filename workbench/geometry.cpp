@@ -408,7 +408,19 @@ Mesh generate_mesh(const std::filesystem::path& geo,
                  (geo.stem().string() + "-" + kind_name(kind) + "-" + fnv1a_hex(key) + ".sbmesh");
     if (auto cached = read_mesh_cache(cache_file)) return *cached;
   }
-  Mesh mesh = run_gmsh(geo, constants, values, kind, realization);
+  Mesh mesh;
+  try {
+    mesh = run_gmsh(geo, constants, values, kind, realization);
+  } catch (const InputError& e) {
+    // gmsh's words name no key: say which case values built the geometry it refused.
+    std::string set;
+    for (const auto& [name, value] : parameters)
+      set += (set.empty() ? "" : ", ") +
+             ("geometry.parameters." + name + " = " + number_text(value) + " mm");
+    throw InputError(std::string(e.what()) + (set.empty()
+                                                  ? " (with the .geo's default constants)"
+                                                  : " (with " + set + "; check these values)"));
+  }
   if (!cache_file.empty()) {
     try {
       write_mesh_cache(cache_file, mesh);

@@ -125,6 +125,7 @@ LayeredHistory exact_layered_history(const std::vector<ElasticLayer>& layers, do
   contact_raw.push_back(impact_event);
   for (int g : on_interface[1])
     raw[g].push_back(impact_event);
+  h.traced_until = t_end;
   std::priority_queue<Front, std::vector<Front>, std::greater<Front>> fronts;
   fronts.push({0.0, sigma0, 1, +1});
   fronts.push({0.0, sigma0, 0, -1});
@@ -133,7 +134,12 @@ LayeredHistory exact_layered_history(const std::vector<ElasticLayer>& layers, do
   while (!fronts.empty()) {
     const Front f = fronts.top();
     fronts.pop();
-    if (++h.fronts_traced > options.max_fronts)
+    if (++h.fronts_traced > options.max_fronts && options.stop_at_budget) {
+      // Fronts leave in time order: every arrival before f.t0 has been recorded.
+      h.traced_until = f.t0;
+      break;
+    }
+    if (h.fronts_traced > options.max_fronts)
       throw RunError("exact_layered_history: more than " + std::to_string(options.max_fronts) +
                      " wavefronts before t_end = " + std::to_string(t_end) +
                      " s; raise amplitude_cutoff or shorten t_end");
@@ -171,7 +177,7 @@ LayeredHistory exact_layered_history(const std::vector<ElasticLayer>& layers, do
 
   const double stress_zero = 1e-12 * sigma0, velocity_zero = 1e-12 * v;
   h.contact = merge_arrivals(std::move(contact_raw), merge_tol, stress_zero, velocity_zero);
-  h.valid_until = t_end;
+  h.valid_until = h.traced_until;
   double contact_stress = 0.0;
   for (const WaveArrival& a : h.contact) {
     contact_stress += a.stress_jump;

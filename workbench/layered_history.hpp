@@ -54,12 +54,16 @@ struct LayeredHistory {
   double valid_until = 0;
   bool contact_opens = false;
   std::size_t fronts_traced = 0;
+  /// With LayeredHistoryOptions::stop_at_budget: the time up to which every front was traced
+  /// (the history is complete before it); t_end when the budget sufficed.
+  double traced_until = 0;
 };
 
 struct LayeredHistoryOptions {
   double amplitude_cutoff = 1e-6;    // drop fronts with |d_sigma| < cutoff * impact stress
   double tension_tolerance = 1e-6;   // contact is tensile when sigma < -tolerance * impact stress
   std::size_t max_fronts = 20000000; // guard against runaway front counts (throws RunError)
+  bool stop_at_budget = false;       // instead of throwing, stop there (traced_until, valid_until)
 };
 
 /// The exact layered history at the gauge positions gauge_z (m; a gauge on an interface is

@@ -45,8 +45,8 @@ const Schema& card_schema() {
                         "damage (1) - plastic (0) coupling (Eq. 19)");
     l.min = 0;
     l.max = 1;
-    s.declare("lattice.v_ref", T::number, dim::velocity, "reference deformation rate (Eq. 21)")
-        .min = 0;
+    positive(s.declare("lattice.v_ref", T::number, dim::velocity,
+                       "reference deformation rate (Eq. 21)"));
     s.declare("lattice.alpha", T::number, dim::none, "rate coefficient (Eq. 21-22)").min = 0;
     return s;
   }();

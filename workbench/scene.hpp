@@ -77,6 +77,9 @@ struct Scene {
   std::vector<std::string> sweep_axes;     // sweep.vary: the study this case stands for
   std::filesystem::path experiment_gauges; // empty when the case gives no experiment
   std::string resolved_toml;               // the fully resolved case, written next to every result
+  // Every file the scene was read from (case, .geo, material cards, experiment), for a reuse key
+  // that changes when any of them does.
+  std::vector<std::filesystem::path> input_files;
 
   const Body& body(const std::string& name) const;
   int body_index(const std::string& name) const;

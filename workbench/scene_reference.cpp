@@ -48,7 +48,13 @@ SceneReference scene_reference(const Scene& scene, double dt_out) {
     gauge_z.push_back(g.plane.center[2] - z0);
 
   const double t_end = std::max(scene.end_time - ref.impact_time, 0.0);
-  ref.history = exact_layered_history(ref.layers, scene.impact_velocity, gauge_z, t_end, dt_out);
+  // A long run of a thin stack has more fronts than are worth tracing: the history stops at a
+  // budget (about a second of tracing) and says where.
+  LayeredHistoryOptions options;
+  options.max_fronts = kReferenceFrontBudget;
+  options.stop_at_budget = true;
+  ref.history =
+      exact_layered_history(ref.layers, scene.impact_velocity, gauge_z, t_end, dt_out, options);
 
   // Lateral release: without rollers on the lateral faces, a release wave leaves the rim of the
   // impact face at impact and reaches the edge of a gauge disk (radius r_g, depth z) no earlier
@@ -70,10 +76,15 @@ SceneReference scene_reference(const Scene& scene, double dt_out) {
   }
   const double contact_valid = ref.impact_time + ref.history.valid_until;
   ref.valid_until = std::min({scene.end_time, contact_valid, ref.lateral_release_time});
-  ref.valid_until_reason = ref.valid_until == scene.end_time ? "end time"
-                           : ref.valid_until == contact_valid
-                               ? "the flyer separates from the specimen"
-                               : "lateral release reaches a gauge";
+  const bool cut = ref.history.traced_until < t_end;
+  ref.valid_until_reason =
+      ref.valid_until == scene.end_time ? "end time"
+      : ref.valid_until == contact_valid
+          ? (cut && !ref.history.contact_opens
+                 ? fmt::format("more than {} wavefronts: the exact history is traced this far",
+                               kReferenceFrontBudget)
+                 : std::string("the flyer separates from the specimen"))
+          : "lateral release reaches a gauge";
 
   for (size_t g = 0; g < scene.gauges.size(); ++g) {
     const FirstPlateau p = first_plateau(ref.history.gauges[g], t_end);

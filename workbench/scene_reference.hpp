@@ -14,6 +14,10 @@
 
 namespace sb {
 
+/// Wavefronts the scene's exact reference traces at most (about a second); a longer history is
+/// cut where the budget ends and valid_until says so.
+constexpr std::size_t kReferenceFrontBudget = 2000000;
+
 struct GaugeExpectation {
   std::string name;
   double z = 0;              // m, lab frame

@@ -1,5 +1,6 @@
 // The shockbench executable: exit codes, the one-line error text, and the output contract of
 // `analytic` (exact plateau and arrival against hand values).
+#include "cli_support.hpp"
 #include "workbench/gauge_record.hpp"
 
 #include <algorithm>
@@ -17,24 +18,9 @@ namespace fs = std::filesystem;
 
 namespace {
 const fs::path root = SB_SOURCE_DIR;
-const fs::path exe = fs::path(SB_BINARY_DIR) / "shockbench";
 
-struct Result {
-  int code;
-  std::string out; // stdout and stderr together
-};
-
-Result shockbench(const std::string& args) {
-  const std::string cmd = exe.string() + " " + args + " 2>&1";
-  Result r{0, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), p))
-    r.out += buf.data();
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using sb::test::Result;
+using sb::test::shockbench;
 
 const std::string bar = (root / "cases/verification/confined_bar.toml").string();
 } // namespace

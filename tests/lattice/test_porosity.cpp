@@ -1,10 +1,11 @@
-// Porosity (seed Sec. 3.4): random particle removal with a seed; orphans go too; the achieved
-// porosity is reported.
+// Porosity (seed Sec. 3.4): random particle removal with a seed; the mechanisms and cut-off
+// clusters it leaves go too, and the achieved porosity (all removed) is the requested one.
 #include "lattice/porosity.hpp"
 #include "lattice_test_support.hpp"
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <numeric>
 
@@ -13,26 +14,44 @@
 namespace sb::lattice {
 namespace {
 
-TEST(Porosity, RemovesTheRequestedFractionReproduciblyAndLeavesNoOrphan) {
+TEST(Porosity, RemovesTheRequestedFractionReproduciblyAndLeavesNoMechanism) {
   const Lattice full = test::box_lattice(6, 6, 6, 1.0, 40e9, 0.2, 2680);
   Lattice a = full, b = full, c = full;
   const PorosityReport ra = remove_random_particles(a, 0.15, 42, {1});
   const PorosityReport rb = remove_random_particles(b, 0.15, 42, {1});
   const PorosityReport rc = remove_random_particles(c, 0.15, 43, {1});
   EXPECT_EQ(ra.eligible, full.particle_count());
-  // The drawn count is the rounded fraction; orphans add to it.
-  EXPECT_EQ(ra.removed, static_cast<std::size_t>(std::llround(0.15 * full.particle_count())));
-  EXPECT_EQ(a.particle_count(), full.particle_count() - ra.removed - ra.orphans);
-  EXPECT_NEAR(ra.achieved, double(ra.removed + ra.orphans) / full.particle_count(), 1e-15);
-  EXPECT_GE(ra.achieved, 0.15 - 0.5 / full.particle_count());
+  // Drawn + mechanisms + detached is the rounded fraction (the draw is cut back until it is);
+  // the achieved porosity counts them all.
+  const std::size_t target = static_cast<std::size_t>(std::llround(0.15 * full.particle_count()));
+  const std::size_t gone = ra.removed + ra.orphans + ra.detached;
+  EXPECT_EQ(a.particle_count(), full.particle_count() - gone);
+  EXPECT_NEAR(double(gone), double(target), 2.0);
+  EXPECT_NEAR(ra.achieved, double(gone) / full.particle_count(), 1e-15);
+  EXPECT_LE(ra.removed, target);
   // Same seed, same lattice; another seed, another one.
-  EXPECT_EQ(rb.removed + rb.orphans, ra.removed + ra.orphans);
-  EXPECT_EQ(rc.removed, ra.removed);
+  EXPECT_EQ(rb.removed + rb.orphans + rb.detached, gone);
   EXPECT_EQ(a.particles.mesh_node, b.particles.mesh_node);
   EXPECT_NE(a.particles.mesh_node, c.particles.mesh_node);
-  // No particle without a bond, and the strain stencils were rebuilt without NaN.
+  // Every particle left is held in 3D: at least kMinBonds bonds whose directions span it (the
+  // smallest eigenvalue of their mean n n^T at least kMinBondSpan), computed here independently.
+  for (std::size_t p = 0; p < a.particle_count(); ++p) {
+    const int nb = a.adjacency.row[p + 1] - a.adjacency.row[p];
+    EXPECT_GE(nb, kMinBonds);
+    Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+    for (int q = a.adjacency.row[p]; q < a.adjacency.row[p + 1]; ++q) {
+      const int j = a.adjacency.neighbour[q];
+      Eigen::Vector3d n;
+      for (int k = 0; k < 3; ++k)
+        n[k] = a.particles.position[3 * j + k] - a.particles.position[3 * p + k];
+      m += n.normalized() * n.normalized().transpose() / nb;
+    }
+    EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m).eigenvalues()[0], kMinBondSpan)
+        << p;
+  }
+  // One bonded piece: the box is a single component.
   for (std::size_t p = 0; p < a.particle_count(); ++p)
-    EXPECT_GT(a.adjacency.row[p + 1] - a.adjacency.row[p], 0);
+    EXPECT_EQ(a.particles.component[p], a.particles.component[0]);
   for (float g : a.stencil.grad)
     EXPECT_TRUE(std::isfinite(g));
   // The mass that is left is the mass of the particles that are left.

@@ -8,15 +8,18 @@
 #include "workbench/error.hpp"
 #include "workbench/geometry.hpp"
 #include "workbench/history_error.hpp"
+#include "workbench/interrupt.hpp"
 #include "workbench/report.hpp"
 #include "workbench/run_summary.hpp"
 #include "workbench/scene_reference.hpp"
 #include "workbench/vtk_output.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
+#include <fstream>
 #include <optional>
 
 namespace sb::cli {
@@ -75,8 +78,33 @@ void print_reference(const SceneReference& ref) {
 
 } // namespace
 
+void prepare_out_dir(const fs::path& out) {
+  std::error_code ec;
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec))
+    throw InputError(
+        fmt::format("--out {}: is a file; expected a folder (new or existing)", out.string()));
+  fs::create_directories(out, ec);
+  if (ec)
+    throw InputError(
+        fmt::format("--out {}: cannot create the folder: {}", out.string(), ec.message()));
+  const fs::path probe = out / ".shockbench-write-test";
+  {
+    std::ofstream f(probe);
+    if (!f)
+      throw InputError(fmt::format("--out {}: cannot write into the folder: {}", out.string(),
+                                   std::generic_category().message(errno)));
+  }
+  fs::remove(probe, ec);
+}
+
 int check(const Options& o) {
   const Scene s = load_scene(o.case_file, o.overrides, o.cache_dir);
+  // Every method's laws and sizes first: a refusal is the one line check prints.
+  std::vector<std::string> warnings;
+  for (const auto& [name, m] : methods())
+    if (m.validate)
+      for (const auto& w : m.validate(s))
+        warnings.push_back(w);
   fmt::print("case {}: {}\n", o.case_file.string(), s.geometry.string());
   fmt::print("  {:<9} {:<8} {:<13} {:>9} {:>6} {:>9} {:>8} {:>11} {:<10} {:<9}\n", "body", "card",
              "elastic set", "E [GPa]", "nu", "rho", "c_L", "V [mm^3]", "lattice", "continuum");
@@ -93,6 +121,9 @@ int check(const Options& o) {
                M_PI * g.radius * g.radius * 1e6);
   for (const auto& r : s.roller_surfaces)
     fmt::print("  rollers on {}\n", r);
+  for (const auto& w : warnings)
+    fmt::print("  warning: {}\n", w);
+
   for (const auto& [name, m] : methods())
     if (m.describe) fmt::print("{}", m.describe(s, o.cache_dir));
   const Mesh hex = method_mesh(s, MeshKind::hexahedral, o.cache_dir);
@@ -178,7 +209,7 @@ nlohmann::json run_realizations(const Scene& s, const Options& o,
   std::vector<GaugeRecord> histories;
   std::vector<nlohmann::json> gauges, pairs, errors, runs;
   double wall = 0;
-  for (long r = r0; r < r0 + o.realizations; ++r) {
+  for (long r = r0; r < r0 + o.realizations && !interrupt_requested(); ++r) {
     std::vector<std::string> overrides = o.overrides;
     overrides.push_back(fmt::format("lattice.realization={}", r));
     const Scene sr = load_scene(o.case_file, overrides, o.cache_dir);
@@ -236,10 +267,20 @@ nlohmann::json run_methods(const Scene& s, const Options& o, const std::vector<s
   const auto write_gauges = [&](const GaugeRecord& r, const fs::path& file) {
     if (writer) write_gauge_csv(r, file);
   };
-  if (writer) fs::create_directories(o.out);
-  write_text(o.out / "scene.toml", s.resolved_toml);
+  // Every law of every chosen method is read before the first one runs, so a card that one
+  // method cannot use stops the run at once, not after the others.
   nlohmann::json summary;
   summary["case"] = o.case_file.string();
+  summary["warnings"] = nlohmann::json::array();
+  for (const auto& name : chosen)
+    if (method_entry(name).validate)
+      for (const auto& w : method_entry(name).validate(s))
+        summary["warnings"].push_back(w);
+  if (writer) fs::create_directories(o.out);
+  write_text(o.out / "scene.toml", s.resolved_toml);
+  if (writer)
+    for (const auto& w : summary["warnings"])
+      fmt::print(stderr, "shockbench: warning: {}\n", w.get<std::string>());
   std::optional<GaugeRecord> exact;
   try {
     const SceneReference ref = scene_reference(s, kExactInterval);
@@ -261,7 +302,16 @@ nlohmann::json run_methods(const Scene& s, const Options& o, const std::vector<s
       if (records) records->push_back({name, r.gauges});
     }
     write_text(o.out / "summary.json", summary.dump(2) + "\n");
+    if (interrupt_requested()) {
+      // The run that was going stopped at the end of a step with its gauges and summary; the
+      // methods after it do not start.
+      summary["interrupted"] = true;
+      write_text(o.out / "summary.json", summary.dump(2) + "\n");
+      throw Interrupted(fmt::format("{} stopped at the end of a step; what it had is in {}", name,
+                                    o.out.string()));
+    }
   }
+  summary["interrupted"] = false;
   if (!s.experiment_gauges.empty()) {
     const GaugeRecord exp = read_gauge_csv(s.experiment_gauges);
     summary["methods"]["experiment"] = gauge_figures(s, exp);

@@ -18,6 +18,10 @@ struct Options {
   bool quiet = false;
 };
 
+/// Makes `out` a folder one can write into (creating it), or throws InputError naming the path
+/// and what is wrong (a file of that name, no permission, a read-only file system).
+void prepare_out_dir(const std::filesystem::path& out);
+
 int check(const Options& o);
 int mesh(const Options& o);
 int analytic(const Options& o);

@@ -12,16 +12,29 @@
 #include "workbench/cli/launcher.hpp"
 #include "workbench/cli/methods.hpp"
 #include "workbench/error.hpp"
+#include "workbench/interrupt.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <fmt/format.h>
+#include <thread>
 
 int main(int argc, char** argv) {
   using namespace sb;
   CLI::App app{"shockbench: plate-impact workbench (DLSM lattice, deal.II continuum, exact)"};
   app.require_subcommand(1);
   cli::Options o;
+  const CLI::Validator positive_count(
+      [](std::string& v) {
+        try {
+          if (std::stol(v) >= 1 && v.find_first_not_of("0123456789") == std::string::npos)
+            return std::string();
+        } catch (const std::exception&) {
+        }
+        return "'" + v + "': expected a whole number >= 1";
+      },
+      "N >= 1");
   auto add_case = [&](CLI::App* sub) {
     sub->add_option("case", o.case_file, "case file (cases/**/*.toml)")->required();
     sub->add_option("--set", o.overrides,
@@ -42,19 +55,17 @@ int main(int argc, char** argv) {
   add_case(run);
   run->add_option("--method", o.method, "lattice | continuum | all")->required();
   run->add_option("--out", o.out, "output folder")->required();
-  run->add_option("--threads", o.threads, "threads for every method")->check(CLI::PositiveNumber);
+  run->add_option("--threads", o.threads, "threads for every method")->check(positive_count);
   run->add_flag("--quiet", o.quiet, "no progress line");
   const char* realizations_doc = "lattice realizations r0 ... r0+N-1 (r0 = lattice.realization): "
                                  "each run's results, their mean, sd and 95 % CI";
-  run->add_option("--realizations", o.realizations, realizations_doc)->check(CLI::PositiveNumber);
+  run->add_option("--realizations", o.realizations, realizations_doc)->check(positive_count);
   auto* compare = app.add_subcommand("compare", "exact + every method, differences, report.html");
   add_case(compare);
   compare->add_option("--out", o.out, "output folder")->required();
-  compare->add_option("--threads", o.threads, "threads for every method")
-      ->check(CLI::PositiveNumber);
+  compare->add_option("--threads", o.threads, "threads for every method")->check(positive_count);
   compare->add_flag("--quiet", o.quiet, "no progress line");
-  compare->add_option("--realizations", o.realizations, realizations_doc)
-      ->check(CLI::PositiveNumber);
+  compare->add_option("--realizations", o.realizations, realizations_doc)->check(positive_count);
   std::vector<std::string> vary;
   int jobs = 1;
   auto* sweep = app.add_subcommand("sweep", "run a grid of scenes, one table, studies, report");
@@ -64,19 +75,38 @@ int main(int argc, char** argv) {
                     "sweep.vary)");
   sweep->add_option("--out", o.out, "output folder")->required();
   sweep->add_option("--method", o.method, "lattice | continuum | all")->default_val("all");
-  sweep->add_option("--jobs", jobs, "runs at a time")->check(CLI::PositiveNumber);
+  sweep->add_option("--jobs", jobs, "runs at a time")->check(positive_count);
   sweep
       ->add_option("--realizations", o.realizations,
                    "lattice: each point an ensemble of N realizations (mean, sd, 95 % CI)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_count);
   app.add_subcommand("keys", "list every case key");
 
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // Every usage error: one line, exit 2 (as bad case input).
+    std::string what = e.what();
+    std::replace(what.begin(), what.end(), '\n', ' ');
+    std::fprintf(stderr, "shockbench: usage: %s (see shockbench %s--help)\n", what.c_str(),
+                 app.get_subcommands().empty()
+                     ? ""
+                     : (app.get_subcommands().front()->get_name() + " ").c_str());
+    return 2;
   }
   if (o.cache_dir.empty()) o.cache_dir = default_cache_dir();
+  install_interrupt_handlers();
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (o.threads > cores) {
+    std::fprintf(stderr,
+                 "shockbench: note: --threads %d is more than the %d cores here; using %d\n",
+                 o.threads, cores, cores);
+    o.threads = cores;
+  }
   // Under mpirun only `run` shares the work (a distributed method on every rank, rank 0
   // writing); any other command would run N times into the same files.
   if (cli::launcher_size() > 1 && !*run) {
@@ -88,6 +118,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    if (!o.out.empty() && (*run || *compare || *sweep || *analytic)) cli::prepare_out_dir(o.out);
     if (*check) return cli::check(o);
     if (*mesh) return cli::mesh(o);
     if (*analytic) return cli::analytic(o);
@@ -99,9 +130,17 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     if (cli::launcher_rank() == 0) std::fprintf(stderr, "shockbench: error: %s\n", e.what());
     return 2;
+  } catch (const Interrupted& e) {
+    if (cli::launcher_rank() == 0) std::fprintf(stderr, "shockbench: interrupted: %s\n", e.what());
+    return 128 + interrupt_signal();
   } catch (const RunError& e) {
     if (cli::launcher_rank() == 0) std::fprintf(stderr, "shockbench: run stopped: %s\n", e.what());
     return 3;
+  } catch (const std::filesystem::filesystem_error& e) {
+    if (cli::launcher_rank() == 0)
+      std::fprintf(stderr, "shockbench: error: %s: %s\n", e.path1().string().c_str(),
+                   e.code().message().c_str());
+    return 2;
   } catch (const std::exception& e) {
     if (cli::launcher_rank() == 0) std::fprintf(stderr, "shockbench: error: %s\n", e.what());
     return 1;

@@ -20,11 +20,12 @@ std::string lattice_description(const nlohmann::json& j) {
   std::string out;
   out += fmt::format(
       "  lattice at d = {:.3f} mm, realization {} ({} alpha, {} shear): {} particles, {} bonds; "
-      "dt = {:.4g} ns, about {} steps\n",
+      "dt = {:.4g} ns ({:.4g} ns in contact), about {} steps\n",
       j["particle_size_m"].get<double>() * 1e3, j["realization"].get<long>(),
       j["alpha_mode"].get<std::string>(), j["shear_form"].get<std::string>(),
       j["particles"].get<size_t>(), j["bonds"].get<size_t>(),
-      j["time_step"]["dt_s"].get<double>() * 1e9, j["steps_estimate"].get<long>());
+      j["time_step"]["dt_s"].get<double>() * 1e9, j["dt_in_contact_s"].get<double>() * 1e9,
+      j["steps_estimate"].get<long>());
   out += fmt::format("    mean bond length {:.3f} mm, mean nearest spacing {:.3f} mm (requested "
                      "d = {:.3f} mm is the tet mesh size)\n",
                      j["mean_bond_length_m"].get<double>() * 1e3,
@@ -32,9 +33,13 @@ std::string lattice_description(const nlohmann::json& j) {
                      j["particle_size_m"].get<double>() * 1e3);
   const auto& por = j["porosity"];
   if (por["requested"].get<double>() > 0)
-    out += fmt::format("    porosity {:.4f} achieved (requested {:.4f}) in {}\n",
+    out += fmt::format("    porosity {:.4f} achieved (requested {:.4f}) in {}: {} particles drawn, "
+                       "{} mechanisms (fewer than 4 bonds or a flat star) and {} in {} clusters "
+                       "cut off by the pores removed with them\n",
                        por["achieved"].get<double>(), por["requested"].get<double>(),
-                       por["bodies"].dump());
+                       por["bodies"].dump(), por["removed"].get<long>(),
+                       por["mechanisms_removed"].get<long>(), por["detached_removed"].get<long>(),
+                       por["detached_clusters"].get<long>());
   for (const auto& b : j["bodies"]) {
     const auto& m = b["measured"];
     if (!m.contains("E_Pa")) continue;
@@ -44,6 +49,8 @@ std::string lattice_description(const nlohmann::json& j) {
         b["card"]["E_Pa"].get<double>() * 1e-9, 100 * m["E_error"].get<double>(),
         m["nu"].get<double>(), b["card"]["nu"].get<double>());
   }
+  for (const auto& w : j["warnings"])
+    out += fmt::format("  warning: {}\n", w.get<std::string>());
   return out;
 }
 #endif
@@ -56,11 +63,12 @@ const std::map<std::string, MethodEntry>& methods() {
     t["lattice"] = {[](const Scene& s, const RunContext& c) { return lattice::run(s, c); }, false,
                     [](const Scene& s, const std::filesystem::path& cache) {
                       return lattice_description(lattice::describe(s, cache));
-                    }};
+                    },
+                    [](const Scene& s) { return lattice::validate(s); }};
 #endif
 #ifdef SB_HAVE_CONTINUUM
     t["continuum"] = {[](const Scene& s, const RunContext& c) { return continuum::run(s, c); },
-                      true, nullptr};
+                      true, nullptr, [](const Scene& s) { return continuum::validate(s); }};
 #endif
     return t;
   }();

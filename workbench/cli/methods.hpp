@@ -17,6 +17,10 @@ struct MethodEntry {
   /// Lines `check` prints for this method: the discretisation the scene gets (sizes, time step,
   /// measured constants), without running it. Empty when the method has nothing beyond its mesh.
   std::function<std::string(const Scene&, const std::filesystem::path& cache_dir)> describe;
+  /// Reads every law parameter the method needs and checks its size against the bodies (throws
+  /// InputError naming the key), before any method of a run starts and in `check`; returns the
+  /// method's warnings.
+  std::function<std::vector<std::string>(const Scene&)> validate;
 };
 
 const std::map<std::string, MethodEntry>& methods();

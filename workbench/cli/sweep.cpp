@@ -11,6 +11,8 @@
 #include "workbench/sweep_report.hpp"
 
 #include <fmt/format.h>
+#include <fstream>
+#include <iterator>
 
 namespace sb::cli {
 namespace fs = std::filesystem;
@@ -87,6 +89,32 @@ std::string csv_of(const std::vector<nlohmann::json>& rows) {
   return s;
 }
 
+std::string file_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+    throw InputError(fmt::format("{}: cannot read (it is an input of the sweep)", file.string()));
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// The build that runs the sweep's children: this executable, byte for byte. A rebuilt shockbench
+// (another commit, another compiler flag) never reuses a run of the old one.
+const std::string& build_fingerprint() {
+  static const std::string id = fnv1a_hex(file_text(fs::read_symlink("/proc/self/exe")));
+  return id;
+}
+
+// What a finished run depends on: the resolved scene, the text of every file it was read from
+// (case, .geo, cards, experiment: an edited card changes the key even when the case does not),
+// the method, the ensemble size and the build.
+std::string reuse_key(const Scene& s, const std::string& method, long realizations) {
+  std::string key = s.resolved_toml + "\nmethod=" + method +
+                    "\nrealizations=" + std::to_string(realizations) +
+                    "\nbuild=" + build_fingerprint() + "\n";
+  for (const auto& f : s.input_files)
+    key += f.string() + "\n" + file_text(f) + "\n";
+  return fnv1a_hex(key);
+}
+
 } // namespace
 
 int sweep(const Options& o, std::vector<std::string> vary, int parallel) {
@@ -108,15 +136,13 @@ int sweep(const Options& o, std::vector<std::string> vary, int parallel) {
       for (const auto& key : linked_keys(k))
         job.overrides.push_back(key + "=" + v);
     // Validates the point now (bad keys stop the sweep before anything runs) and names its run
-    // by the resolved scene, so an unchanged scene is not run again.
+    // by everything it depends on, so only an unchanged run is reused.
     const Scene s = load_scene_without_geometry(o.case_file, job.overrides);
     for (const auto& m : chosen) {
       SweepJob j = job;
       j.method = m;
       j.realizations = m == "lattice" ? o.realizations : 1;
-      const std::string ensemble =
-          j.realizations > 1 ? fmt::format(" x{} realizations", j.realizations) : "";
-      j.dir = o.out / "runs" / (m + "-" + fnv1a_hex(s.resolved_toml + m + ensemble));
+      j.dir = o.out / "runs" / (m + "-" + reuse_key(s, m, j.realizations));
       jobs.push_back(j);
     }
   }

@@ -2,8 +2,11 @@
 
 #include "workbench/error.hpp"
 #include "workbench/gauge_record.hpp"
+#include "workbench/interrupt.hpp"
 
+#include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <fmt/format.h>
 #include <fstream>
 #include <map>
@@ -62,6 +65,9 @@ pid_t spawn(const SweepJob& job, const fs::path& case_file, const fs::path& cach
   const pid_t pid = fork();
   if (pid < 0) throw RunError("sweep: fork failed");
   if (pid == 0) {
+    // Its own process group: a Ctrl-C on the terminal reaches the sweep alone, which forwards
+    // it once to each child (two signals would end a child before it writes its summary).
+    setpgid(0, 0);
     const fs::path log = job.dir / "run.log";
     FILE* f = std::freopen(log.c_str(), "w", stdout);
     if (f) dup2(fileno(stdout), fileno(stderr));
@@ -112,7 +118,25 @@ std::vector<nlohmann::json> run_sweep_jobs(const std::vector<SweepJob>& jobs,
     if (running.empty()) break;
     int status = 0;
     rusage use{};
-    const pid_t pid = wait4(-1, &status, 0, &use);
+    const pid_t pid = interrupt_requested() ? -1 : wait4(-1, &status, 0, &use);
+    if (pid < 0 && interrupt_requested()) {
+      // Forward the signal: each child stops at the end of its step and writes its summary;
+      // wait for all of them, so none runs on orphaned.
+      for (const auto& [p, k] : running)
+        kill(p, interrupt_signal());
+      while (!running.empty()) {
+        const pid_t q = wait4(-1, &status, 0, nullptr);
+        if (q > 0)
+          running.erase(q);
+        else if (errno != EINTR)
+          break;
+      }
+      throw Interrupted(fmt::format("sweep: {} of {} runs finished (kept in {}; the same sweep "
+                                    "again resumes them)",
+                                    finished, jobs.size(),
+                                    jobs.front().dir.parent_path().string()));
+    }
+    if (pid < 0 && errno == EINTR) continue;
     if (pid < 0) throw RunError("sweep: wait failed");
     const size_t i = running.at(pid);
     running.erase(pid);

@@ -1,0 +1,62 @@
+#include "lattice/lattice_checks.hpp"
+
+#include "workbench/scene_checks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+
+namespace sb::lattice {
+namespace {
+
+// Time until the flyer's front meets the nearest body ahead of it (0 when it already does).
+double time_to_contact(const Scene& s) {
+  if (s.body_index(s.flyer) < 0 || !(std::abs(s.impact_velocity) > 0)) return 0.0;
+  const Body& f = s.body(s.flyer);
+  double gap = std::numeric_limits<double>::max();
+  for (const auto& b : s.bodies)
+    if (b.name != s.flyer && b.z_min >= f.z_max) gap = std::min(gap, b.z_min - f.z_max);
+  return gap == std::numeric_limits<double>::max() ? s.end_time : gap / std::abs(s.impact_velocity);
+}
+
+} // namespace
+
+long estimated_steps(const Scene& scene, const Solver& solver) {
+  const double t_meet = std::min(scene.end_time, time_to_contact(scene));
+  const double dt_contact = std::min(solver.dt(), solver.dt_in_flush_contact());
+  return static_cast<long>(
+      std::ceil(t_meet / solver.dt() + (scene.end_time - t_meet) / dt_contact - 1e-9));
+}
+
+std::vector<std::string> scene_warnings(const Scene& scene) {
+  std::vector<std::string> w =
+      resolution_warnings(scene, "lattice.particle_size", scene.lattice.particle_size, "particles");
+  if (scene.lattice.shear_form == "conservative")
+    for (const auto& b : scene.bodies)
+      if (b.elastic.nu > kConservativeShearNuLimit)
+        w.push_back(fmt::format(
+            "bodies.{}: card {} elastic set '{}' has nu = {:.3f}, above {:.2f}, where the "
+            "conservative shear's stiffness stops being positive definite: the lattice may go "
+            "unstable or soften (lattice.shear = \"paper\" has no such limit but does not keep "
+            "energy)",
+            b.name, b.material.file.string(), b.elastic_set, b.elastic.nu,
+            kConservativeShearNuLimit));
+  return w;
+}
+
+std::vector<std::string> run_length_warnings(const Scene& scene, const Solver& solver) {
+  std::vector<std::string> w;
+  const long steps = estimated_steps(scene, solver);
+  if (steps > kLongRunSteps)
+    w.push_back(
+        fmt::format("lattice: about {} steps to time.end = {:.4g} us (dt = {:.4g} ns, "
+                    "{:.4g} ns once the contact is closed, contact_stiffness_factor = {:g}): "
+                    "more than {}; expect a long run",
+                    steps, scene.end_time * 1e6, solver.dt() * 1e9,
+                    std::min(solver.dt(), solver.dt_in_flush_contact()) * 1e9,
+                    scene.lattice.contact_stiffness_factor, kLongRunSteps));
+  return w;
+}
+
+} // namespace sb::lattice
