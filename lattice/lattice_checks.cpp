@@ -22,11 +22,17 @@ double time_to_contact(const Scene& s) {
 
 } // namespace
 
-long estimated_steps(const Scene& scene, const Solver& solver) {
+namespace {
+
+long estimated_steps(const Scene& scene, double dt, double dt_contact) {
   const double t_meet = std::min(scene.end_time, time_to_contact(scene));
-  const double dt_contact = std::min(solver.dt(), solver.dt_in_flush_contact());
-  return static_cast<long>(
-      std::ceil(t_meet / solver.dt() + (scene.end_time - t_meet) / dt_contact - 1e-9));
+  return static_cast<long>(std::ceil(t_meet / dt + (scene.end_time - t_meet) / dt_contact - 1e-9));
+}
+
+} // namespace
+
+long estimated_steps(const Scene& scene, const Solver& solver) {
+  return estimated_steps(scene, solver.dt(), solver.dt_in_flush_contact());
 }
 
 std::vector<std::string> scene_warnings(const Scene& scene) {
@@ -47,14 +53,14 @@ std::vector<std::string> scene_warnings(const Scene& scene) {
 
 std::vector<std::string> run_length_warnings(const Scene& scene, const Solver& solver) {
   std::vector<std::string> w;
-  const long steps = estimated_steps(scene, solver);
+  const double dt_contact = solver.dt_in_flush_contact(); // one O(particles) bound
+  const long steps = estimated_steps(scene, solver.dt(), dt_contact);
   if (steps > kLongRunSteps)
     w.push_back(
         fmt::format("lattice: about {} steps to time.end = {:.4g} us (dt = {:.4g} ns, "
                     "{:.4g} ns once the contact is closed, contact_stiffness_factor = {:g}): "
                     "more than {}; expect a long run",
-                    steps, scene.end_time * 1e6, solver.dt() * 1e9,
-                    std::min(solver.dt(), solver.dt_in_flush_contact()) * 1e9,
+                    steps, scene.end_time * 1e6, solver.dt() * 1e9, dt_contact * 1e9,
                     scene.lattice.contact_stiffness_factor, kLongRunSteps));
   return w;
 }

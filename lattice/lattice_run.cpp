@@ -31,7 +31,7 @@ nlohmann::json describe(const Scene& scene, const std::filesystem::path& cache_d
                 model.settings);
   j["time_step"] = time_step_json(solver);
   j["steps_estimate"] = estimated_steps(scene, solver);
-  j["dt_in_contact_s"] = std::min(solver.dt(), solver.dt_in_flush_contact());
+  j["dt_in_contact_s"] = solver.dt_in_flush_contact();
   j["warnings"] = run_length_warnings(scene, solver);
   return j;
 }
@@ -70,10 +70,8 @@ MethodResult run(const Scene& scene, const RunContext& ctx) {
   GaugeResampler rows(scene.output.gauge_interval, scene.end_time);
   long sampled_step = -2;
   const auto sample = [&] {
-    solver.check_stability();
+    solver.check_stability(); // throws with the particle's story before a NaN reaches a row
     gauges.evaluate(solver.lattice(), solver.bond_forces(), values);
-    for (double v : values)
-      if (!std::isfinite(v)) solver.check_stability(); // throws with the particle's story
     rows.add(solver.time(), solver.dt(), values, sampled_step == solver.steps() - 1,
              [&](double t, const std::vector<double>& row) {
                csv.write_row(t, row);

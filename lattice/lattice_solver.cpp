@@ -54,7 +54,7 @@ double Solver::dt_in_flush_contact() const {
   if (!(settings_.contact && contact_.enabled())) return dt_;
   const TimeStepBound b =
       time_step_bound(bonded_bound_, contact_.flush_bound(), lattice_.particles.mass);
-  return settings_.dt_safety * b.dt_critical;
+  return std::min(dt_, settings_.dt_safety * b.dt_critical);
 }
 
 void Solver::update_time_step() {

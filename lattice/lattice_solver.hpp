@@ -68,8 +68,8 @@ public:
   double dt() const { return dt_; }
   double dt_initial() const { return dt_initial_; }
   const TimeStepBound& bound() const { return bound_; }
-  /// The step the bound allows when every surface particle is in contact (SurfaceContact::
-  /// flush_bound); dt() itself is lowered to what the active candidates need as they come.
+  /// The step once every surface particle is in contact (SurfaceContact::flush_bound), never
+  /// above dt(); dt() itself is lowered to what the active candidates need as they come.
   double dt_in_flush_contact() const;
   double first_contact_time() const { return first_contact_; } // < 0 before any contact
   std::size_t active_contacts() const { return active_contacts_; }

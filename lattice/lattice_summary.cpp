@@ -32,7 +32,7 @@ nlohmann::json describe_model(const Scene& scene, const SceneModel& m, int threa
                    {"achieved", m.porosity.achieved},
                    {"eligible_particles", m.porosity.eligible},
                    {"removed", m.porosity.removed},
-                   {"mechanisms_removed", m.porosity.orphans},
+                   {"mechanisms_removed", m.porosity.mechanisms},
                    {"detached_removed", m.porosity.detached},
                    {"detached_clusters", m.porosity.clusters},
                    {"seed", scene.lattice.seed},

@@ -126,20 +126,19 @@ PorosityReport remove_random_particles(Lattice& L, double porosity, long seed,
     for (std::size_t k = 0; k < count; ++k)
       keep[eligible[k]] = 0;
     r.removed = count;
-    r.orphans = remove_mechanisms(L, porous_body, keep);
+    r.mechanisms = remove_mechanisms(L, porous_body, keep);
     r.detached = remove_detached_clusters(L, keep, r.clusters);
     // (Removing a detached cluster takes whole neighbourhoods and leaves no new mechanism.)
-    const std::size_t total = r.removed + r.orphans + r.detached;
-    if (total == target || (total > target && count == 0)) break;
-    const std::size_t extra = total > target ? total - target : 0;
+    const std::size_t total = r.removed + r.mechanisms + r.detached;
+    // Draw as many fewer (or more) as the total missed the target by.
     const std::size_t next =
-        total > target ? count - std::min(count, extra) : count + (target - total);
+        total > target ? count - std::min(count, total - target) : count + (target - total);
     if (next == count) break;
     count = next;
   }
   keep_particles(L, keep);
   r.achieved =
-      static_cast<double>(r.removed + r.orphans + r.detached) / static_cast<double>(r.eligible);
+      static_cast<double>(r.removed + r.mechanisms + r.detached) / static_cast<double>(r.eligible);
   return r;
 }
 

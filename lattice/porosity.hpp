@@ -19,11 +19,11 @@ namespace sb::lattice {
 struct PorosityReport {
   double requested = 0;
   double achieved = 0;
-  std::size_t eligible = 0; // particles of the porous bodies before removal
-  std::size_t removed = 0;  // drawn at random
-  std::size_t orphans = 0;  // mechanisms: too few bonds, or bonds not spanning 3D
-  std::size_t detached = 0; // in clusters cut off from their body
-  std::size_t clusters = 0; // how many such clusters
+  std::size_t eligible = 0;   // particles of the porous bodies before removal
+  std::size_t removed = 0;    // drawn at random
+  std::size_t mechanisms = 0; // too few bonds, or bonds not spanning 3D
+  std::size_t detached = 0;   // in clusters cut off from their body
+  std::size_t clusters = 0;   // how many such clusters
 };
 
 /// A particle needs this many bonds ...

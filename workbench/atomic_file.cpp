@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <fmt/format.h>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <system_error>
 
@@ -49,6 +50,13 @@ void write_file_atomically(const std::filesystem::path& file,
 
 void write_file_atomically(const std::filesystem::path& file, const std::string& text) {
   write_file_atomically(file, [&](std::ostream& out) { out << text; });
+}
+
+std::string read_file_text(const std::filesystem::path& file, const std::string& what) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in || std::filesystem::is_directory(file))
+    throw InputError(file.string() + ": " + what + " not found or not readable");
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 } // namespace sb

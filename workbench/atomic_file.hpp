@@ -23,4 +23,7 @@ void write_file_atomically(const std::filesystem::path& file,
 /// Writes `text` to `file` atomically. Throws InputError.
 void write_file_atomically(const std::filesystem::path& file, const std::string& text);
 
+/// The whole file as bytes. Throws InputError "<file>: <what> not found or not readable".
+std::string read_file_text(const std::filesystem::path& file, const std::string& what);
+
 } // namespace sb

@@ -2,6 +2,7 @@
 // constants, and convert the result into an sb::Mesh (SI units, compact node numbering).
 #include "workbench/geometry.hpp"
 
+#include "workbench/atomic_file.hpp"
 #include "workbench/error.hpp"
 #include "workbench/mesh_cache.hpp"
 #include "workbench/mesh_realization.hpp"
@@ -33,12 +34,7 @@ constexpr const char* kCacheFormat = "sbmesh-2";
 constexpr int kTriangle = 2, kQuadrangle = 3, kTetrahedron = 4, kHexahedron = 5;
 
 std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in || std::filesystem::is_directory(file))
-    throw InputError(file.string() + ": geometry file not found or not readable");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return read_file_text(file, "geometry file");
 }
 
 std::string number_text(double v) {

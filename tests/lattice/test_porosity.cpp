@@ -24,13 +24,13 @@ TEST(Porosity, RemovesTheRequestedFractionReproduciblyAndLeavesNoMechanism) {
   // Drawn + mechanisms + detached is the rounded fraction (the draw is cut back until it is);
   // the achieved porosity counts them all.
   const std::size_t target = static_cast<std::size_t>(std::llround(0.15 * full.particle_count()));
-  const std::size_t gone = ra.removed + ra.orphans + ra.detached;
+  const std::size_t gone = ra.removed + ra.mechanisms + ra.detached;
   EXPECT_EQ(a.particle_count(), full.particle_count() - gone);
   EXPECT_NEAR(double(gone), double(target), 2.0);
   EXPECT_NEAR(ra.achieved, double(gone) / full.particle_count(), 1e-15);
   EXPECT_LE(ra.removed, target);
   // Same seed, same lattice; another seed, another one.
-  EXPECT_EQ(rb.removed + rb.orphans + rb.detached, gone);
+  EXPECT_EQ(rb.removed + rb.mechanisms + rb.detached, gone);
   EXPECT_EQ(a.particles.mesh_node, b.particles.mesh_node);
   EXPECT_NE(a.particles.mesh_node, c.particles.mesh_node);
   // Every particle left is held in 3D: at least kMinBonds bonds whose directions span it (the

@@ -301,17 +301,15 @@ nlohmann::json run_methods(const Scene& s, const Options& o, const std::vector<s
       summary["methods"][name] = r.summary;
       if (records) records->push_back({name, r.gauges});
     }
+    // After SIGINT / SIGTERM the method that was going stopped at the end of a step with its
+    // gauges and summary; the methods after it do not start.
+    summary["interrupted"] = interrupt_requested();
     write_text(o.out / "summary.json", summary.dump(2) + "\n");
     if (interrupt_requested()) {
-      // The run that was going stopped at the end of a step with its gauges and summary; the
-      // methods after it do not start.
-      summary["interrupted"] = true;
-      write_text(o.out / "summary.json", summary.dump(2) + "\n");
       throw Interrupted(fmt::format("{} stopped at the end of a step; what it had is in {}", name,
                                     o.out.string()));
     }
   }
-  summary["interrupted"] = false;
   if (!s.experiment_gauges.empty()) {
     const GaugeRecord exp = read_gauge_csv(s.experiment_gauges);
     summary["methods"]["experiment"] = gauge_figures(s, exp);

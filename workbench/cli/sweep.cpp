@@ -1,5 +1,6 @@
 // `shockbench sweep CASE --vary KEY=V1,V2 [--vary ...] --out DIR`: the grid, one table, and the
 // studies the grid serves (Hugoniot, resolution, porosity).
+#include "workbench/atomic_file.hpp"
 #include "workbench/case_file.hpp"
 #include "workbench/cli/commands.hpp"
 #include "workbench/cli/methods.hpp"
@@ -11,8 +12,6 @@
 #include "workbench/sweep_report.hpp"
 
 #include <fmt/format.h>
-#include <fstream>
-#include <iterator>
 
 namespace sb::cli {
 namespace fs = std::filesystem;
@@ -89,17 +88,11 @@ std::string csv_of(const std::vector<nlohmann::json>& rows) {
   return s;
 }
 
-std::string file_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-    throw InputError(fmt::format("{}: cannot read (it is an input of the sweep)", file.string()));
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 // The build that runs the sweep's children: this executable, byte for byte. A rebuilt shockbench
 // (another commit, another compiler flag) never reuses a run of the old one.
 const std::string& build_fingerprint() {
-  static const std::string id = fnv1a_hex(file_text(fs::read_symlink("/proc/self/exe")));
+  static const std::string id =
+      fnv1a_hex(read_file_text(fs::read_symlink("/proc/self/exe"), "executable"));
   return id;
 }
 
@@ -111,7 +104,7 @@ std::string reuse_key(const Scene& s, const std::string& method, long realizatio
                     "\nrealizations=" + std::to_string(realizations) +
                     "\nbuild=" + build_fingerprint() + "\n";
   for (const auto& f : s.input_files)
-    key += f.string() + "\n" + file_text(f) + "\n";
+    key += f.string() + "\n" + read_file_text(f, "input of the scene") + "\n";
   return fnv1a_hex(key);
 }
 
