@@ -31,6 +31,7 @@ namespace sb::continuum {
 namespace {
 
 constexpr unsigned long kInterruptCheckInterval = 20; // steps between looks at SIGINT / SIGTERM
+constexpr double kLanczosMargin = 0.95; // dt <= this x 2/omega_max (Lanczos: omega from below)
 
 template <int degree> class ExplicitSolver final : public Solver {
 public:
@@ -55,6 +56,7 @@ public:
   MaterialModel& model() override { return model_; }
   void initialize_vector(Vector& v) const override { op_.initialize_dof_vector(v); }
   double dt() const override { return dt_; }
+  double stable_dt() const override { return stable_dt_; }
   const std::vector<EnergyRow>& energy_history() const override { return energy_; }
   std::size_t memory_bytes() const override {
     return op_.matrix_free().memory_consumption() + model_.state_bytes();
@@ -88,7 +90,7 @@ private:
   bool has_contact_ = false;
   GaugeSet gauges_;
   Vector u_, v_, r_, mass_, inv_mass_, scratch_;
-  double dt_ = 0, stable_dt_ = 0, h_min_ = 0, c_max_ = 0, viscous_work_ = 0;
+  double dt_ = 0, dt_cell_ = 0, stable_dt_ = 0, h_min_ = 0, c_max_ = 0, viscous_work_ = 0;
   double contact_dissipated_ = 0; // -(work of the contact forces), through step n
   double contact_pending_ = 0;    // the part of it that belongs to the interval after t_n
   double setup_seconds_ = 0;
@@ -178,7 +180,7 @@ template <int degree> void ExplicitSolver<degree>::choose_time_step() {
   ratio = dealii::Utilities::MPI::min(ratio, comm_);
   h_min_ = dealii::Utilities::MPI::min(h, comm_) * degree;
   c_max_ = dealii::Utilities::MPI::max(c, comm_);
-  dt_ = scene_.continuum.cfl * ratio;
+  dt_cell_ = ratio;
 }
 
 template <int degree> double ExplicitSolver<degree>::estimate_omega_max() {
@@ -232,14 +234,20 @@ template <int degree> void ExplicitSolver<degree>::setup(const sb::Mesh& mesh) {
   has_contact_ = flyer_body_ >= 0 && body_names_.size() > 1;
   if (has_contact_)
     contact_.build(nodes_, mapping_, dof_handler_, flyer_body_, mass_, h_min_, comm_);
+  // The step is cfl times the smaller of two estimates of the critical step: the cells' h/c
+  // (what LS-DYNA's TSSFAC scales) and the assembled system's 2/omega_max. On degree-1 meshes
+  // h/c is the smaller one; for degree 2 the node spacing h/2 over c overestimates the critical
+  // step (the lumped Q2 mass puts little mass on the vertices), and 2/omega_max decides.
   const double omega = estimate_omega_max();
   stable_dt_ = omega > 0 ? 2.0 / omega : std::numeric_limits<double>::infinity();
-  if (dt_ > 0.95 * stable_dt_)
+  dt_ = scene_.continuum.cfl * std::min(dt_cell_, stable_dt_);
+  // Lanczos approaches omega_max from below: 5 % of margin for what it has not found yet.
+  if (dt_ > kLanczosMargin * stable_dt_)
     throw sb::InputError(fmt::format(
-        "continuum.cfl = {}: dt = {:.4g} s is above the stable limit (0.95 x 2/omega_max = "
-        "{:.4g} s, omega_max by Lanczos); use continuum.cfl <= {:.3g}",
-        scene_.continuum.cfl, dt_, 0.95 * stable_dt_,
-        scene_.continuum.cfl * 0.95 * stable_dt_ / dt_));
+        "continuum.cfl = {}: dt = {:.4g} s is above the stable limit ({} x 2/omega_max = "
+        "{:.4g} s, omega_max by Lanczos); use continuum.cfl <= {}",
+        scene_.continuum.cfl, dt_, kLanczosMargin, kLanczosMargin * stable_dt_,
+        std::floor(1e3 * kLanczosMargin * stable_dt_ / std::min(dt_cell_, stable_dt_)) / 1e3));
   gauges_.build(
       mapping_, dof_handler_, scene_.gauges,
       [this](unsigned int body) { return model_.density(body) * model_.wave_speed(body); }, comm_);
@@ -248,12 +256,12 @@ template <int degree> void ExplicitSolver<degree>::setup(const sb::Mesh& mesh) {
   setup_seconds_ = seconds_since(t0);
   if (opt_.progress && rank_ == 0)
     std::fprintf(stderr,
-                 "continuum: %u cells, %llu DoFs, degree %d; dt = %.4g s = cfl %.3g x min(h/c) "
-                 "(stable limit 2/omega_max = %.4g s); %zu contact pairs, %zu roller nodes; "
+                 "continuum: %u cells, %llu DoFs, degree %d; dt = %.4g s = cfl %.3g x min(h/c "
+                 "= %.4g s, 2/omega_max = %.4g s); %zu contact pairs, %zu roller nodes; "
                  "%u thread(s), %u rank(s)\n",
                  tria_->n_global_active_cells(),
                  static_cast<unsigned long long>(dof_handler_.n_dofs()), degree, dt_,
-                 scene_.continuum.cfl, stable_dt_, has_contact_ ? contact_.n_pairs() : 0,
+                 scene_.continuum.cfl, dt_cell_, stable_dt_, has_contact_ ? contact_.n_pairs() : 0,
                  rollers_.n_nodes(), dealii::MultithreadInfo::n_threads(),
                  dealii::Utilities::MPI::n_mpi_processes(comm_));
 }

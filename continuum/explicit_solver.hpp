@@ -5,12 +5,13 @@
 // Central difference (leapfrog) with the diagonal Gauss-Lobatto mass M:
 //   r_n = f_contact(u_n) - f_int(u_n, v_{n-1/2}),  a_n = M^-1 r_n (rollers projected out),
 //   v_{n+1/2} = v_{n-1/2} + dt a_n   (dt/2 on the first step),   u_{n+1} = u_n + dt v_{n+1/2}.
-// dt = cfl * min_cells(h / c), h = V_cell / A_max_face / degree (the cell's thickness across its
-// largest face, per node spacing), c the law's elastic wave speed; the default cfl 0.9 is
-// LS-DYNA's (TSSFAC, same h) and gives 0.77 x the stable limit on the headline mesh.
-// The stable limit 2 / omega_max of M^-1 K (K: the elastic operator, by Lanczos through the force
-// routine itself, omega_max.hpp; the kinematic contact adds no stiffness) is checked at setup: a
-// cfl beyond it is refused, with the largest one that is stable.
+// dt = cfl * min(min_cells(h / c), 2 / omega_max): h = V_cell / A_max_face / degree (the cell's
+// thickness across its largest face, per node spacing), c the law's elastic wave speed, omega_max
+// the highest frequency of M^-1 K (K: the elastic operator, by Lanczos through the force routine
+// itself, omega_max.hpp; the kinematic contact adds no stiffness). On degree-1 meshes h/c is the
+// smaller (the default cfl 0.9, LS-DYNA's TSSFAC with the same h, gives 0.77 x the stable limit on
+// the headline mesh); for degree 2, and a single free cell, 2/omega_max is. A cfl that puts dt
+// above 0.95 x 2/omega_max is refused at setup, with the largest one that is accepted.
 #pragma once
 
 #include "continuum/contact.hpp"
@@ -69,6 +70,7 @@ public:
   virtual MaterialModel& model() = 0;
   virtual void initialize_vector(Vector& v) const = 0;
   virtual double dt() const = 0;
+  virtual double stable_dt() const = 0; // 2 / omega_max (Lanczos), s
   virtual const std::vector<EnergyRow>& energy_history() const = 0;
   virtual std::size_t memory_bytes() const = 0; // matrix-free operator data + law states
 };

@@ -95,13 +95,13 @@ const Schema& case_schema() {
     positive(
         s.declare("continuum.mesh_size", T::number, dim::length, "hex mesh size h", "\"1 mm\""));
     between(s.declare("continuum.degree", T::integer, dim::none, "FE_Q degree", "1"), 1, 2);
-    between(
-        s.declare("continuum.cfl", T::number, dim::none,
-                  "dt = cfl x min(h/c), h = V/A_max/degree; 0.9 (LS-DYNA's TSSFAC) is stable on "
-                  "the shipped degree-1 meshes, degree 2 or a single free cell need ~0.65 "
-                  "(setup stops above the stable limit and says the largest stable cfl)",
-                  "0.9"),
-        1e-3, 1.0);
+    between(s.declare(
+                "continuum.cfl", T::number, dim::none,
+                "dt = cfl x min(min over cells of h/c with h = V/A_max/degree, 2/omega_max of the "
+                "assembled system by Lanczos); 0.9 (LS-DYNA's TSSFAC) is stable for degree 1 "
+                "and 2 (setup stops above 0.95 x 2/omega_max and says the largest stable cfl)",
+                "0.9"),
+            1e-3, 1.0);
     s.declare("continuum.viscosity", T::boolean, dim::none, "artificial bulk viscosity on/off",
               "true");
     non_negative(s.declare("continuum.viscosity_linear", T::number, dim::none,

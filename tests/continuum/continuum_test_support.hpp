@@ -29,9 +29,6 @@ inline std::vector<std::string> narrow_bar(double width_mm, double mesh_mm, int 
                              "continuum.mesh_size=\"" + std::to_string(mesh_mm) + " mm\"",
                              "continuum.degree=" + std::to_string(degree),
                              "gauges.gauge1.radius=\"" + r, "gauges.gauge2.radius=\"" + r};
-  // Degree 2's highest mode is stiffer than h/c at h = V/A_max/2 says: the default cfl 0.9 is
-  // above its stable limit (cfl <= 0.69 on these bars; the setup says so and stops).
-  if (degree == 2) o.push_back("continuum.cfl=0.5");
   return o;
 }
 

@@ -195,6 +195,32 @@ TEST(BadInput, SceneErrorsNameWhatIsWrong) {
   }
 }
 
+// The default cfl runs at degree 1 and 2, and the largest cfl a refusal names is accepted.
+// References: dt / (2/omega_max) is the ratio the setup computes from its own Lanczos estimate;
+// at degree 2 the h/c estimate (node spacing h/2) is above 2/omega_max, so dt must be exactly
+// cfl x 2/omega_max (to round-off); at degree 1 h/c is the smaller and dt stays below 0.9 of it.
+TEST(TimeStep, DefaultCflIsStableAtBothDegreesAndTheSuggestedCflIsAccepted) {
+  for (int degree : {1, 2}) {
+    auto solver = testing::set_up(testing::confined_bar(testing::narrow_bar(6.0, 1.0, degree)));
+    const double ratio = solver->dt() / solver->stable_dt();
+    std::printf("degree %d, cfl 0.9: dt = %.4g ns = %.3f x 2/omega_max\n", degree,
+                solver->dt() * 1e9, ratio);
+    EXPECT_LE(ratio, 0.9 * (1 + 1e-12));
+    if (degree == 2) {
+      EXPECT_NEAR(ratio, 0.9, 1e-12);
+    }
+    auto o = testing::narrow_bar(6.0, 1.0, degree);
+    o.push_back("continuum.cfl=1.0");
+    const auto msg = input_error([&] { testing::set_up(testing::confined_bar(o)); });
+    const auto at = msg.find("use continuum.cfl <= ");
+    if (degree == 1 && at == std::string::npos) continue; // cfl 1 x h/c may be stable at degree 1
+    ASSERT_NE(at, std::string::npos) << msg;
+    const std::string suggested = msg.substr(at + 21);
+    o.back() = "continuum.cfl=" + suggested;
+    EXPECT_NO_THROW(testing::set_up(testing::confined_bar(o))) << "cfl " << suggested;
+  }
+}
+
 TEST(Instability, AnOvercompressedFlyerStopsTheRunAndSaysWhere) {
   auto o = testing::narrow_bar(1.0, 1.0);
   o.push_back("bodies.flyer.continuum_law=\"eos_j2\"");
