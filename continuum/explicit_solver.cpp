@@ -70,6 +70,7 @@ private:
   void set_initial_velocity();
   EnergyRow energy_row(unsigned long step, double time, const Vector& v_before) const;
   [[noreturn]] void report_instability(unsigned long step, double time) const;
+  double max_node_speed() const; // |v| of the fastest node whose DoFs this rank owns, m/s
 
   const sb::Scene scene_; // a copy: the solver may outlive the caller's scene
   SolverOptions opt_;
@@ -295,6 +296,19 @@ EnergyRow ExplicitSolver<degree>::energy_row(unsigned long step, double time,
   return row;
 }
 
+template <int degree> double ExplicitSolver<degree>::max_node_speed() const {
+  const auto& owned = v_.locally_owned_elements();
+  double v2 = 0;
+  for (const auto& node : nodes_.nodes()) {
+    if (!owned.is_element(node.dofs[0])) continue; // a node's components share one owner
+    double s = 0;
+    for (const auto dof : node.dofs)
+      s += v_(dof) * v_(dof);
+    v2 = std::max(v2, s);
+  }
+  return std::sqrt(v2);
+}
+
 template <int degree>
 void ExplicitSolver<degree>::report_instability(unsigned long step, double time) const {
   std::array<double, 4> worst{-1, 0, 0, 0};
@@ -379,6 +393,7 @@ template <int degree> sb::MethodResult ExplicitSolver<degree>::run() {
   unsigned long snaps = 0;
   sb::GaugeResampler rows(interval, end);
   bool sampled_last_step = false;
+  double max_speed = 0; // fastest node at the gauge rows' steps, m/s
   Vector v_before(v_);
   energy_.clear();
   viscous_work_ = 0;
@@ -425,6 +440,7 @@ template <int degree> sb::MethodResult ExplicitSolver<degree>::run() {
       energy_.back().closed_pairs = contact_work.closed;
     }
     if (gauge_step) {
+      max_speed = std::max(max_speed, max_node_speed());
       const std::vector<double> values =
           gauges_.read(model_.recorded_stress(), model_.record_slots(), v_before, v_);
       rows.add(t, dt, values, sampled_last_step, [&](double tr, const std::vector<double>& row) {
@@ -451,6 +467,7 @@ template <int degree> sb::MethodResult ExplicitSolver<degree>::run() {
   s["dt_stable_s"] = stable_dt_;
   s["cfl"] = scene_.continuum.cfl;
   s["steps"] = steps_done_;
+  s["max_speed_m_s"] = dealii::Utilities::MPI::max(max_speed, comm_);
   s["interrupted"] = steps_done_ < n_steps;
   s["wall_time_s"] = seconds_since(t0) + setup_seconds_;
   s["setup_time_s"] = setup_seconds_;

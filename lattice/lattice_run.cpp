@@ -69,8 +69,10 @@ MethodResult run(const Scene& scene, const RunContext& ctx) {
   // Rows at multiples of output.gauge_interval, interpolated between the steps around them.
   GaugeResampler rows(scene.output.gauge_interval, scene.end_time);
   long sampled_step = -2;
+  double max_speed = 0; // largest particle speed at the gauge rows' steps
   const auto sample = [&] {
-    solver.check_stability(); // throws with the particle's story before a NaN reaches a row
+    // Throws with the particle's story before a NaN reaches a row.
+    max_speed = std::max(max_speed, solver.check_stability());
     gauges.evaluate(solver.lattice(), solver.bond_forces(), values);
     rows.add(solver.time(), solver.dt(), values, sampled_step == solver.steps() - 1,
              [&](double t, const std::vector<double>& row) {
@@ -120,6 +122,7 @@ MethodResult run(const Scene& scene, const RunContext& ctx) {
   summary["interrupted"] = interrupted;
   summary["threads"] = threads;
   summary["steps"] = solver.steps();
+  summary["max_speed_m_s"] = max_speed;
   summary["end_time_s"] = solver.time();
   summary["dt_s"] = solver.dt();
   summary["time_step"] = time_step_json(solver);

@@ -223,7 +223,7 @@ EnergyBalance Solver::energy() const {
   return e;
 }
 
-void Solver::check_stability() const {
+double Solver::check_stability() const {
   sync();
   const std::size_t n = lattice_.particle_count();
   const double limit = settings_.velocity_limit;
@@ -242,7 +242,7 @@ void Solver::check_stability() const {
     }
   }
   worst_v = std::sqrt(worst_v);
-  if (finite && (limit <= 0 || worst_v <= limit)) return;
+  if (finite && (limit <= 0 || worst_v <= limit)) return worst_v;
   double x[3];
   for (int a = 0; a < 3; ++a)
     x[a] = lattice_.particles.position[3 * worst + a] + u_[3 * worst + a];

@@ -94,8 +94,9 @@ public:
   /// Memory of the integrator state this solver allocated (vectors' capacity), bytes; the
   /// lattice's own arrays are lattice()'s (law history and contact not counted).
   std::size_t state_bytes() const;
-  /// Throws RunError if any velocity or force is non-finite or |v| > velocity_limit.
-  void check_stability() const;
+  /// Throws RunError if any velocity or force is non-finite or |v| > velocity_limit; returns the
+  /// largest particle speed |v(n-1/2)|, m/s.
+  double check_stability() const;
 
   static constexpr long check_interval = 50;
 

@@ -75,6 +75,7 @@ Scene read_case(const fs::path& case_file, const std::vector<std::string>& overr
     } catch (const InputError& e) {
       throw InputError(fmt::format("{}: key '{}elastic_set': {}", label, p, e.what()));
     }
+    if (t.has(p + "nu")) b.elastic.nu = t.number(p + "nu");
     b.lattice_law = t.string(p + "lattice_law");
     b.continuum_law = t.string(p + "continuum_law");
     overlay_lattice_raw(t, p + "lattice.", b.material.lattice);

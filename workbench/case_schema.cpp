@@ -20,6 +20,9 @@ const Schema& case_schema() {
               "material card name (a file <name>.toml in materials.dir)");
     s.declare("bodies.*.elastic_set", T::string, dim::none,
               "elastic set of the card (default: the card's default_elastic_set)", "\"default\"");
+    between(s.declare("bodies.*.nu", T::number, dim::none,
+                      "override of the elastic set's Poisson's ratio (E stays the set's)"),
+            0.0, 0.499);
     s.declare("bodies.*.lattice_law", T::string, dim::none, "DLSM constitutive law", "\"elastic\"")
         .choices = {"elastic", "brittle", "hydro", "hydro_rate"};
     s.declare("bodies.*.continuum_law", T::string, dim::none, "continuum constitutive law",

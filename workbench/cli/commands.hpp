@@ -28,5 +28,6 @@ int analytic(const Options& o);
 int run(const Options& o);
 int compare(const Options& o);
 int sweep(const Options& o, std::vector<std::string> vary, int parallel);
+int stability(const Options& o, bool full, int parallel);
 
 } // namespace sb::cli

@@ -5,6 +5,7 @@
 //   shockbench run CASE --method lattice|continuum|all --out DIR
 //   shockbench compare CASE --out DIR  exact + all methods, differences, report.html
 //   shockbench sweep CASE --vary KEY=V1,V2 --out DIR [--jobs N]
+//   shockbench stability CASE --out DIR [--full] [--jobs N]  the stability map of both methods
 //   shockbench keys              every case key with type, default and meaning
 #include "workbench/case_file.hpp"
 #include "workbench/case_schema.hpp"
@@ -80,6 +81,13 @@ int main(int argc, char** argv) {
       ->add_option("--realizations", o.realizations,
                    "lattice: each point an ensemble of N realizations (mean, sd, 95 % CI)")
       ->check(positive_count);
+  bool full = false;
+  auto* stability = app.add_subcommand(
+      "stability", "run each method over a grid of settings; stability.csv, maps, report");
+  add_case(stability);
+  stability->add_option("--out", o.out, "output folder")->required();
+  stability->add_flag("--full", full, "the whole grid (default: 2-3 values per axis)");
+  stability->add_option("--jobs", jobs, "runs at a time")->check(positive_count);
   app.add_subcommand("keys", "list every case key");
 
   try {
@@ -118,13 +126,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    if (!o.out.empty() && (*run || *compare || *sweep || *analytic)) cli::prepare_out_dir(o.out);
+    if (!o.out.empty() && (*run || *compare || *sweep || *stability || *analytic))
+      cli::prepare_out_dir(o.out);
     if (*check) return cli::check(o);
     if (*mesh) return cli::mesh(o);
     if (*analytic) return cli::analytic(o);
     if (*run) return cli::run(o);
     if (*compare) return cli::compare(o);
     if (*sweep) return cli::sweep(o, vary, jobs);
+    if (*stability) return cli::stability(o, full, jobs);
     std::fputs(case_schema().describe().c_str(), stdout);
     return 0;
   } catch (const InputError& e) {

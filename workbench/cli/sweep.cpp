@@ -88,26 +88,6 @@ std::string csv_of(const std::vector<nlohmann::json>& rows) {
   return s;
 }
 
-// The build that runs the sweep's children: this executable, byte for byte. A rebuilt shockbench
-// (another commit, another compiler flag) never reuses a run of the old one.
-const std::string& build_fingerprint() {
-  static const std::string id =
-      fnv1a_hex(read_file_text(fs::read_symlink("/proc/self/exe"), "executable"));
-  return id;
-}
-
-// What a finished run depends on: the resolved scene, the text of every file it was read from
-// (case, .geo, cards, experiment: an edited card changes the key even when the case does not),
-// the method, the ensemble size and the build.
-std::string reuse_key(const Scene& s, const std::string& method, long realizations) {
-  std::string key = s.resolved_toml + "\nmethod=" + method +
-                    "\nrealizations=" + std::to_string(realizations) +
-                    "\nbuild=" + build_fingerprint() + "\n";
-  for (const auto& f : s.input_files)
-    key += f.string() + "\n" + read_file_text(f, "input of the scene") + "\n";
-  return fnv1a_hex(key);
-}
-
 } // namespace
 
 int sweep(const Options& o, std::vector<std::string> vary, int parallel) {

@@ -1,8 +1,10 @@
 #include "workbench/cli/sweep_runner.hpp"
 
+#include "workbench/atomic_file.hpp"
 #include "workbench/error.hpp"
 #include "workbench/gauge_record.hpp"
 #include "workbench/interrupt.hpp"
+#include "workbench/mesh_cache.hpp"
 
 #include <cerrno>
 #include <chrono>
@@ -10,6 +12,7 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -81,6 +84,45 @@ pid_t spawn(const SweepJob& job, const fs::path& case_file, const fs::path& cach
   return pid;
 }
 
+// The build that runs the sweep's children: this executable, byte for byte. A rebuilt shockbench
+// (another commit, another compiler flag) never reuses a run of the old one.
+const std::string& build_fingerprint() {
+  static const std::string id =
+      fnv1a_hex(read_file_text(fs::read_symlink("/proc/self/exe"), "executable"));
+  return id;
+}
+
+// The resolved scene without its "[default]" marks: a key set to its default value on the
+// command line is the same scene as the key left out.
+std::string resolved_values(const std::string& resolved_toml) {
+  static const std::string mark = " [default]";
+  std::string out, line;
+  std::istringstream in(resolved_toml);
+  while (std::getline(in, line)) {
+    if (line.size() >= mark.size() &&
+        line.compare(line.size() - mark.size(), mark.size(), mark) == 0)
+      line.resize(line.size() - mark.size());
+    out += line + "\n";
+  }
+  return out;
+}
+
+} // namespace
+
+// What a finished run depends on: the resolved scene, the text of every file it was read from
+// (case, .geo, cards, experiment: an edited card changes the key even when the case does not),
+// the method, the ensemble size and the build.
+std::string reuse_key(const Scene& s, const std::string& method, long realizations) {
+  std::string key = resolved_values(s.resolved_toml) + "\nmethod=" + method +
+                    "\nrealizations=" + std::to_string(realizations) +
+                    "\nbuild=" + build_fingerprint() + "\n";
+  for (const auto& f : s.input_files)
+    key += f.string() + "\n" + read_file_text(f, "input of the scene") + "\n";
+  return fnv1a_hex(key);
+}
+
+namespace {
+
 nlohmann::json read_json(const fs::path& p) {
   std::ifstream in(p);
   return nlohmann::json::parse(in);
@@ -90,7 +132,7 @@ nlohmann::json read_json(const fs::path& p) {
 
 std::vector<nlohmann::json> run_sweep_jobs(const std::vector<SweepJob>& jobs,
                                            const fs::path& case_file, const fs::path& cache_dir,
-                                           int parallel) {
+                                           int parallel, bool failures_are_results) {
   const auto t0 = std::chrono::steady_clock::now();
   std::map<pid_t, size_t> running;
   size_t next = 0, finished = 0;
@@ -108,11 +150,13 @@ std::vector<nlohmann::json> run_sweep_jobs(const std::vector<SweepJob>& jobs,
     while (next < jobs.size() && static_cast<int>(running.size()) < parallel) {
       const SweepJob& job = jobs[next];
       fs::create_directories(job.dir);
-      if (fs::exists(job.dir / "done") && fs::exists(job.dir / "summary.json")) {
+      if (fs::exists(job.dir / "done") &&
+          (fs::exists(job.dir / "summary.json") || fs::exists(job.dir / "exit.json"))) {
         report(next++, "reused");
         continue;
       }
       fs::remove(job.dir / "done");
+      fs::remove(job.dir / "exit.json");
       running[spawn(job, case_file, cache_dir)] = next++;
     }
     if (running.empty()) break;
@@ -141,7 +185,15 @@ std::vector<nlohmann::json> run_sweep_jobs(const std::vector<SweepJob>& jobs,
     const size_t i = running.at(pid);
     running.erase(pid);
     const SweepJob& job = jobs[i];
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    const int exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    if (exit_code != 0 && failures_are_results) {
+      write_file_atomically(job.dir / "exit.json",
+                            nlohmann::json{{"exit_code", exit_code}}.dump() + "\n");
+      write_file_atomically(job.dir / "done", "exit " + std::to_string(exit_code) + "\n");
+      report(i, exit_code == 3 ? "stopped" : "failed");
+      continue;
+    }
+    if (exit_code != 0) {
       for (const auto& [p, k] : running)
         kill(p, SIGTERM);
       throw RunError(fmt::format("sweep: run in {} failed (see {})", job.dir.string(),
@@ -155,10 +207,15 @@ std::vector<nlohmann::json> run_sweep_jobs(const std::vector<SweepJob>& jobs,
   }
   std::vector<nlohmann::json> out;
   for (const auto& job : jobs) {
+    if (fs::exists(job.dir / "exit.json")) {
+      out.push_back(read_json(job.dir / "exit.json"));
+      continue;
+    }
     nlohmann::json s = read_json(job.dir / "summary.json");
     nlohmann::json m = s["methods"][job.method];
     if (fs::exists(job.dir / "resources.json"))
       m["max_rss_MiB"] = read_json(job.dir / "resources.json")["max_rss_MiB"];
+    m["exit_code"] = 0;
     out.push_back(m);
   }
   return out;

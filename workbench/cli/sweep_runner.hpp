@@ -3,6 +3,8 @@
 // run leaves <run>/done, so an interrupted sweep keeps what it finished and resumes.
 #pragma once
 
+#include "workbench/scene.hpp"
+
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -25,10 +27,17 @@ std::pair<std::string, std::vector<std::string>> parse_vary(const std::string& v
 /// The keys of a (possibly linked, '+'-joined) sweep axis.
 std::vector<std::string> linked_keys(const std::string& key);
 
+/// What a finished run depends on, as a hash: the resolved scene, the text of every file it was
+/// read from (case, .geo, cards, experiment), the method, the ensemble size and the executable.
+std::string reuse_key(const Scene& scene, const std::string& method, long realizations);
+
 /// Runs (or reuses) every job; returns each job's summary.json (method section) with
-/// "max_rss_MiB" added.
+/// "max_rss_MiB" and "exit_code" (0) added. A run that exits non-zero stops the sweep (its other
+/// runs are ended), unless `failures_are_results`: then it is kept, and its entry is
+/// {"exit_code": c} (128 + the signal for a run killed by one).
 std::vector<nlohmann::json> run_sweep_jobs(const std::vector<SweepJob>& jobs,
                                            const std::filesystem::path& case_file,
-                                           const std::filesystem::path& cache_dir, int parallel);
+                                           const std::filesystem::path& cache_dir, int parallel,
+                                           bool failures_are_results = false);
 
 } // namespace sb::cli
