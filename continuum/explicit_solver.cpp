@@ -43,7 +43,7 @@ public:
   void setup(const sb::Mesh& mesh) override;
   /// r = f_contact - f_int(u, v) (contact from u, v, opt.dt, opt.velocity_step); returns the
   /// work of the contact forces over the step.
-  NodePairContact::Work apply(const Vector& u, const Vector& v, Vector& r, const ForceOptions& opt);
+  SurfaceContact::Work apply(const Vector& u, const Vector& v, Vector& r, const ForceOptions& opt);
   void internal_force(const Vector& u, const Vector& v, Vector& f,
                       const ForceOptions& opt) override {
     op_.apply(u, v, f, opt);
@@ -87,7 +87,7 @@ private:
   InternalForceOperator<degree> op_;
   NodeTable nodes_;
   RollerConstraints rollers_;
-  NodePairContact contact_;
+  SurfaceContact contact_;
   bool has_contact_ = false;
   GaugeSet gauges_;
   Vector u_, v_, r_, mass_, inv_mass_, scratch_;
@@ -256,20 +256,21 @@ template <int degree> void ExplicitSolver<degree>::setup(const sb::Mesh& mesh) {
   u_ = 0;
   setup_seconds_ = seconds_since(t0);
   if (opt_.progress && rank_ == 0)
-    std::fprintf(stderr,
-                 "continuum: %u cells, %llu DoFs, degree %d; dt = %.4g s = cfl %.3g x min(h/c "
-                 "= %.4g s, 2/omega_max = %.4g s); %zu contact pairs, %zu roller nodes; "
-                 "%u thread(s), %u rank(s)\n",
-                 tria_->n_global_active_cells(),
-                 static_cast<unsigned long long>(dof_handler_.n_dofs()), degree, dt_,
-                 scene_.continuum.cfl, dt_cell_, stable_dt_, has_contact_ ? contact_.n_pairs() : 0,
-                 rollers_.n_nodes(), dealii::MultithreadInfo::n_threads(),
-                 dealii::Utilities::MPI::n_mpi_processes(comm_));
+    std::fprintf(
+        stderr,
+        "continuum: %u cells, %llu DoFs, degree %d; dt = %.4g s = cfl %.3g x min(h/c "
+        "= %.4g s, 2/omega_max = %.4g s); %zu contact constraints (up to %zu target nodes "
+        "each, %zu flyer nodes free), %zu roller nodes; %u thread(s), %u rank(s)\n",
+        tria_->n_global_active_cells(), static_cast<unsigned long long>(dof_handler_.n_dofs()),
+        degree, dt_, scene_.continuum.cfl, dt_cell_, stable_dt_,
+        has_contact_ ? contact_.n_pairs() : 0, has_contact_ ? contact_.max_target_nodes() : 0,
+        has_contact_ ? contact_.n_free_flyer_nodes() : 0, rollers_.n_nodes(),
+        dealii::MultithreadInfo::n_threads(), dealii::Utilities::MPI::n_mpi_processes(comm_));
 }
 
 template <int degree>
-NodePairContact::Work ExplicitSolver<degree>::apply(const Vector& u, const Vector& v, Vector& r,
-                                                    const ForceOptions& opt) {
+SurfaceContact::Work ExplicitSolver<degree>::apply(const Vector& u, const Vector& v, Vector& r,
+                                                   const ForceOptions& opt) {
   op_.apply(u, v, r, opt);
   r *= -1.0;
   if (!has_contact_) return {};
@@ -419,7 +420,7 @@ template <int degree> sb::MethodResult ExplicitSolver<degree>::run() {
     fo.record_stress = gauge_step || snap_step;
     fo.velocity_step = n == 0 ? 0.5 * dt : dt;
     fo.rate_from_history = n > 0; // step 0 stores tr eps(u_0) for it
-    const NodePairContact::Work contact_work = apply(u_, v_, r_, fo);
+    const SurfaceContact::Work contact_work = apply(u_, v_, r_, fo);
     const double q_power = dealii::Utilities::MPI::sum(op_.viscous_power(), comm_);
 
     if (snap_step) output_results(snaps++, t);
@@ -474,7 +475,10 @@ template <int degree> sb::MethodResult ExplicitSolver<degree>::run() {
   s["mpi_ranks"] = dealii::Utilities::MPI::n_mpi_processes(comm_);
   s["threads"] = opt_.threads;
   s["contact_pairs"] = has_contact_ ? contact_.n_pairs() : 0;
-  s["contact"] = "kinematic node pairs (forward-increment Lagrange multiplier)";
+  s["contact"] = "kinematic node-to-surface (forward-increment Lagrange multipliers, projected "
+                 "Gauss-Seidel)";
+  s["contact_free_flyer_nodes"] = has_contact_ ? contact_.n_free_flyer_nodes() : 0;
+  s["contact_max_target_nodes"] = has_contact_ ? contact_.max_target_nodes() : 0;
   s["contact_reduced_mass_kg"] = has_contact_ ? contact_.reduced_mass() : 0.0;
   s["viscosity"] = model_.viscosity().on;
   s["energy"] = {{"initial_j", initial},

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
@@ -307,9 +308,9 @@ TEST(HostileInput, ThreadCountIsClampedToTheCores) {
   EXPECT_NE(r.out.find("note: --threads 100000 is more than the"), std::string::npos) << r.out;
 }
 
-// The continuum's node-pair contact pairs the two separately meshed impact faces at every mesh
-// size of the reduced headline (it used to refuse h = 0.8 and 0.6 mm over 5e-10 m of gmsh
-// round-off): each run closes pairs on every flyer front node and carries the impact.
+// The continuum's contact ties the two separately meshed impact faces at every mesh size of the
+// reduced headline (it used to refuse h = 0.8 and 0.6 mm over 5e-10 m of gmsh round-off): each
+// run has a constraint on every flyer front node and carries the impact.
 TEST(HostileInput, ContinuumContactAtEveryMeshSize) {
   for (const char* h : {"2", "1.5", "1", "0.8", "0.6"}) {
     const fs::path out = fresh_dir(std::string("continuum-h") + h);
@@ -321,7 +322,49 @@ TEST(HostileInput, ContinuumContactAtEveryMeshSize) {
     ASSERT_EQ(r.code, 0) << h << "\n" << r.out;
     const auto s = read_json(out / "summary.json")["methods"]["continuum"];
     EXPECT_GT(s["contact_pairs"].get<long>(), 0) << h;
+    EXPECT_EQ(s["contact_free_flyer_nodes"].get<long>(), 0) << h;
     // Gauge 1 (2 mm deep) has seen the wave by 3.6 us (contact at 3.0 us, ~0.5 us transit).
     EXPECT_GT(s["gauges"]["gauge1"]["peak_Pa"].get<double>(), 1e8) << h;
   }
+}
+
+// A flyer of 3/4 the specimen's diameter: its front nodes meet the specimen's face between the
+// face's nodes (non-matching meshes), and the node-to-surface contact ties each to its point of
+// the face. Reference: the same scene with the full-diameter flyer, whose meshes match node for
+// node. Gauge 1 (radius 5 mm, 2 mm deep) lies inside the narrow flyer's footprint (radius 9 mm) and
+// sees its peak 0.5 us after impact, before the release from the flyer's edge (4 mm away at
+// ~4 km/s, ~1 us) arrives: the two peaks agree within 2 % (the meshes' difference; measured 0.7 %)
+// and arrive within one step. Elastic bodies: the energy balance, contact losses and viscous work
+// included, closes within 0.5 % (measured 0.12 %; round-off would be 1e-12, the rest is the
+// viscosity's work on the discrete rates).
+TEST(HostileInput, ContinuumContactWithANarrowerFlyer) {
+  std::map<std::string, nlohmann::json> runs;
+  for (const char* flyer : {"24", "18"}) {
+    const fs::path out = fresh_dir(std::string("continuum-flyer") + flyer);
+    const Result r = shockbench(
+        "run " + headline +
+        " --method continuum --quiet --set geometry.parameters.diameter='24 mm' --set "
+        "geometry.parameters.flyer_diameter='" +
+        std::string(flyer) +
+        " mm' --set time.end='4 us' --set lattice.particle_size='2 mm' --set "
+        "continuum.mesh_size='1.5 mm' --set bodies.flyer.continuum_law='\"elastic\"' --set "
+        "bodies.marble1.continuum_law='\"elastic\"' --set "
+        "bodies.marble2.continuum_law='\"elastic\"' --out " +
+        out.string());
+    ASSERT_EQ(r.code, 0) << flyer << "\n" << r.out;
+    runs[flyer] = read_json(out / "summary.json")["methods"]["continuum"];
+  }
+  const auto& full = runs["24"];
+  const auto& narrow = runs["18"];
+  EXPECT_EQ(full["contact_max_target_nodes"].get<long>(), 1);   // matching: one node, weight 1
+  EXPECT_GT(narrow["contact_max_target_nodes"].get<long>(), 1); // a point between face nodes
+  EXPECT_EQ(narrow["contact_free_flyer_nodes"].get<long>(), 0);
+  EXPECT_LT(narrow["contact_pairs"].get<long>(), full["contact_pairs"].get<long>());
+  const double p_full = full["gauges"]["gauge1"]["peak_Pa"],
+               p = narrow["gauges"]["gauge1"]["peak_Pa"];
+  EXPECT_NEAR(p / p_full, 1.0, 0.02);
+  EXPECT_NEAR(narrow["gauges"]["gauge1"]["arrival_s"].get<double>(),
+              full["gauges"]["gauge1"]["arrival_s"].get<double>(), narrow["dt_s"].get<double>());
+  for (const auto* s : {&full, &narrow})
+    EXPECT_LT(std::abs((*s)["energy"]["balance_error"].get<double>()), 0.005);
 }
