@@ -312,15 +312,17 @@ template <int degree> double ExplicitSolver<degree>::max_node_speed() const {
 
 template <int degree>
 void ExplicitSolver<degree>::report_instability(unsigned long step, double time) const {
-  std::array<double, 4> worst{-1, 0, 0, 0};
+  std::array<double, 5> worst{-1, 0, 0, 0, -1}; // |v|, x, y, z, body
   for (const auto i : v_.locally_owned_elements()) {
     const double a = std::isfinite(v_(i)) ? std::abs(v_(i)) : std::numeric_limits<double>::max();
     if (a > worst[0]) {
       const long n = nodes_.node_of_dof(i);
-      worst = {a, 0, 0, 0};
-      if (n >= 0)
+      worst = {a, 0, 0, 0, -1};
+      if (n >= 0) {
         for (int d = 0; d < 3; ++d)
           worst[d + 1] = nodes_.nodes()[n].position[d];
+        worst[4] = nodes_.nodes()[n].body;
+      }
     }
   }
   for (const auto& w : dealii::Utilities::MPI::all_gather(comm_, worst))
@@ -328,10 +330,16 @@ void ExplicitSolver<degree>::report_instability(unsigned long step, double time)
   const std::string speed = worst[0] == std::numeric_limits<double>::max()
                                 ? std::string("a non-finite velocity")
                                 : fmt::format("velocity {:.3g} m/s", worst[0]);
+  const std::string body =
+      worst[4] >= 0 ? fmt::format(" in body '{}'", body_names_.at(static_cast<unsigned>(worst[4])))
+                    : std::string();
+  // The advice follows what was measured: on the headline at degree 2 cfl 0.9 and 0.8 stop at
+  // the same time (7.67 us, the flyer's rim), which a time-step instability would not.
   throw sb::RunError(fmt::format(
-      "continuum: unstable at step {} (t = {:.6g} s): {} at ({:.4g}, {:.4g}, {:.4g}) m (limit "
-      "10 x max wave speed = {:.3g} m/s); lower continuum.cfl or check the material laws",
-      step, time, speed, worst[1], worst[2], worst[3], 10 * c_max_));
+      "continuum: unstable at step {} (t = {:.6g} s): {} at ({:.4g}, {:.4g}, {:.4g}) m{} (limit "
+      "10 x max wave speed = {:.3g} m/s); if a lower continuum.cfl (now {}) does not move the "
+      "failure time, the cause is the body's law or mesh, not the step",
+      step, time, speed, worst[1], worst[2], worst[3], body, 10 * c_max_, scene_.continuum.cfl));
 }
 
 template <int degree> void ExplicitSolver<degree>::output_results(unsigned int index, double time) {

@@ -260,9 +260,12 @@ double Solver::check_stability() const {
                             "cause is the model, not the step",
                             settings_.dt_safety)
               : fmt::format("a particle running away alone is not a time-step instability "
-                            "(lowering lattice.dt_safety, now {}, only delays it): look at its "
-                            "bonds and law; with nu > 0.36 the conservative shear (now '{}') is "
-                            "indefinite",
+                            "(lowering lattice.dt_safety, now {}, only delays it): its local "
+                            "stiffness is indefinite. Measured causes: a body with nu > 0.25 has "
+                            "negative shear springs (k_s / k_n = (1 - 4 nu) / (1 + nu)), which a "
+                            "particle with bonds thinned by porosity or a free rim cannot hold "
+                            "(the shear form is '{}'; above nu = 0.36 even the full lattice is "
+                            "indefinite)",
                             settings_.dt_safety, shear_form_name(settings_.shear_form));
   throw RunError(fmt::format(
       "lattice: unstable at step {} (t = {:.6g} us): particle {} (mesh node {}, {} bonds), now at "

@@ -284,8 +284,19 @@ TEST(HostileInput, InterruptionStopsCleanlyAndWritesTheSummary) {
       start({exe.string(), "sweep", bar, "--method", "lattice", "--vary", "impact.velocity=300,400",
              "--jobs", "2", "--set", "time.end=2000 us", "--out", sw.string()},
             sw / "log");
-  wait_file(sw / "runs");
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  // Both children in their time loops (each has written gauge rows), so each has its handler
+  // installed when the forwarded signal comes (a fixed delay raced a loaded machine).
+  const auto children_running = [&] {
+    int n = 0;
+    if (fs::exists(sw / "runs"))
+      for (const auto& e : fs::directory_iterator(sw / "runs"))
+        n += fs::exists(e.path() / "lattice/gauges.csv");
+    return n;
+  };
+  for (int i = 0; i < 1200 && children_running() < 2; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_EQ(children_running(), 2);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   kill(sweep, SIGINT);
   EXPECT_EQ(wait_for(sweep), 130);
   // Every child stopped itself and wrote its summary before the sweep returned.
