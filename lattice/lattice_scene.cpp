@@ -72,7 +72,7 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
                     : std::find(named.begin(), named.end(), mesh.bodies[b].name) != named.end();
     if (porous[b]) m.porous_bodies.push_back(mesh.bodies[b].name);
   }
-  m.porosity = remove_random_particles(m.lattice, ls.porosity, ls.seed, porous);
+  m.porosity = remove_random_particles(m.lattice, ls.porosity, ls.seed, porous, threads);
 
   const double d = m.lattice.mean_bond_length();
   for (std::size_t b = 0; b < mesh.bodies.size(); ++b) {

@@ -33,6 +33,7 @@ nlohmann::json describe_model(const Scene& scene, const SceneModel& m, int threa
                    {"eligible_particles", m.porosity.eligible},
                    {"removed", m.porosity.removed},
                    {"mechanisms_removed", m.porosity.mechanisms},
+                   {"indefinite_removed", m.porosity.indefinite},
                    {"detached_removed", m.porosity.detached},
                    {"detached_clusters", m.porosity.clusters},
                    {"seed", scene.lattice.seed},

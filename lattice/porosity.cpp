@@ -1,9 +1,11 @@
 #include "lattice/porosity.hpp"
 
 #include "lattice/lattice_topology.hpp"
+#include "lattice/local_stiffness.hpp"
 #include "workbench/error.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <fmt/format.h>
@@ -55,6 +57,66 @@ std::size_t remove_mechanisms(const Lattice& L, const std::vector<unsigned char>
   return removed;
 }
 
+// Removes, until none is left, the particle that dominates the negative mode of each patch
+// (a particle and its kept neighbours, the rest held) whose stiffness is indefinite; only bodies
+// with negative shear springs (nu > 0.25) can have one, and only those are looked at. Returns
+// how many.
+std::size_t remove_indefinite_patches(const Lattice& L,
+                                      const std::vector<unsigned char>& porous_body,
+                                      std::vector<unsigned char>& keep, int threads) {
+  std::vector<unsigned char> negative_shear(porous_body.size(), 0);
+  for (std::size_t b = 0; b < L.bonds.size(); ++b)
+    if (L.bonds.ks[b] < 0) negative_shear[L.bonds.body[b]] = 1;
+  const auto looked_at = [&](int p) {
+    const int body = L.particles.body[p];
+    return keep[p] && porous_body[body] && negative_shear[body];
+  };
+  // Patches are centred on the particles the pores thinned (kept bonds at most kThinnedBonds):
+  // a mode needs a particle that its bonds cannot hold, and that particle's own patch holds it.
+  const auto centre = [&](int p) {
+    if (!looked_at(p)) return false;
+    int bonds = 0;
+    for (int q = L.adjacency.row[p]; q < L.adjacency.row[p + 1]; ++q)
+      bonds += keep[L.adjacency.neighbour[q]];
+    return bonds <= kThinnedBonds;
+  };
+  std::vector<int> candidates, check;
+  for (std::size_t p = 0; p < L.particle_count(); ++p)
+    if (centre(static_cast<int>(p))) candidates.push_back(static_cast<int>(p));
+  // The first look at every candidate reads keep[] only: in parallel. Those found indefinite are
+  // then taken one by one (a removal changes its neighbours' patches).
+  std::vector<unsigned char> definite(candidates.size(), 0);
+#pragma omp parallel for num_threads(std::max(1, threads)) schedule(dynamic, 256)
+  for (long c = 0; c < static_cast<long>(candidates.size()); ++c)
+    definite[c] = patch_stiffness(L, keep, candidates[c], kIndefiniteTolerance).definite;
+  for (std::size_t c = 0; c < candidates.size(); ++c)
+    if (!definite[c]) check.push_back(candidates[c]);
+  std::size_t removed = 0;
+  std::vector<int> next;
+  while (!check.empty()) {
+    next.clear();
+    for (const int p : check) {
+      if (!centre(p)) continue;
+      const PatchStiffness k = patch_stiffness(L, keep, p, kIndefiniteTolerance);
+      if (k.definite) continue;
+      const int x = looked_at(k.dominant) ? k.dominant : p;
+      keep[x] = 0;
+      ++removed;
+      // Every patch that held x changes: its neighbours' and their neighbours'.
+      for (int q = L.adjacency.row[x]; q < L.adjacency.row[x + 1]; ++q) {
+        const int r = L.adjacency.neighbour[q];
+        next.push_back(r);
+        for (int t = L.adjacency.row[r]; t < L.adjacency.row[r + 1]; ++t)
+          next.push_back(L.adjacency.neighbour[t]);
+      }
+    }
+    std::sort(next.begin(), next.end());
+    next.erase(std::unique(next.begin(), next.end()), next.end());
+    check.swap(next);
+  }
+  return removed;
+}
+
 // Within each bonded body of the lattice before the pores (its components), keeps only the
 // largest connected part of what is left; returns the particles removed, `clusters` the parts.
 std::size_t remove_detached_clusters(const Lattice& L, std::vector<unsigned char>& keep,
@@ -99,7 +161,7 @@ std::size_t remove_detached_clusters(const Lattice& L, std::vector<unsigned char
 } // namespace
 
 PorosityReport remove_random_particles(Lattice& L, double porosity, long seed,
-                                       const std::vector<unsigned char>& porous_body) {
+                                       const std::vector<unsigned char>& porous_body, int threads) {
   if (!(porosity >= 0) || !(porosity < 1))
     throw InputError(fmt::format("lattice.porosity = {}: expected 0 <= porosity < 1", porosity));
   PorosityReport r;
@@ -126,10 +188,20 @@ PorosityReport remove_random_particles(Lattice& L, double porosity, long seed,
     for (std::size_t k = 0; k < count; ++k)
       keep[eligible[k]] = 0;
     r.removed = count;
-    r.mechanisms = remove_mechanisms(L, porous_body, keep);
+    r.indefinite = 0;
+    // Geometric mechanisms and indefinite patches, until neither pass finds one (a removal by
+    // one can make one for the other).
+    r.mechanisms = 0;
+    for (std::size_t found = 1; found > 0;) {
+      found = remove_mechanisms(L, porous_body, keep);
+      r.mechanisms += found;
+      const std::size_t indefinite = remove_indefinite_patches(L, porous_body, keep, threads);
+      r.indefinite += indefinite;
+      found += indefinite;
+    }
     r.detached = remove_detached_clusters(L, keep, r.clusters);
     // (Removing a detached cluster takes whole neighbourhoods and leaves no new mechanism.)
-    const std::size_t total = r.removed + r.mechanisms + r.detached;
+    const std::size_t total = r.removed + r.mechanisms + r.indefinite + r.detached;
     // Draw as many fewer (or more) as the total missed the target by.
     const std::size_t next =
         total > target ? count - std::min(count, total - target) : count + (target - total);
@@ -137,8 +209,8 @@ PorosityReport remove_random_particles(Lattice& L, double porosity, long seed,
     count = next;
   }
   keep_particles(L, keep);
-  r.achieved =
-      static_cast<double>(r.removed + r.mechanisms + r.detached) / static_cast<double>(r.eligible);
+  r.achieved = static_cast<double>(r.removed + r.mechanisms + r.indefinite + r.detached) /
+               static_cast<double>(r.eligible);
   return r;
 }
 

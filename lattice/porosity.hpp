@@ -22,6 +22,7 @@ struct PorosityReport {
   std::size_t eligible = 0;   // particles of the porous bodies before removal
   std::size_t removed = 0;    // drawn at random
   std::size_t mechanisms = 0; // too few bonds, or bonds not spanning 3D
+  std::size_t indefinite = 0; // dominating a patch whose stiffness is indefinite
   std::size_t detached = 0;   // in clusters cut off from their body
   std::size_t clusters = 0;   // how many such clusters
 };
@@ -32,9 +33,18 @@ constexpr int kMinBonds = 4;
 /// star, 0 for a flat one) at least this.
 constexpr double kMinBondSpan = 0.05;
 
-/// porous_body[b] != 0 marks the bodies that get pores. Throws InputError unless
-/// 0 <= porosity < 1.
+/// A patch (local_stiffness.hpp) is indefinite when its smallest eigenvalue is below -this x its
+/// largest diagonal entry (round-off is ~1e-13 of it; the measured runaways were -3e-4 ... -1e-2).
+constexpr double kIndefiniteTolerance = 1e-6;
+
+/// Patches are looked at around particles with at most this many kept bonds (a full lattice has
+/// ~13 per particle; the measured runaways had 4, 6 and 8).
+constexpr int kThinnedBonds = 9;
+
+/// porous_body[b] != 0 marks the bodies that get pores; `threads` look at the patches. Throws
+/// InputError unless 0 <= porosity < 1.
 PorosityReport remove_random_particles(Lattice& lattice, double porosity, long seed,
-                                       const std::vector<unsigned char>& porous_body);
+                                       const std::vector<unsigned char>& porous_body,
+                                       int threads = 1);
 
 } // namespace sb::lattice

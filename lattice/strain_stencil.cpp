@@ -5,6 +5,24 @@
 
 namespace sb::lattice {
 
+Eigen::Matrix3d stencil_inverse(const Eigen::Matrix3d& A, double rank_tolerance, int& rank,
+                                double& eigen_ratio) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(A);
+  const Eigen::Vector3d lambda = eig.eigenvalues(); // ascending
+  const double lmax = lambda(2);
+  Eigen::Matrix3d Ainv = Eigen::Matrix3d::Zero();
+  rank = 0;
+  for (int a = 0; a < 3; ++a) {
+    if (lmax > 0 && lambda(a) > rank_tolerance * lmax) {
+      const Eigen::Vector3d v = eig.eigenvectors().col(a);
+      Ainv += v * v.transpose() / lambda(a);
+      ++rank;
+    }
+  }
+  eigen_ratio = lmax > 0 ? std::max(lambda(0), 0.0) / lmax : 0.0;
+  return Ainv;
+}
+
 StrainStencil build_strain_stencil(const Particles& particles, const Adjacency& adjacency,
                                    double rank_tolerance) {
   const std::size_t n = particles.size();
@@ -21,21 +39,11 @@ StrainStencil build_strain_stencil(const Particles& particles, const Adjacency& 
                               X[3 * k + 2] - X[3 * p + 2]);
       A += d * d.transpose();
     }
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(A);
-    const Eigen::Vector3d lambda = eig.eigenvalues(); // ascending
-    const double lmax = lambda(2);
-    Eigen::Matrix3d Ainv = Eigen::Matrix3d::Zero();
     int rank = 0;
-    for (int a = 0; a < 3; ++a) {
-      if (lmax > 0 && lambda(a) > rank_tolerance * lmax) {
-        const Eigen::Vector3d v = eig.eigenvectors().col(a);
-        Ainv += v * v.transpose() / lambda(a);
-        ++rank;
-      }
-    }
+    double ratio = 0;
+    const Eigen::Matrix3d Ainv = stencil_inverse(A, rank_tolerance, rank, ratio);
     if (rank < 3) s.rank_deficient.push_back(static_cast<int>(p));
-    s.min_eigen_ratio =
-        std::min(s.min_eigen_ratio, lmax > 0 ? std::max(lambda(0), 0.0) / lmax : 0.0);
+    s.min_eigen_ratio = std::min(s.min_eigen_ratio, ratio);
     for (int q = b; q < e; ++q) {
       const int k = adjacency.neighbour[q];
       const Eigen::Vector3d d(X[3 * k] - X[3 * p], X[3 * k + 1] - X[3 * p + 1],

@@ -3,11 +3,18 @@
 
 #include "lattice/lattice.hpp"
 
+#include <Eigen/Core>
+
 namespace sb::lattice {
 
 /// g_pk = A_p^+ d_pk for every adjacency entry. Eigen directions of A_p with
 /// lambda < rank_tolerance * lambda_max are dropped (pseudo-inverse); such particles are listed
 /// in rank_deficient.
+/// A_p^+ (the pseudo-inverse of A_p = sum_k d_pk (x) d_pk over the eigen directions above
+/// rank_tolerance x lambda_max); `rank` the directions kept, `eigen_ratio` lambda_min / lambda_max.
+Eigen::Matrix3d stencil_inverse(const Eigen::Matrix3d& A, double rank_tolerance, int& rank,
+                                double& eigen_ratio);
+
 StrainStencil build_strain_stencil(const Particles& particles, const Adjacency& adjacency,
                                    double rank_tolerance = 1e-6);
 

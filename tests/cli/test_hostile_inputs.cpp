@@ -192,24 +192,29 @@ TEST(HostileInput, LongRunsExactReferenceStaysWithinItsBudget) {
   EXPECT_EQ(e["valid_until_reason"], "the flyer separates from the specimen");
 }
 
-// The paper's porosity (0.2, 0.3) on the 24 mm plate runs to the end of the headline: the pores'
-// mechanisms (particles with fewer than 4 bonds or a flat star) and cut-off clusters are removed
-// with them, and the porosity achieved is the one requested.
+// The paper's porosity (0.2, 0.3) runs to the end of the headline, on the 24 mm plate and on the
+// full 74 mm one: the pores' mechanisms (particles with fewer than 4 bonds or a flat star), the
+// particles that dominate an indefinite patch (PMMA's nu = 0.33 gives negative shear springs; on
+// the full plate such a rim particle used to run away from 5 us on and stop the run at 8.0 us)
+// and cut-off clusters are removed with them, and the porosity achieved is the one requested.
 TEST(HostileInput, PaperPorosityRunsToTheEnd) {
-  for (const char* p : {"0.2", "0.3"}) {
-    const fs::path out = fresh_dir(std::string("porosity-") + p);
-    const Result r = shockbench("run " + headline +
-                                " --method lattice --quiet --set geometry.parameters.diameter="
-                                "'24 mm' --set lattice.porosity=" +
-                                p + " --out " + out.string());
-    ASSERT_EQ(r.code, 0) << p << "\n" << r.out;
-    const auto s = read_json(out / "summary.json")["methods"]["lattice"];
-    EXPECT_NEAR(s["end_time_s"].get<double>(), 10e-6, 1e-7);
-    // One particle of ~8500 eligible is 1.2e-4 of porosity: the drawn count is matched exactly
-    // up to the last pass's residue.
-    EXPECT_NEAR(s["porosity"]["achieved"].get<double>(), std::stod(p), 0.002) << s["porosity"];
-    EXPECT_GT(s["porosity"]["mechanisms_removed"].get<long>(), 0) << s["porosity"];
-  }
+  for (const char* diameter : {"24 mm", "74 mm"})
+    for (const char* p : {"0.2", "0.3"}) {
+      const fs::path out = fresh_dir(std::string("porosity-") + p + "-" + diameter);
+      const Result r = shockbench("run " + headline +
+                                  " --method lattice --quiet --threads 2 --set "
+                                  "geometry.parameters.diameter='" +
+                                  std::string(diameter) + "' --set lattice.porosity=" + p +
+                                  " --out '" + out.string() + "'");
+      ASSERT_EQ(r.code, 0) << diameter << " " << p << "\n" << r.out;
+      const auto s = read_json(out / "summary.json")["methods"]["lattice"];
+      EXPECT_NEAR(s["end_time_s"].get<double>(), 10e-6, 1e-7);
+      // One particle of ~8500 eligible (24 mm) is 1.2e-4 of porosity: the drawn count is matched
+      // exactly up to the last pass's residue.
+      EXPECT_NEAR(s["porosity"]["achieved"].get<double>(), std::stod(p), 0.002) << s["porosity"];
+      EXPECT_GT(s["porosity"]["mechanisms_removed"].get<long>(), 0) << s["porosity"];
+      EXPECT_GT(s["porosity"]["indefinite_removed"].get<long>(), 0) << s["porosity"];
+    }
 }
 
 // A sweep reuses a run only when nothing it read changed: editing the marble card's E makes the

@@ -24,7 +24,7 @@ TEST(Porosity, RemovesTheRequestedFractionReproduciblyAndLeavesNoMechanism) {
   // Drawn + mechanisms + detached is the rounded fraction (the draw is cut back until it is);
   // the achieved porosity counts them all.
   const std::size_t target = static_cast<std::size_t>(std::llround(0.15 * full.particle_count()));
-  const std::size_t gone = ra.removed + ra.mechanisms + ra.detached;
+  const std::size_t gone = ra.removed + ra.mechanisms + ra.indefinite + ra.detached;
   EXPECT_EQ(a.particle_count(), full.particle_count() - gone);
   EXPECT_NEAR(double(gone), double(target), 2.0);
   EXPECT_NEAR(ra.achieved, double(gone) / full.particle_count(), 1e-15);

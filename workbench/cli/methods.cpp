@@ -34,12 +34,13 @@ std::string lattice_description(const nlohmann::json& j) {
   const auto& por = j["porosity"];
   if (por["requested"].get<double>() > 0)
     out += fmt::format("    porosity {:.4f} achieved (requested {:.4f}) in {}: {} particles drawn, "
-                       "{} mechanisms (fewer than 4 bonds or a flat star) and {} in {} clusters "
-                       "cut off by the pores removed with them\n",
+                       "{} mechanisms (fewer than 4 bonds or a flat star), {} dominating an "
+                       "indefinite patch (negative shear springs) and {} in {} clusters cut off "
+                       "by the pores removed with them\n",
                        por["achieved"].get<double>(), por["requested"].get<double>(),
                        por["bodies"].dump(), por["removed"].get<long>(),
-                       por["mechanisms_removed"].get<long>(), por["detached_removed"].get<long>(),
-                       por["detached_clusters"].get<long>());
+                       por["mechanisms_removed"].get<long>(), por["indefinite_removed"].get<long>(),
+                       por["detached_removed"].get<long>(), por["detached_clusters"].get<long>());
   for (const auto& b : j["bodies"]) {
     const auto& m = b["measured"];
     if (!m.contains("E_Pa")) continue;

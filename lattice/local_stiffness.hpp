@@ -1,0 +1,31 @@
+// The stiffness of a small patch of the lattice with everything around it held fixed: the
+// principal block K_PP of the elastic stiffness (normal springs and the conservative multi-body
+// shear of bond_kinematics.hpp, with the strain stencils the kept particles would have) over
+// P = a particle and its kept bonded neighbours. A body with nu > 0.25 has negative shear springs
+// (k_s / k_n = (1 - 4 nu) / (1 + nu)); a full lattice holds them, but a particle whose bonds the
+// pores have thinned can be left with a patch whose K_PP has a negative eigenvalue: a mode that
+// grows like exp(sqrt(-lambda / m) t) whatever the time step (measured on the 74 mm plate at
+// porosity 0.2: a PMMA rim particle with 6 bonds, -9e5 N/m, its speed growing by 1.55 /us).
+#pragma once
+
+#include "lattice/lattice.hpp"
+
+#include <vector>
+
+namespace sb::lattice {
+
+struct PatchStiffness {
+  double lambda_min = 0; // smallest eigenvalue of K_PP, N/m
+  double lambda_max = 0; // largest, N/m
+  int dominant = -1;     // the particle of P with the largest share of that eigenvalue's mode
+  bool definite = false; // no eigenvalue below -tolerance x the largest diagonal entry
+};
+
+/// K_PP of particle p's patch over the particles with keep[] != 0 (bonds to removed particles
+/// gone, stencils rebuilt from the kept neighbours). With definite_tolerance > 0 a patch whose
+/// K_PP + tolerance x max diag is positive definite returns at once (definite, no eigenvalues);
+/// otherwise the eigenvalues and the dominant particle are computed.
+PatchStiffness patch_stiffness(const Lattice& lattice, const std::vector<unsigned char>& keep,
+                               int p, double definite_tolerance = 0);
+
+} // namespace sb::lattice
