@@ -1,5 +1,7 @@
 #include "lattice_test_support.hpp"
 
+#include "lattice/elastic_operator.hpp"
+
 #include "workbench/geometry.hpp"
 
 #include <random>
@@ -51,6 +53,21 @@ std::vector<double> random_velocities(std::size_t particles, unsigned seed) {
   for (double& x : v)
     x = U(rng);
   return v;
+}
+
+Eigen::MatrixXd assembled_stiffness(const Lattice& L, ShearForm form) {
+  ElasticOperator op(L, form);
+  const int m = static_cast<int>(op.size());
+  Eigen::MatrixXd K(m, m);
+  std::vector<double> u(m, 0.0), f(m);
+  for (int j = 0; j < m; ++j) {
+    u[j] = 1.0;
+    op.apply(u.data(), f.data());
+    for (int i = 0; i < m; ++i)
+      K(i, j) = -f[i];
+    u[j] = 0.0;
+  }
+  return K;
 }
 
 } // namespace sb::lattice::test

@@ -1,10 +1,12 @@
 // Shared helpers of the lattice tests: small gmsh tet meshes and lattices built from them.
 #pragma once
 
+#include "lattice/force_gather.hpp"
 #include "lattice/lattice.hpp"
 #include "lattice/lattice_build.hpp"
 #include "workbench/mesh.hpp"
 
+#include <Eigen/Dense>
 #include <filesystem>
 #include <vector>
 
@@ -26,5 +28,10 @@ Lattice box_lattice(double lx_mm, double ly_mm, double lz_mm, double h_mm, doubl
 /// 3 velocity components per particle, each uniform in (-1, 1) m/s from mt19937_64(seed): the
 /// random start of the energy and stability runs.
 std::vector<double> random_velocities(std::size_t particles, unsigned seed);
+
+/// K assembled column by column from the time loop's own force routine (ElasticOperator; f = -K u
+/// is linear, so K e_j = -f(e_j) exactly), not symmetrised.
+Eigen::MatrixXd assembled_stiffness(const Lattice& lattice,
+                                    ShearForm form = ShearForm::conservative);
 
 } // namespace sb::lattice::test

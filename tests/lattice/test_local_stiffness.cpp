@@ -18,17 +18,7 @@ namespace sb::lattice {
 namespace {
 
 Eigen::MatrixXd assemble(const Lattice& L) {
-  ElasticOperator op(L, ShearForm::conservative);
-  const int m = static_cast<int>(op.size());
-  Eigen::MatrixXd K(m, m);
-  std::vector<double> u(m, 0.0), f(m);
-  for (int j = 0; j < m; ++j) {
-    u[j] = 1.0;
-    op.apply(u.data(), f.data());
-    for (int i = 0; i < m; ++i)
-      K(i, j) = -f[i];
-    u[j] = 0.0;
-  }
+  const Eigen::MatrixXd K = test::assembled_stiffness(L);
   return 0.5 * (K + K.transpose());
 }
 

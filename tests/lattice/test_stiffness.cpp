@@ -15,21 +15,6 @@
 namespace sb::lattice {
 namespace {
 
-Eigen::MatrixXd assemble(const Lattice& L, ShearForm form) {
-  ElasticOperator op(L, form);
-  const int m = static_cast<int>(op.size());
-  Eigen::MatrixXd K(m, m);
-  std::vector<double> u(m, 0.0), f(m);
-  for (int j = 0; j < m; ++j) {
-    u[j] = 1.0;
-    op.apply(u.data(), f.data());
-    for (int i = 0; i < m; ++i)
-      K(i, j) = -f[i];
-    u[j] = 0.0;
-  }
-  return K;
-}
-
 struct Spectrum {
   double asymmetry = 0;  // |K - K^T| / |K| (Frobenius)
   double lambda_7 = 0;   // 7th smallest eigenvalue of sym(K) / largest (first 6: rigid modes)
@@ -38,7 +23,7 @@ struct Spectrum {
 
 Spectrum spectrum(double nu, ShearForm form) {
   const Lattice L = test::box_lattice(6, 6, 6, 1.0, 40e9, nu, 2680);
-  const Eigen::MatrixXd K = assemble(L, form);
+  const Eigen::MatrixXd K = test::assembled_stiffness(L, form);
   Spectrum s;
   s.asymmetry = (K - K.transpose()).norm() / K.norm();
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (K + K.transpose()),
@@ -83,7 +68,7 @@ namespace {
 TEST(TimeStepBound, BoundsTheHighestFrequency) {
   for (double nu : {0.2, 0.31}) {
     const Lattice L = test::box_lattice(6, 6, 6, 1.0, 40e9, nu, 2680);
-    const Eigen::MatrixXd K = assemble(L, ShearForm::conservative);
+    const Eigen::MatrixXd K = test::assembled_stiffness(L, ShearForm::conservative);
     Eigen::VectorXd s(K.rows());
     for (int i = 0; i < K.rows(); ++i)
       s(i) = 1.0 / std::sqrt(L.particles.mass[i / 3]);
