@@ -6,12 +6,13 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 
 namespace sb::lattice {
 
 PatchStiffness patch_stiffness(const Lattice& L, const std::vector<unsigned char>& keep, int p,
-                               double definite_tolerance) {
+                               double margin) {
   const auto& A = L.adjacency;
   const double* X = L.particles.position.data();
   // P: p and its kept neighbours (the probed particles); S: every particle whose strain a
@@ -137,11 +138,11 @@ PatchStiffness patch_stiffness(const Lattice& L, const std::vector<unsigned char
   }
 
   PatchStiffness out;
-  // Screen with a Cholesky factorisation of K + tolerance x max diag: it succeeds exactly when
-  // no eigenvalue lies below -tolerance x max diag (~10x cheaper than the eigenvalues).
-  if (definite_tolerance > 0) {
-    const double shift = definite_tolerance * K.diagonal().maxCoeff();
-    Eigen::LLT<Eigen::MatrixXd> llt(K + shift * Eigen::MatrixXd::Identity(n, n));
+  // Screen with a Cholesky factorisation of K - margin x max diag: it succeeds exactly when every
+  // eigenvalue is above margin x max diag (~10x cheaper than the eigenvalues).
+  const double limit = margin * K.diagonal().maxCoeff();
+  if (std::isfinite(margin)) {
+    Eigen::LLT<Eigen::MatrixXd> llt(K - limit * Eigen::MatrixXd::Identity(n, n));
     if (llt.info() == Eigen::Success) {
       out.lambda_min = out.lambda_max = std::numeric_limits<double>::quiet_NaN();
       out.definite = true;
@@ -151,7 +152,7 @@ PatchStiffness patch_stiffness(const Lattice& L, const std::vector<unsigned char
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(K);
   out.lambda_min = eig.eigenvalues()(0);
   out.lambda_max = eig.eigenvalues()(n - 1);
-  out.definite = out.lambda_min >= 0;
+  out.definite = out.lambda_min > (std::isfinite(margin) ? limit : 0.0);
   const Eigen::VectorXd mode = eig.eigenvectors().col(0);
   double best = -1;
   for (std::size_t i = 0; i < P.size(); ++i) {

@@ -10,6 +10,7 @@
 
 #include "lattice/lattice.hpp"
 
+#include <limits>
 #include <vector>
 
 namespace sb::lattice {
@@ -18,14 +19,15 @@ struct PatchStiffness {
   double lambda_min = 0; // smallest eigenvalue of K_PP, N/m
   double lambda_max = 0; // largest, N/m
   int dominant = -1;     // the particle of P with the largest share of that eigenvalue's mode
-  bool definite = false; // no eigenvalue below -tolerance x the largest diagonal entry
+  bool definite = false; // every eigenvalue above margin x the largest diagonal entry
 };
 
 /// K_PP of particle p's patch over the particles with keep[] != 0 (bonds to removed particles
-/// gone, stencils rebuilt from the kept neighbours). With definite_tolerance > 0 a patch whose
-/// K_PP + tolerance x max diag is positive definite returns at once (definite, no eigenvalues);
-/// otherwise the eigenvalues and the dominant particle are computed.
+/// gone, stencils rebuilt from the kept neighbours). With a finite `margin`, a patch whose every
+/// eigenvalue is above margin x its largest diagonal entry returns at once (definite, found by a
+/// Cholesky factorisation, no eigenvalues); otherwise the eigenvalues and the dominant particle
+/// are computed, and `definite` says whether lambda_min is above that limit.
 PatchStiffness patch_stiffness(const Lattice& lattice, const std::vector<unsigned char>& keep,
-                               int p, double definite_tolerance = 0);
+                               int p, double margin = std::numeric_limits<double>::quiet_NaN());
 
 } // namespace sb::lattice

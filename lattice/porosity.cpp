@@ -88,7 +88,7 @@ std::size_t remove_indefinite_patches(const Lattice& L,
   std::vector<unsigned char> definite(candidates.size(), 0);
 #pragma omp parallel for num_threads(std::max(1, threads)) schedule(dynamic, 256)
   for (long c = 0; c < static_cast<long>(candidates.size()); ++c)
-    definite[c] = patch_stiffness(L, keep, candidates[c], kIndefiniteTolerance).definite;
+    definite[c] = patch_stiffness(L, keep, candidates[c], kPatchMargin).definite;
   for (std::size_t c = 0; c < candidates.size(); ++c)
     if (!definite[c]) check.push_back(candidates[c]);
   std::size_t removed = 0;
@@ -97,7 +97,7 @@ std::size_t remove_indefinite_patches(const Lattice& L,
     next.clear();
     for (const int p : check) {
       if (!centre(p)) continue;
-      const PatchStiffness k = patch_stiffness(L, keep, p, kIndefiniteTolerance);
+      const PatchStiffness k = patch_stiffness(L, keep, p, kPatchMargin);
       if (k.definite) continue;
       const int x = looked_at(k.dominant) ? k.dominant : p;
       keep[x] = 0;
@@ -183,7 +183,7 @@ PorosityReport remove_random_particles(Lattice& L, double porosity, long seed,
   // is the requested share (a few passes; each prefix contains the last one's pores).
   std::vector<unsigned char> keep;
   std::size_t count = target;
-  for (int pass = 0; pass < 6; ++pass) {
+  for (int pass = 0; pass < 8; ++pass) {
     keep.assign(L.particle_count(), 1);
     for (std::size_t k = 0; k < count; ++k)
       keep[eligible[k]] = 0;
@@ -202,9 +202,13 @@ PorosityReport remove_random_particles(Lattice& L, double porosity, long seed,
     r.detached = remove_detached_clusters(L, keep, r.clusters);
     // (Removing a detached cluster takes whole neighbourhoods and leaves no new mechanism.)
     const std::size_t total = r.removed + r.mechanisms + r.indefinite + r.detached;
-    // Draw as many fewer (or more) as the total missed the target by.
+    // Each drawn particle took total / count with it: draw target / that many next (a secant
+    // step; missing by the difference alone converged slowly where the screening removes many).
     const std::size_t next =
-        total > target ? count - std::min(count, total - target) : count + (target - total);
+        total == 0 ? count
+                   : static_cast<std::size_t>(
+                         std::llround(static_cast<double>(count) * static_cast<double>(target) /
+                                      static_cast<double>(total)));
     if (next == count) break;
     count = next;
   }

@@ -33,9 +33,12 @@ constexpr int kMinBonds = 4;
 /// star, 0 for a flat one) at least this.
 constexpr double kMinBondSpan = 0.05;
 
-/// A patch (local_stiffness.hpp) is indefinite when its smallest eigenvalue is below -this x its
-/// largest diagonal entry (round-off is ~1e-13 of it; the measured runaways were -3e-4 ... -1e-2).
-constexpr double kIndefiniteTolerance = 1e-6;
+/// A patch (local_stiffness.hpp) cannot hold its particles when its smallest eigenvalue is below
+/// this x its largest diagonal entry. Negative eigenvalues grow whatever the time step (measured
+/// runaways: -3e-4 ... -1e-2 of it); a 1-ring patch that is barely positive can still be the
+/// centre of a mode that reaches beyond it (measured: a PMMA rim particle with 5 bonds, 1-ring
+/// lambda_min 0.0043 x lambda_max, its speed growing by 0.8 /us), so the margin is positive.
+constexpr double kPatchMargin = 0.01;
 
 /// Patches are looked at around particles with at most this many kept bonds (a full lattice has
 /// ~13 per particle; the measured runaways had 4, 6 and 8).

@@ -80,7 +80,7 @@ TEST(PatchStiffness, PorosityLeavesNoIndefinitePatchInANegativeShearBody) {
   for (std::size_t p = 0; p < L.particle_count(); ++p) {
     if (L.adjacency.row[p + 1] - L.adjacency.row[p] > kThinnedBonds) continue;
     const Eigen::VectorXd e = block_eigenvalues(L, K, static_cast<int>(p));
-    EXPECT_GE(e(0) / e(e.size() - 1), -kIndefiniteTolerance - kTolerance) << p;
+    EXPECT_GE(e(0) / e(e.size() - 1), -kTolerance) << p; // none negative (margin: above 0)
   }
 }
 
