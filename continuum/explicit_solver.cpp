@@ -70,7 +70,8 @@ private:
   void set_initial_velocity();
   EnergyRow energy_row(unsigned long step, double time, const Vector& v_before) const;
   [[noreturn]] void report_instability(unsigned long step, double time) const;
-  double max_node_speed() const; // |v| of the fastest node whose DoFs this rank owns, m/s
+  double max_node_speed() const;          // |v| of the fastest node whose DoFs this rank owns, m/s
+  std::vector<unsigned int> owned_nodes_; // indices into nodes_ of the nodes this rank owns
 
   const sb::Scene scene_; // a copy: the solver may outlive the caller's scene
   SolverOptions opt_;
@@ -229,6 +230,11 @@ template <int degree> void ExplicitSolver<degree>::setup(const sb::Mesh& mesh) {
   for (Vector* v : {&u_, &v_, &r_, &mass_, &inv_mass_, &scratch_})
     op_.initialize_dof_vector(*v);
   nodes_.build(mapping_, dof_handler_);
+  // The nodes this rank owns (a node's components share one owner), for max_node_speed.
+  owned_nodes_.clear();
+  for (unsigned int n = 0; n < nodes_.nodes().size(); ++n)
+    if (u_.locally_owned_elements().is_element(nodes_.nodes()[n].dofs[0]))
+      owned_nodes_.push_back(n);
   compute_lumped_mass();
   rollers_.build(nodes_, mapping_, dof_handler_, roller_ids_);
   choose_time_step();
@@ -298,12 +304,10 @@ EnergyRow ExplicitSolver<degree>::energy_row(unsigned long step, double time,
 }
 
 template <int degree> double ExplicitSolver<degree>::max_node_speed() const {
-  const auto& owned = v_.locally_owned_elements();
   double v2 = 0;
-  for (const auto& node : nodes_.nodes()) {
-    if (!owned.is_element(node.dofs[0])) continue; // a node's components share one owner
+  for (const unsigned int n : owned_nodes_) {
     double s = 0;
-    for (const auto dof : node.dofs)
+    for (const auto dof : nodes_.nodes()[n].dofs)
       s += v_(dof) * v_(dof);
     v2 = std::max(v2, s);
   }
