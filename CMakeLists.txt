@@ -25,7 +25,8 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 add_compile_options(-Wall -Wextra)
 
 # ---- workbench: units, cards, cases, geometry, references, analysis, output -------------------
-file(GLOB WORKBENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/workbench/*.cpp)
+file(GLOB WORKBENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/workbench/*.cpp
+     ${PROJECT_SOURCE_DIR}/workbench/run/*.cpp)
 add_library(sb_workbench STATIC ${WORKBENCH_SOURCES})
 target_include_directories(sb_workbench PUBLIC ${PROJECT_SOURCE_DIR} ${GMSH_INCLUDE_DIR})
 target_link_libraries(sb_workbench PUBLIC fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json

@@ -2,7 +2,7 @@
 
 #include "continuum/explicit_solver.hpp"
 #include "continuum/law_registry.hpp"
-#include "workbench/geometry.hpp"
+#include "workbench/run/driver.hpp"
 #include "workbench/scene_checks.hpp"
 
 #include <deal.II/base/mpi.h>
@@ -47,7 +47,8 @@ std::vector<std::string> validate(const sb::Scene& scene) {
   return sb::resolution_warnings(scene, "continuum.mesh_size", scene.continuum.mesh_size, "cells");
 }
 
-sb::MethodResult run(const sb::Scene& scene, const sb::Mesh& mesh, const sb::RunContext& ctx) {
+namespace {
+std::unique_ptr<Solver> solver_for(const sb::Scene& scene, const sb::RunContext& ctx) {
   ensure_mpi();
   dealii::MultithreadInfo::set_thread_limit(static_cast<unsigned int>(std::max(ctx.threads, 1)));
   SolverOptions options;
@@ -56,16 +57,20 @@ sb::MethodResult run(const sb::Scene& scene, const sb::Mesh& mesh, const sb::Run
   options.progress = ctx.progress;
   options.comm = MPI_COMM_WORLD;
   options.cache_dir = ctx.cache_dir;
-  auto solver = make_solver(scene, options);
+  return make_solver(scene, options);
+}
+} // namespace
+
+sb::MethodResult run(const sb::Scene& scene, const sb::Mesh& mesh, const sb::RunContext& ctx) {
+  auto solver = solver_for(scene, ctx);
   solver->setup(mesh);
-  return solver->run();
+  return sb::run_model(*solver, sb::run_settings(scene, ctx));
 }
 
 sb::MethodResult run(const sb::Scene& scene, const sb::RunContext& ctx) {
-  const sb::Mesh mesh =
-      sb::generate_mesh(scene.geometry, scene.geometry_parameters, scene.continuum.mesh_size,
-                        sb::MeshKind::hexahedral, ctx.cache_dir);
-  return run(scene, mesh, ctx);
+  auto solver = solver_for(scene, ctx);
+  solver->setup();
+  return sb::run_model(*solver, sb::run_settings(scene, ctx));
 }
 
 } // namespace sb::continuum

@@ -4,9 +4,11 @@
 #include "continuum/mesh_import.hpp"
 #include "continuum/omega_max.hpp"
 #include "workbench/error.hpp"
-#include "workbench/gauge_record.hpp"
+#include "workbench/geometry.hpp"
 #include "workbench/interrupt.hpp"
 #include "workbench/progress.hpp"
+
+#include <stdexcept>
 
 #include <deal.II/base/mpi.templates.h>
 #include <deal.II/base/multithread_info.h>
@@ -40,7 +42,10 @@ public:
         rank_(dealii::Utilities::MPI::this_mpi_process(options.comm)),
         fe_(dealii::FE_Q<3>(dealii::QGaussLobatto<1>(degree + 1)), 3) {}
 
+  std::string name() const override { return "continuum"; }
+  void setup() override;
   void setup(const sb::Mesh& mesh) override;
+  double setup_seconds() const override { return setup_seconds_; }
   /// r = f_contact - f_int(u, v) (contact from u, v, opt.dt, opt.velocity_step); returns the
   /// work of the contact forces over the step.
   SurfaceContact::Work apply(const Vector& u, const Vector& v, Vector& r, const ForceOptions& opt);
@@ -48,16 +53,30 @@ public:
                       const ForceOptions& opt) override {
     op_.apply(u, v, f, opt);
   }
-  sb::MethodResult run() override;
-  void output_results(unsigned int index, double time);
+  void start(const StepOutputs& at_start) override;
+  void step(const StepOutputs& at_end) override;
+  double time() const override { return static_cast<double>(n_) * dt_; }
+  double next_time() const override { return static_cast<double>(n_ + 1) * dt_; }
+  double dt() const override { return dt_; }
+  double stable_dt() const override { return stable_dt_; }
+  long steps() const override { return static_cast<long>(n_); }
+  std::vector<std::string> gauge_names() const override;
+  void sample(std::vector<double>& values) override;
+  double max_speed() const override { return dealii::Utilities::MPI::max(max_speed_, comm_); }
+  sb::EnergyBalance energy() const override;
+  void write_fields(unsigned int index) override;
+  unsigned int fields_written() const override {
+    return static_cast<unsigned int>(pvd_records_.size());
+  }
+  bool stop_requested() override;
+  bool writes_files() const override { return rank_ == 0; }
+  nlohmann::json summary(double loop_seconds) const override;
+  unsigned int closed_pairs() const override { return closed_pairs_; }
 
   const dealii::DoFHandler<3>& dof_handler() const override { return dof_handler_; }
   const dealii::Mapping<3>& mapping() const override { return mapping_; }
   MaterialModel& model() override { return model_; }
   void initialize_vector(Vector& v) const override { op_.initialize_dof_vector(v); }
-  double dt() const override { return dt_; }
-  double stable_dt() const override { return stable_dt_; }
-  const std::vector<EnergyRow>& energy_history() const override { return energy_; }
   std::size_t memory_bytes() const override {
     return op_.matrix_free().memory_consumption() + model_.state_bytes();
   }
@@ -68,7 +87,8 @@ private:
   void choose_time_step();
   double estimate_omega_max();
   void set_initial_velocity();
-  EnergyRow energy_row(unsigned long step, double time, const Vector& v_before) const;
+  /// Forces at u_n, then v(n-1/2) -> v(n+1/2) (a half step at n = 0); what `out` asks is kept.
+  void force_and_kick(const StepOutputs& out);
   [[noreturn]] void report_instability(unsigned long step, double time) const;
   double max_node_speed() const;          // |v| of the fastest node whose DoFs this rank owns, m/s
   std::vector<unsigned int> owned_nodes_; // indices into nodes_ of the nodes this rank owns
@@ -96,8 +116,12 @@ private:
   double contact_dissipated_ = 0; // -(work of the contact forces), through step n
   double contact_pending_ = 0;    // the part of it that belongs to the interval after t_n
   double setup_seconds_ = 0;
-  unsigned long steps_done_ = 0; // the run's last step (below n_steps when interrupted)
-  std::vector<EnergyRow> energy_;
+  unsigned long n_ = 0;            // the step reached: t = n dt
+  Vector v_before_;                // v(n-1/2), kept when the step's outputs need it
+  long kept_velocity_step_ = -1;   // the step v_before_ belongs to
+  long recorded_stress_step_ = -1; // the step the recorded quadrature stresses belong to
+  double max_speed_ = 0;           // fastest node at the samples, this rank, m/s
+  unsigned int closed_pairs_ = 0;
   std::vector<std::pair<double, std::string>> pvd_records_;
 };
 
@@ -227,7 +251,7 @@ template <int degree> void ExplicitSolver<degree>::setup(const sb::Mesh& mesh) {
   dof_handler_.distribute_dofs(fe_);
   model_.build(scene_, body_names_, *tria_, degree, InternalForceOperator<degree>::n_q_points);
   op_.reinit(mapping_, dof_handler_, model_);
-  for (Vector* v : {&u_, &v_, &r_, &mass_, &inv_mass_, &scratch_})
+  for (Vector* v : {&u_, &v_, &r_, &mass_, &inv_mass_, &scratch_, &v_before_})
     op_.initialize_dof_vector(*v);
   nodes_.build(mapping_, dof_handler_);
   // The nodes this rank owns (a node's components share one owner), for max_node_speed.
@@ -283,24 +307,22 @@ SurfaceContact::Work ExplicitSolver<degree>::apply(const Vector& u, const Vector
   return contact_.add_forces(u, v, r, opt.dt, opt.velocity_step > 0 ? opt.velocity_step : opt.dt);
 }
 
-template <int degree>
-EnergyRow ExplicitSolver<degree>::energy_row(unsigned long step, double time,
-                                             const Vector& v_before) const {
-  EnergyRow row;
-  row.step = step;
-  row.time = time;
+template <int degree> sb::EnergyBalance ExplicitSolver<degree>::energy() const {
+  if (kept_velocity_step_ != static_cast<long>(n_))
+    throw std::logic_error("continuum: energy asked at a step whose v(n-1/2) was not kept");
+  sb::EnergyBalance e;
   double ke = 0;
   for (const auto i : v_.locally_owned_elements())
-    ke += 0.5 * mass_(i) * v_before(i) * v_(i);
+    ke += 0.5 * mass_(i) * v_before_(i) * v_(i);
   const LawEnergy law = op_.energy(u_);
-  row.kinetic = dealii::Utilities::MPI::sum(ke, comm_);
-  row.strain = dealii::Utilities::MPI::sum(law.stored, comm_);
-  row.plastic = dealii::Utilities::MPI::sum(law.dissipated, comm_);
-  row.viscous = viscous_work_;
+  e.kinetic = dealii::Utilities::MPI::sum(ke, comm_);
+  e.stored = dealii::Utilities::MPI::sum(law.stored, comm_);
+  e.dissipated = dealii::Utilities::MPI::sum(law.dissipated, comm_);
+  e.numerical = viscous_work_;
   // H_n = 1/2 v_{n-1/2}.M v_{n+1/2} + W(u_n) changes by 1/2 dt v_{n+1/2}.(f_n + f_{n+1}) over
   // [t_n, t_{n+1}], so at t_n the contact's share of f_n's work after t_n is not yet spent.
-  row.contact = contact_dissipated_ - contact_pending_;
-  return row;
+  e.contact = contact_dissipated_ - contact_pending_;
+  return e;
 }
 
 template <int degree> double ExplicitSolver<degree>::max_node_speed() const {
@@ -346,8 +368,12 @@ void ExplicitSolver<degree>::report_instability(unsigned long step, double time)
       step, time, speed, worst[1], worst[2], worst[3], body, 10 * c_max_, scene_.continuum.cfl));
 }
 
-template <int degree> void ExplicitSolver<degree>::output_results(unsigned int index, double time) {
+template <int degree> void ExplicitSolver<degree>::write_fields(unsigned int index) {
   if (opt_.out_dir.empty()) return;
+  if (recorded_stress_step_ != static_cast<long>(n_) ||
+      kept_velocity_step_ != static_cast<long>(n_))
+    throw std::logic_error("continuum: fields asked at a step whose outputs were not kept");
+  const double time = this->time();
   const auto dir = opt_.out_dir / "fields";
   if (rank_ == 0) std::filesystem::create_directories(dir);
   MPI_Barrier(comm_);
@@ -355,11 +381,12 @@ template <int degree> void ExplicitSolver<degree>::output_results(unsigned int i
   data_out.attach_dof_handler(dof_handler_);
   const std::vector<dealii::DataComponentInterpretation::DataComponentInterpretation> vector(
       3, dealii::DataComponentInterpretation::component_is_part_of_vector);
+  // u_n with v(n-1/2), the velocity the force at u_n was computed with.
   u_.update_ghost_values();
-  v_.update_ghost_values();
+  v_before_.update_ghost_values();
   data_out.add_data_vector(u_, std::vector<std::string>(3, "displacement"),
                            dealii::DataOut<3>::type_dof_data, vector);
-  data_out.add_data_vector(v_, std::vector<std::string>(3, "velocity"),
+  data_out.add_data_vector(v_before_, std::vector<std::string>(3, "velocity"),
                            dealii::DataOut<3>::type_dof_data, vector);
   const char* names[] = {"stress_xx", "stress_yy", "stress_zz", "stress_xy", "stress_xz",
                          "stress_yz", "pressure",  "damage",    "material"};
@@ -380,7 +407,7 @@ template <int degree> void ExplicitSolver<degree>::output_results(unsigned int i
   const std::string pvtu =
       data_out.write_vtu_with_pvtu_record(dir.string() + "/", "continuum", index, comm_, 4, 0);
   u_.zero_out_ghost_values();
-  v_.zero_out_ghost_values();
+  v_before_.zero_out_ghost_values();
   pvd_records_.emplace_back(time, pvtu);
   if (rank_ == 0) {
     std::ofstream pvd(dir / "continuum.pvd");
@@ -388,102 +415,89 @@ template <int degree> void ExplicitSolver<degree>::output_results(unsigned int i
   }
 }
 
-template <int degree> sb::MethodResult ExplicitSolver<degree>::run() {
+template <int degree> void ExplicitSolver<degree>::setup() {
   const auto t0 = Clock::now();
-  sb::MethodResult result;
-  result.method = "continuum";
-  auto& record = result.gauges;
-  for (const auto& g : scene_.gauges)
-    record.names.push_back(g.name);
-  std::unique_ptr<sb::GaugeCsvStream> csv;
-  if (rank_ == 0 && !opt_.out_dir.empty())
-    csv = std::make_unique<sb::GaugeCsvStream>(opt_.out_dir / "gauges.csv", record.names);
+  const sb::Mesh mesh =
+      sb::generate_mesh(scene_.geometry, scene_.geometry_parameters, scene_.continuum.mesh_size,
+                        sb::MeshKind::hexahedral, opt_.cache_dir);
+  const double meshing = seconds_since(t0);
+  setup(mesh);
+  setup_seconds_ += meshing;
+}
 
-  const double end = scene_.end_time, dt = dt_;
-  const double interval = scene_.output.gauge_interval > 0 ? scene_.output.gauge_interval : dt;
-  const double snap = scene_.output.snapshot_interval;
-  const unsigned long n_steps = static_cast<unsigned long>(std::ceil(end / dt - 1e-9));
-  unsigned long snaps = 0;
-  sb::GaugeResampler rows(interval, end);
-  bool sampled_last_step = false;
-  double max_speed = 0; // fastest node at the gauge rows' steps, m/s
-  Vector v_before(v_);
-  energy_.clear();
+template <int degree> void ExplicitSolver<degree>::force_and_kick(const StepOutputs& out) {
+  const double dt = dt_, t = time();
+  ForceOptions fo;
+  fo.time = t;
+  fo.dt = dt;
+  fo.commit = true;
+  fo.record_stress = out.gauges || out.fields;
+  fo.velocity_step = n_ == 0 ? 0.5 * dt : dt;
+  fo.rate_from_history = n_ > 0; // step 0 stores tr eps(u_0) for it
+  const SurfaceContact::Work contact_work = apply(u_, v_, r_, fo);
+  const double q_power = dealii::Utilities::MPI::sum(op_.viscous_power(), comm_);
+  if (fo.record_stress) recorded_stress_step_ = static_cast<long>(n_);
+  // Leapfrog update of the velocity; the kinetic energy's product form, the gauges and the
+  // fields need v_{n-1/2} beside v_{n+1/2}.
+  if (out.energy || out.gauges || out.fields) {
+    v_before_ = v_;
+    kept_velocity_step_ = static_cast<long>(n_);
+  }
+  r_.scale(inv_mass_);
+  rollers_.project(r_);
+  v_.add(fo.velocity_step, r_);
+  viscous_work_ += q_power * dt;
+  contact_dissipated_ -= contact_work.before + contact_work.after;
+  contact_pending_ = -contact_work.after;
+  closed_pairs_ = contact_work.closed;
+  const double vmax = v_.linfty_norm();
+  if (!std::isfinite(vmax) || vmax > 10 * c_max_) report_instability(n_, t);
+}
+
+template <int degree> void ExplicitSolver<degree>::start(const StepOutputs& at_start) {
+  n_ = 0;
   viscous_work_ = 0;
   contact_dissipated_ = 0;
   contact_pending_ = 0;
-  sb::ProgressLine progress("continuum", opt_.progress && rank_ == 0, n_steps * dt);
+  max_speed_ = 0;
+  force_and_kick(at_start);
+}
 
-  for (unsigned long n = 0;; ++n) {
-    const double t = n * dt;
-    const bool gauge_step = !record.names.empty() && rows.wants(t, dt);
-    const bool snap_step = snap > 0 && t >= snaps * snap - 1e-9 * dt;
-    // SIGINT / SIGTERM: this step is the last (every rank together: any rank's signal counts).
-    const bool stop = n % kInterruptCheckInterval == 0 &&
-                      dealii::Utilities::MPI::max(sb::interrupt_requested() ? 1 : 0, comm_) > 0;
-    const bool last = n >= n_steps || stop;
-    if (last) steps_done_ = n;
-    const bool energy_step =
-        n == 0 || last || (opt_.energy_every > 0 && n % opt_.energy_every == 0);
-    ForceOptions fo;
-    fo.time = t;
-    fo.dt = dt;
-    fo.commit = true;
-    fo.record_stress = gauge_step || snap_step;
-    fo.velocity_step = n == 0 ? 0.5 * dt : dt;
-    fo.rate_from_history = n > 0; // step 0 stores tr eps(u_0) for it
-    const SurfaceContact::Work contact_work = apply(u_, v_, r_, fo);
-    const double q_power = dealii::Utilities::MPI::sum(op_.viscous_power(), comm_);
+template <int degree> void ExplicitSolver<degree>::step(const StepOutputs& at_end) {
+  u_.add(dt_, v_);
+  ++n_;
+  force_and_kick(at_end);
+}
 
-    if (snap_step) output_results(snaps++, t);
+template <int degree> bool ExplicitSolver<degree>::stop_requested() {
+  // Every rank together (any rank's signal counts), every kInterruptCheckInterval steps.
+  return n_ % kInterruptCheckInterval == 0 &&
+         dealii::Utilities::MPI::max(sb::interrupt_requested() ? 1 : 0, comm_) > 0;
+}
 
-    // Leapfrog update of the velocity (also on the last step: the kinetic energy's product form
-    // and the gauges need v_{n+1/2}), then of the displacement.
-    if (energy_step || gauge_step) v_before = v_;
-    r_.scale(inv_mass_);
-    rollers_.project(r_);
-    v_.add(fo.velocity_step, r_);
-    viscous_work_ += q_power * dt;
-    contact_dissipated_ -= contact_work.before + contact_work.after;
-    contact_pending_ = -contact_work.after;
-    const double vmax = v_.linfty_norm();
-    if (!std::isfinite(vmax) || vmax > 10 * c_max_) report_instability(n, t);
-    if (energy_step) {
-      energy_.push_back(energy_row(n, t, v_before));
-      energy_.back().closed_pairs = contact_work.closed;
-    }
-    if (gauge_step) {
-      max_speed = std::max(max_speed, max_node_speed());
-      const std::vector<double> values =
-          gauges_.read(model_.recorded_stress(), model_.record_slots(), v_before, v_);
-      rows.add(t, dt, values, sampled_last_step, [&](double tr, const std::vector<double>& row) {
-        record.add_row(tr, row);
-        if (csv) csv->write_row(tr, row);
-      });
-    }
-    sampled_last_step = gauge_step;
-    if (last) break;
-    u_.add(dt, v_);
+template <int degree> std::vector<std::string> ExplicitSolver<degree>::gauge_names() const {
+  std::vector<std::string> names;
+  for (const auto& g : scene_.gauges)
+    names.push_back(g.name);
+  return names;
+}
 
-    progress.update(static_cast<long>(n + 1), (n + 1) * dt);
-  }
-  progress.finish();
+template <int degree> void ExplicitSolver<degree>::sample(std::vector<double>& values) {
+  // The instability check ran in the step; the gauges read the stresses its force pass recorded.
+  if (recorded_stress_step_ != static_cast<long>(n_) ||
+      kept_velocity_step_ != static_cast<long>(n_))
+    throw std::logic_error("continuum: gauges asked at a step whose outputs were not kept");
+  max_speed_ = std::max(max_speed_, max_node_speed());
+  values = gauges_.read(model_.recorded_stress(), model_.record_slots(), v_before_, v_);
+}
 
-  const auto& e = energy_.back();
-  const double initial = energy_.front().total();
-  nlohmann::json& s = result.summary;
+template <int degree> nlohmann::json ExplicitSolver<degree>::summary(double) const {
+  nlohmann::json s;
   s["cells"] = tria_->n_global_active_cells();
   s["dofs"] = dof_handler_.n_dofs();
   s["degree"] = degree;
   s["mesh_size_m"] = scene_.continuum.mesh_size;
-  s["dt_s"] = dt_;
-  s["dt_stable_s"] = stable_dt_;
   s["cfl"] = scene_.continuum.cfl;
-  s["steps"] = steps_done_;
-  s["max_speed_m_s"] = dealii::Utilities::MPI::max(max_speed, comm_);
-  s["interrupted"] = steps_done_ < n_steps;
-  s["wall_time_s"] = seconds_since(t0) + setup_seconds_;
-  s["setup_time_s"] = setup_seconds_;
   s["mpi_ranks"] = dealii::Utilities::MPI::n_mpi_processes(comm_);
   s["threads"] = opt_.threads;
   s["contact_pairs"] = has_contact_ ? contact_.n_pairs() : 0;
@@ -493,17 +507,9 @@ template <int degree> sb::MethodResult ExplicitSolver<degree>::run() {
   s["contact_max_target_nodes"] = has_contact_ ? contact_.max_target_nodes() : 0;
   s["contact_reduced_mass_kg"] = has_contact_ ? contact_.reduced_mass() : 0.0;
   s["viscosity"] = model_.viscosity().on;
-  s["energy"] = {{"initial_j", initial},
-                 {"kinetic_j", e.kinetic},
-                 {"strain_j", e.strain},
-                 {"viscous_j", e.viscous},
-                 {"plastic_j", e.plastic},
-                 {"contact_j", e.contact},
-                 {"total_j", e.total()},
-                 {"balance_error", initial > 0 ? (e.total() - initial) / initial : 0.0}};
   for (unsigned int b = 0; b < body_names_.size(); ++b)
     s["laws"][body_names_[b]] = model_.law_name(b);
-  return result;
+  return s;
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 // The explicit elastodynamics solver (after deal.II step-48 / step-8): setup() builds the mesh,
 // DoFs, matrix-free operator, lumped mass, rollers, contact and gauges and picks dt; apply()
-// evaluates the force; run() integrates to the end time; output_results() writes VTU fields.
+// evaluates the force; start() / step() advance it under the one driver (workbench/run/driver.hpp,
+// the solver is a sb::Model); write_fields() writes VTU fields.
 //
 // Central difference (leapfrog) with the diagonal Gauss-Lobatto mass M:
 //   r_n = f_contact(u_n) - f_int(u_n, v_{n-1/2}),  a_n = M^-1 r_n (rollers projected out),
@@ -19,7 +20,8 @@
 #include "continuum/gauges.hpp"
 #include "continuum/material_model.hpp"
 #include "continuum/rollers.hpp"
-#include "workbench/method.hpp"
+#include "workbench/mesh.hpp"
+#include "workbench/run/model.hpp"
 #include "workbench/scene.hpp"
 
 #include <deal.II/base/mpi.h>
@@ -35,43 +37,32 @@ namespace sb::continuum {
 struct SolverOptions {
   std::filesystem::path out_dir; // gauges.csv, fields/ (empty: write nothing)
   int threads = 1;
-  bool progress = false;         // dt line and progress line on stderr (rank 0)
-  unsigned int energy_every = 0; // record the energy balance every this many steps (0: start, end)
+  bool progress = false; // dt line on stderr at setup (rank 0)
   MPI_Comm comm = MPI_COMM_WORLD;
   std::filesystem::path cache_dir; // the mesh cache (also keeps the ordered hex cells); empty: none
 };
 
-/// One row of the energy balance, J (all ranks summed).
-struct EnergyRow {
-  unsigned long step = 0;
-  double time = 0;
-  double kinetic = 0; // 1/2 v_{n-1/2} . M v_{n+1/2}: the leapfrog's conserved kinetic form
-  double strain = 0;  // stored in the laws (elastic energy, EOS internal energy)
-  double plastic = 0; // dissipated by the laws (plastic work, damage)
-  double viscous = 0; // dissipated by the artificial viscosity, cumulative
-  double contact = 0; // dissipated by the contact (node pairs closing), cumulative
-  unsigned int closed_pairs = 0; // contact pairs carrying force at this step
-  double total() const { return kinetic + strain + plastic + viscous + contact; }
-};
-
-/// Degree-independent face of the solver, so callers need not be templates.
-class Solver {
+/// Degree-independent face of the solver, so callers need not be templates. Its energy()
+/// (all ranks summed): kinetic 1/2 v(n-1/2) . M v(n+1/2); stored: the laws' elastic and EOS
+/// energy; dissipated: plastic work and damage; numerical: the artificial viscosity's work;
+/// contact: lost by the kinematic contact (node pairs closing). All cumulative.
+class Solver : public sb::Model {
 public:
   using Vector = dealii::LinearAlgebra::distributed::Vector<double>;
-  virtual ~Solver() = default;
+  /// Meshes the scene's geometry (hexahedra at continuum.mesh_size, the mesh cache) and sets up.
+  void setup() override = 0;
+  /// The same on a mesh the caller has (tests, benchmarks, hand-made meshes).
   virtual void setup(const sb::Mesh& mesh) = 0;
   /// Internal force only (matrix-free), f = f_int(u, v).
   virtual void internal_force(const Vector& u, const Vector& v, Vector& f,
                               const ForceOptions& opt) = 0;
-  virtual sb::MethodResult run() = 0;
 
   virtual const dealii::DoFHandler<3>& dof_handler() const = 0;
   virtual const dealii::Mapping<3>& mapping() const = 0;
   virtual MaterialModel& model() = 0;
   virtual void initialize_vector(Vector& v) const = 0;
-  virtual double dt() const = 0;
-  virtual double stable_dt() const = 0; // 2 / omega_max (Lanczos), s
-  virtual const std::vector<EnergyRow>& energy_history() const = 0;
+  /// Contact pairs carrying force at the last step.
+  virtual unsigned int closed_pairs() const = 0;
   virtual std::size_t memory_bytes() const = 0; // matrix-free operator data + law states
 };
 

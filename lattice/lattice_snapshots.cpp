@@ -7,8 +7,7 @@
 
 namespace sb::lattice {
 
-SnapshotWriter::SnapshotWriter(const std::filesystem::path& out_dir, double interval)
-    : dir_(out_dir), interval_(interval) {}
+SnapshotWriter::SnapshotWriter(const std::filesystem::path& out_dir) : dir_(out_dir) {}
 
 void SnapshotWriter::write(const Solver& solver) {
   const Lattice& L = solver.lattice();
@@ -39,9 +38,6 @@ void SnapshotWriter::write(const Solver& solver) {
   write_points_vtu(dir_ / "fields" / name, points, {disp, vel, body, damage, broken});
   files_.emplace_back(solver.time(), "fields/" + name);
   write_pvd(dir_ / "lattice.pvd", files_);
-  next_ += interval_;
-  while (next_ <= solver.time())
-    next_ += interval_;
 }
 
 } // namespace sb::lattice

@@ -14,18 +14,14 @@ namespace sb::lattice {
 
 class SnapshotWriter {
 public:
-  /// interval <= 0 disables the output.
-  SnapshotWriter(const std::filesystem::path& out_dir, double interval);
-  bool enabled() const { return interval_ > 0; }
-  /// True when a snapshot is due at time t (the first at t = 0, then every interval).
-  bool due(double t) const { return enabled() && t >= next_ - 1e-15; }
+  /// The driver decides when (output.snapshot_interval, workbench/run/driver.hpp).
+  explicit SnapshotWriter(const std::filesystem::path& out_dir);
   /// Writes fields/lattice_NNNN.vtu and rewrites lattice.pvd.
   void write(const Solver& solver);
   std::size_t count() const { return files_.size(); }
 
 private:
   std::filesystem::path dir_;
-  double interval_, next_ = 0;
   std::vector<std::pair<double, std::string>> files_;
 };
 

@@ -6,6 +6,7 @@
 #include "continuum/explicit_solver.hpp"
 #include "workbench/case_file.hpp"
 #include "workbench/geometry.hpp"
+#include "workbench/run/driver.hpp"
 
 #include <filesystem>
 #include <string>
@@ -49,6 +50,11 @@ inline std::unique_ptr<Solver> set_up(const sb::Scene& scene) {
   auto solver = make_solver(scene, options);
   solver->setup(hex_mesh(scene));
   return solver;
+}
+
+/// Runs a set-up solver to the scene's end through the one driver (no files, no progress line).
+inline sb::MethodResult run(Solver& solver, const sb::Scene& scene) {
+  return sb::run_model(solver, sb::run_settings(scene, sb::RunContext{}));
 }
 
 } // namespace sb::continuum::testing

@@ -19,7 +19,7 @@ sb::MethodResult run_bar(const std::vector<std::string>& overrides,
   const sb::Scene scene = testing::confined_bar(overrides);
   if (scene_out) *scene_out = scene;
   auto solver = testing::set_up(scene);
-  return solver->run();
+  return testing::run(*solver, scene);
 }
 
 // One run serves the plateau and the wave-speed checks: h = 0.125 mm (8 x 8 x 200 cells), with the
@@ -129,41 +129,50 @@ TEST(ConfinedBar, EnergyIsConservedOverTenThousandStepsWithoutViscosity) {
   ensure_mpi();
   SolverOptions options;
   options.comm = MPI_COMM_SELF;
-  options.energy_every = 1;
   auto probe = make_solver(scene, options);
   probe->setup(testing::hex_mesh(scene));
   sb::Scene short_scene = scene; // the exact contact duration (short end time keeps it cheap)
   short_scene.end_time = 6e-6;
   const auto ref = sb::scene_reference(short_scene, 1e-8);
-  scene.end_time = 10000 * probe->dt(); // exactly 10 000 steps, many wave transits
+  // Exactly 10 000 steps, many wave transits, stepped here so that every step's balance is read.
   auto solver = make_solver(scene, options);
   solver->setup(testing::hex_mesh(scene));
-  const auto result = solver->run();
-  const auto& h = solver->energy_history();
-  ASSERT_EQ(h.size(), 10001u);
-  const double e0 = h.front().total();
+  const sb::StepOutputs energy_only{false, false, true};
+  struct Row {
+    double time;
+    sb::EnergyBalance e;
+    unsigned int closed;
+  };
+  std::vector<Row> h;
+  solver->start(energy_only);
+  h.push_back({solver->time(), solver->energy(), solver->closed_pairs()});
+  for (int n = 0; n < 10000; ++n) {
+    solver->step(energy_only);
+    h.push_back({solver->time(), solver->energy(), solver->closed_pairs()});
+  }
+  const nlohmann::json summary = solver->summary(0.0);
+  const double e0 = h.front().e.total();
   double drift = 0, strain_max = 0, t_close = -1, t_open = -1;
   for (const auto& row : h) {
-    drift = std::max(drift, std::abs(row.total() - e0) / e0);
-    strain_max = std::max(strain_max, row.strain);
-    if (t_close < 0 && row.closed_pairs > 0) t_close = row.time;
-    if (t_close >= 0 && t_open < 0 && row.closed_pairs == 0) t_open = row.time;
+    drift = std::max(drift, std::abs(row.e.total() - e0) / e0);
+    strain_max = std::max(strain_max, row.e.stored);
+    if (t_close < 0 && row.closed > 0) t_close = row.time;
+    if (t_close >= 0 && t_open < 0 && row.closed == 0) t_open = row.time;
   }
   const double v = scene.impact_velocity;
-  const double collision_loss =
-      0.5 * result.summary["contact_reduced_mass_kg"].get<double>() * v * v;
+  const double collision_loss = 0.5 * summary["contact_reduced_mass_kg"].get<double>() * v * v;
   std::printf("10000 steps: max |E - E0| / E0 = %.2e (E0 = %.4g J, max strain energy %.3g J); "
               "contact dissipated %.4g J = %.3f x 1/2 mu v^2 = %.3f %% of E0; contact closed "
               "at %.4f us, opened at %.4f us (exact %.4f us)\n",
-              drift, e0, strain_max, h.back().contact, h.back().contact / collision_loss,
-              100 * h.back().contact / e0, t_close * 1e6, t_open * 1e6, ref.valid_until * 1e6);
+              drift, e0, strain_max, h.back().e.contact, h.back().e.contact / collision_loss,
+              100 * h.back().e.contact / e0, t_close * 1e6, t_open * 1e6, ref.valid_until * 1e6);
   EXPECT_LT(drift, 1e-10);
   EXPECT_GT(strain_max, 0.1 * e0) << "the impact must have converted kinetic energy";
-  EXPECT_EQ(h.back().viscous, 0.0);
+  EXPECT_EQ(h.back().e.numerical, 0.0);
   // The node collisions at closing, and nothing else: within 10 % of 1/2 mu v^2 (the pairs do
   // not all meet exactly at rest / at v, a step's worth of internal force acts on them).
-  EXPECT_NEAR(h.back().contact, collision_loss, 0.1 * collision_loss);
-  EXPECT_LT(h.back().contact, 1e-2 * e0);
+  EXPECT_NEAR(h.back().e.contact, collision_loss, 0.1 * collision_loss);
+  EXPECT_LT(h.back().e.contact, 1e-2 * e0);
   ASSERT_TRUE(ref.history.contact_opens);
   EXPECT_NEAR(t_close, ref.impact_time, 2 * probe->dt());
   EXPECT_NEAR(t_open, ref.valid_until, 0.03 * (ref.valid_until - ref.impact_time));

@@ -252,9 +252,10 @@ TEST(Instability, AnOvercompressedFlyerStopsTheRunAndSaysWhere) {
   o.push_back("bodies.flyer.continuum_law=\"eos_j2\"");
   o.push_back("impact.velocity=\"20 km/s\"");
   o.push_back("continuum.viscosity=false");
-  auto solver = testing::set_up(testing::confined_bar(o));
+  const sb::Scene scene = testing::confined_bar(o);
+  auto solver = testing::set_up(scene);
   try {
-    solver->run();
+    testing::run(*solver, scene);
     ADD_FAILURE() << "expected a RunError";
   } catch (const sb::RunError& e) {
     const std::string msg = e.what();

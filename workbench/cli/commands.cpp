@@ -208,7 +208,7 @@ MethodRun run_one(const Scene& s, const Options& o, const std::string& name, con
   const auto t0 = std::chrono::steady_clock::now();
   MethodResult r = method_entry(name).run(s, ctx);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (writer) write_gauge_csv(r.gauges, ctx.out_dir / "gauges.csv");
+  // The driver streamed dir/gauges.csv (workbench/run/driver.hpp).
   nlohmann::json j = r.summary;
   if (!j.contains("wall_time_s")) j["wall_time_s"] = wall;
   const nlohmann::json fig = gauge_figures(s, r.gauges);

@@ -1,0 +1,115 @@
+#include "lattice/lattice_model.hpp"
+
+#include "lattice/lattice_checks.hpp"
+#include "lattice/lattice_summary.hpp"
+#include "workbench/progress.hpp"
+
+#include <fmt/format.h>
+
+namespace sb::lattice {
+
+LatticeModel::LatticeModel(const Scene& scene, std::filesystem::path cache_dir, int threads,
+                           std::filesystem::path out_dir, bool progress)
+    : scene_(scene), cache_dir_(std::move(cache_dir)), out_dir_(std::move(out_dir)),
+      threads_(std::max(1, threads)), progress_(progress) {}
+
+void LatticeModel::setup() {
+  const auto t0 = Clock::now();
+  SceneModel model = build_scene_model(scene_, cache_dir_, threads_);
+  setup_json_ = describe_model(scene_, model, threads_);
+  auto groups = make_bond_groups(model.lattice, model.laws, model.parameters);
+  gauges_.emplace(model.lattice, model.gauges, model.gauge_slab, model.gauge_kind);
+  gauge_slab_ = model.gauge_slab;
+  initial_velocity_ = std::move(model.initial_velocity);
+  solver_ = std::make_unique<Solver>(std::move(model.lattice), std::move(groups),
+                                     std::move(model.rollers), model.settings);
+  snapshots_.emplace(out_dir_);
+  warnings_ = run_length_warnings(scene_, *solver_);
+  setup_seconds_ = seconds_since(t0);
+  if (progress_)
+    fmt::print(stderr,
+               "lattice: {} particles, {} bonds, d = {:.4g} mm; dt = {:.4g} ns = {} x the "
+               "Gershgorin bound {:.4g} ns; shear '{}', alpha '{}'\n",
+               solver_->lattice().particle_count(), solver_->lattice().bond_count(),
+               solver_->lattice().mean_bond_length() * 1e3, solver_->dt() * 1e9,
+               scene_.lattice.dt_safety, solver_->bound().dt_critical * 1e9,
+               scene_.lattice.shear_form, scene_.lattice.alpha_mode);
+}
+
+void LatticeModel::start(const StepOutputs&) {
+  solver_->start(initial_velocity_);
+}
+
+void LatticeModel::step(const StepOutputs&) {
+  solver_->step();
+}
+
+void LatticeModel::sample(std::vector<double>& values) {
+  // Throws with the particle's story before a NaN reaches a row.
+  max_speed_ = std::max(max_speed_, solver_->check_stability());
+  gauges_->evaluate(solver_->lattice(), solver_->bond_forces(), values);
+}
+
+sb::EnergyBalance LatticeModel::energy() const {
+  const EnergyBalance e = solver_->energy(); // the lattice's own terms
+  sb::EnergyBalance b;
+  b.kinetic = e.kinetic;
+  b.stored = e.spring;
+  b.dissipated = e.dissipated;
+  b.numerical = e.damping;
+  b.contact = e.contact;
+  return b;
+}
+
+void LatticeModel::write_fields(unsigned int) {
+  snapshots_->write(*solver_);
+}
+
+unsigned int LatticeModel::fields_written() const {
+  return static_cast<unsigned int>(snapshots_->count());
+}
+
+nlohmann::json LatticeModel::description() const {
+  nlohmann::json j = setup_json_;
+  j["time_step"] = time_step_json(*solver_);
+  j["steps_estimate"] = estimated_steps(scene_, *solver_);
+  j["dt_in_contact_s"] = solver_->dt_in_flush_contact();
+  j["warnings"] = warnings_;
+  return j;
+}
+
+nlohmann::json LatticeModel::summary(double loop_seconds) const {
+  const Solver& solver = *solver_;
+  nlohmann::json s = setup_json_;
+  s["threads"] = threads_;
+  s["time_step"] = time_step_json(solver);
+  const double updates = static_cast<double>(solver.steps()) * solver.lattice().bond_count();
+  s["bond_updates_per_s"] = loop_seconds > 0 ? updates / loop_seconds : 0.0;
+  std::size_t broken = 0;
+  nlohmann::json broken_per_body = nlohmann::json::object();
+  for (const auto& g : solver.groups()) {
+    broken += g->broken_count();
+    broken_per_body[solver.lattice().body_names[solver.lattice().bonds.body[g->begin()]]] =
+        g->broken_count();
+  }
+  s["broken_bonds"] = broken;
+  s["broken_bonds_per_body"] = broken_per_body;
+  const double t_contact = solver.first_contact_time();
+  s["contact"] = {{"first_contact_time_s",
+                   t_contact >= 0 ? nlohmann::json(t_contact) : nlohmann::json(nullptr)},
+                  {"stiffness_factor", scene_.lattice.contact_stiffness_factor},
+                  {"rebuilds", solver.contact().rebuilds()},
+                  {"active_at_end", solver.active_contacts()},
+                  {"depth_m", solver.contact().depth()},
+                  {"skin_m", solver.contact().skin()}};
+  nlohmann::json gauge_setup = nlohmann::json::array();
+  for (std::size_t g = 0; g < gauges_->size(); ++g)
+    gauge_setup.push_back({{"name", gauges_->names()[g]},
+                           {"bonds_cut", gauges_->bonds_cut(g)},
+                           {"kind", scene_.lattice.gauge_kind},
+                           {"slab_m", gauge_slab_}});
+  s["gauge_setup"] = gauge_setup;
+  return s;
+}
+
+} // namespace sb::lattice

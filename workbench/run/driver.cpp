@@ -1,0 +1,158 @@
+#include "workbench/run/driver.hpp"
+
+#include "workbench/gauge_record.hpp"
+#include "workbench/interrupt.hpp"
+#include "workbench/progress.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <memory>
+
+namespace sb {
+
+nlohmann::json to_json(const EnergyBalance& e) {
+  return {{"kinetic_j", e.kinetic},     {"stored_j", e.stored},   {"dissipated_j", e.dissipated},
+          {"numerical_j", e.numerical}, {"contact_j", e.contact}, {"total_j", e.total()}};
+}
+
+bool Model::stop_requested() {
+  return interrupt_requested();
+}
+
+RunSettings run_settings(const Scene& scene, const RunContext& ctx) {
+  RunSettings s;
+  s.end_time = scene.end_time;
+  s.gauge_interval = scene.output.gauge_interval;
+  s.snapshot_interval = scene.output.snapshot_interval;
+  s.out_dir = ctx.out_dir;
+  s.progress = ctx.progress;
+  return s;
+}
+
+namespace {
+
+// When each output falls due. A step's end time is known before it is taken (Model::next_time),
+// so the driver can tell the model what it will read; it decides again from the reached time.
+class Cadence {
+public:
+  Cadence(const RunSettings& s, double dt)
+      : rows_(s.gauge_interval > 0 ? s.gauge_interval : dt, s.end_time),
+        end_(s.end_time * (1 - 1e-12)), snapshot_interval_(s.snapshot_interval),
+        energy_interval_(s.end_time / std::max(s.energy_moments, 1)) {}
+
+  GaugeResampler& rows() { return rows_; }
+  bool is_end(double t) const { return t >= end_; }
+  bool gauges_due(double t, double dt) const { return rows_.wants(t, dt); }
+  bool fields_due(double t, double dt) const {
+    return snapshot_interval_ > 0 && t >= next_fields_ * snapshot_interval_ - 1e-9 * dt;
+  }
+  bool history_due(double t) const { return t >= next_energy_ * energy_interval_; }
+  StepOutputs at(double t, double dt) const {
+    return {gauges_due(t, dt), fields_due(t, dt), history_due(t) || is_end(t)};
+  }
+  void fields_done() { ++next_fields_; }
+  void history_done() { ++next_energy_; }
+
+private:
+  GaugeResampler rows_;
+  double end_, snapshot_interval_, energy_interval_;
+  unsigned int next_fields_ = 0, next_energy_ = 0;
+};
+
+} // namespace
+
+MethodResult run_model(Model& model, const RunSettings& settings) {
+  const auto t_loop = Clock::now();
+  MethodResult result;
+  result.method = model.name();
+  result.gauges.names = model.gauge_names();
+  const std::vector<std::string> warnings = model.warnings();
+  if (model.writes_files())
+    for (const auto& w : warnings)
+      fmt::print(stderr, "shockbench: warning: {}\n", w);
+  std::unique_ptr<GaugeCsvStream> csv;
+  if (model.writes_files() && !settings.out_dir.empty())
+    csv = std::make_unique<GaugeCsvStream>(settings.out_dir / "gauges.csv", result.gauges.names);
+
+  Cadence cadence(settings, model.dt());
+  std::vector<double> values;
+  long sampled_step = -2;
+  const auto sample = [&] {
+    model.sample(values);
+    cadence.rows().add(model.time(), model.dt(), values, sampled_step == model.steps() - 1,
+                       [&](double t, const std::vector<double>& row) {
+                         result.gauges.add_row(t, row);
+                         if (csv) csv->write_row(t, row);
+                       });
+    sampled_step = model.steps();
+  };
+  nlohmann::json history = nlohmann::json::array();
+  const auto record_energy = [&](const EnergyBalance& e) {
+    nlohmann::json j = to_json(e);
+    j["time_s"] = model.time();
+    history.push_back(j);
+    cadence.history_done();
+  };
+  // After a step (or the start): read what is due at the time reached.
+  const auto outputs = [&] {
+    const double t = model.time(), dt = model.dt();
+    if (cadence.gauges_due(t, dt)) sample();
+    if (cadence.fields_due(t, dt)) {
+      model.write_fields(model.fields_written());
+      cadence.fields_done();
+    }
+  };
+
+  model.start(cadence.at(0.0, model.dt()));
+  const EnergyBalance e0 = model.energy();
+  ProgressLine progress(model.name(), settings.progress && model.writes_files(), settings.end_time);
+  outputs();
+  record_energy(e0);
+  bool interrupted = false;
+  EnergyBalance e1 = e0;
+  while (!cadence.is_end(model.time())) {
+    // SIGINT / SIGTERM: the next step is the last (its outputs are read, rows so far flushed).
+    const bool stop = model.stop_requested();
+    StepOutputs next = cadence.at(model.next_time(), model.dt());
+    next.energy = next.energy || stop;
+    model.step(next);
+    outputs();
+    const bool last = stop || cadence.is_end(model.time());
+    if (cadence.history_due(model.time()) || last) {
+      const EnergyBalance e = model.energy();
+      if (cadence.history_due(model.time())) record_energy(e);
+      e1 = e;
+    }
+    progress.update(model.steps(), model.time());
+    if (stop) {
+      interrupted = true;
+      break;
+    }
+  }
+  progress.finish();
+  const double loop_seconds = seconds_since(t_loop);
+
+  nlohmann::json s = model.summary(loop_seconds);
+  s["method"] = model.name();
+  s["interrupted"] = interrupted;
+  s["steps"] = model.steps();
+  s["end_time_s"] = model.time();
+  s["dt_s"] = model.dt();
+  s["dt_stable_s"] = model.stable_dt();
+  s["max_speed_m_s"] = model.max_speed();
+  s["setup_time_s"] = model.setup_seconds();
+  s["loop_time_s"] = loop_seconds;
+  s["wall_time_s"] = model.setup_seconds() + loop_seconds;
+  nlohmann::json energy = {{"initial", to_json(e0)}, {"final", to_json(e1)}};
+  energy["balance_error"] = (e1.total() - e0.total()) / std::max(std::abs(e0.total()), 1e-300);
+  energy["note"] = "kinetic = 1/2 v(n-1/2).M v(n+1/2); balance_error = total(end)/total(0) - 1";
+  energy["history"] = history;
+  s["energy"] = energy;
+  s["snapshots"] = model.fields_written();
+  s["warnings"] = warnings;
+  result.summary = s;
+  return result;
+}
+
+} // namespace sb
