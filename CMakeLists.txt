@@ -25,15 +25,15 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 add_compile_options(-Wall -Wextra)
 
 # ---- workbench: units, cards, cases, geometry, references, analysis, output -------------------
-file(GLOB WORKBENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/workbench/*.cpp
-     ${PROJECT_SOURCE_DIR}/workbench/run/*.cpp)
+# base/ input/ geometry/ physics/ reference/ analysis/ output/ run/: nothing here includes a method.
+file(GLOB_RECURSE WORKBENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/workbench/*.cpp)
 add_library(sb_workbench STATIC ${WORKBENCH_SOURCES})
 target_include_directories(sb_workbench PUBLIC ${PROJECT_SOURCE_DIR} ${GMSH_INCLUDE_DIR})
 target_link_libraries(sb_workbench PUBLIC fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
                                            ${GMSH_LIBRARY}
                                            OpenMP::OpenMP_CXX)
 target_compile_definitions(sb_workbench PUBLIC SB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# VTK writes the VTU/PVD field output (workbench/vtk_output.cpp; tests read it back with VTK).
+# VTK writes the VTU/PVD field output (workbench/output/vtk_output.cpp; tests read it back with VTK).
 target_link_libraries(sb_workbench PUBLIC VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 
 # ---- lattice: the DLSM (no deal.II here) ------------------------------------------------------
@@ -62,8 +62,8 @@ if(CONTINUUM_SOURCES AND SB_WITH_CONTINUUM)
   target_link_libraries(sb_continuum PUBLIC sb_workbench sb_dealii)
 endif()
 
-# ---- the CLI ------------------------------------------------------------------------------------
-file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/workbench/cli/*.cpp)
+# ---- the app: the command-line program on top of the workbench and the methods ------------------
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/*.cpp)
 add_executable(shockbench ${CLI_SOURCES})
 target_link_libraries(shockbench PRIVATE sb_workbench CLI11::CLI11)
 if(TARGET sb_lattice AND EXISTS ${PROJECT_SOURCE_DIR}/lattice/lattice_run.hpp)
@@ -104,6 +104,9 @@ if(TARGET sb_continuum)
   set_tests_properties(ContinuumMpi.TwoRanksWriteTheGaugesOfOne PROPERTIES TIMEOUT 600
                        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()
+# The layers (workbench <- methods <- app), checked on the include lines.
+add_test(NAME Layers.IncludeGraphHasNoArrowFromWorkbenchToAMethod
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/layers/include_graph.sh ${PROJECT_SOURCE_DIR})
 # CLI tests run the real executable (error text, output contract).
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/cli/*.cpp)
 if(CLI_TESTS)

@@ -13,8 +13,8 @@
 #include "continuum/continuum_run.hpp"
 #include "continuum/explicit_solver.hpp"
 #include "continuum/reference_operators.hpp"
-#include "workbench/case_file.hpp"
-#include "workbench/geometry.hpp"
+#include "workbench/geometry/geometry.hpp"
+#include "workbench/input/case_file.hpp"
 
 #include <deal.II/base/multithread_info.h>
 

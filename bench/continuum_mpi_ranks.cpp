@@ -9,8 +9,8 @@
 // key=value pairs are case overrides (as --set). The comparison prints the largest |a - b| over
 // all rows and gauges relative to the largest |a| of that gauge, and fails (exit 1) above 1e-9.
 #include "continuum/continuum_run.hpp"
-#include "workbench/case_file.hpp"
-#include "workbench/gauge_record.hpp"
+#include "workbench/input/case_file.hpp"
+#include "workbench/output/gauge_record.hpp"
 
 #include <chrono>
 #include <cmath>

@@ -12,10 +12,10 @@
 //        (default d = 1 0.7 0.5 0.35 mm, N = 8, the wide bar; a run at 0.35 mm takes ~30 s on 2
 //        threads; the second scene is cases/verification/confined_bar_alpmma.toml)
 #include "lattice/lattice_run.hpp"
-#include "workbench/case_file.hpp"
-#include "workbench/ensemble.hpp"
-#include "workbench/run_summary.hpp"
-#include "workbench/scene_reference.hpp"
+#include "workbench/analysis/ensemble.hpp"
+#include "workbench/analysis/run_summary.hpp"
+#include "workbench/input/case_file.hpp"
+#include "workbench/reference/scene_reference.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -7,8 +7,8 @@
 #include "lattice/elastic_operator.hpp"
 #include "lattice/lattice_build.hpp"
 #include "lattice/lattice_solver.hpp"
-#include "workbench/error.hpp"
-#include "workbench/geometry.hpp"
+#include "workbench/base/error.hpp"
+#include "workbench/geometry/geometry.hpp"
 
 #include <cmath>
 #include <cstdio>

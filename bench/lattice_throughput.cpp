@@ -14,7 +14,7 @@
 #include "lattice/elastic_operator.hpp"
 #include "lattice/lattice_build.hpp"
 #include "lattice/lattice_solver.hpp"
-#include "workbench/geometry.hpp"
+#include "workbench/geometry/geometry.hpp"
 
 #include <algorithm>
 #include <cstdio>

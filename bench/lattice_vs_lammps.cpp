@@ -36,7 +36,7 @@
 // usage: lattice_vs_lammps BUILD_DIR [CASE] [steps=case end time / dt]
 #include "lattice/lattice_scene.hpp"
 #include "lattice/lattice_solver.hpp"
-#include "workbench/case_file.hpp"
+#include "workbench/input/case_file.hpp"
 
 #include <algorithm>
 #include <chrono>

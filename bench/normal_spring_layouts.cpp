@@ -14,7 +14,7 @@
 #include "lattice/lattice_scene.hpp"
 #include "lattice/lattice_solver.hpp"
 #include "lattice/linear_spring_network.hpp"
-#include "workbench/case_file.hpp"
+#include "workbench/input/case_file.hpp"
 
 #include <algorithm>
 #include <chrono>

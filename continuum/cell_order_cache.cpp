@@ -1,7 +1,7 @@
 #include "continuum/cell_order_cache.hpp"
 
-#include "workbench/atomic_file.hpp"
-#include "workbench/error.hpp"
+#include "workbench/base/error.hpp"
+#include "workbench/output/atomic_file.hpp"
 
 #include <deal.II/grid/grid_tools.h>
 

@@ -1,6 +1,6 @@
 #include "continuum/contact.hpp"
 
-#include "workbench/error.hpp"
+#include "workbench/base/error.hpp"
 
 #include <deal.II/base/geometry_info.h>
 #include <deal.II/base/mpi.templates.h>

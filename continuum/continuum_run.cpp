@@ -2,8 +2,8 @@
 
 #include "continuum/explicit_solver.hpp"
 #include "continuum/law_registry.hpp"
+#include "workbench/input/scene_checks.hpp"
 #include "workbench/run/driver.hpp"
-#include "workbench/scene_checks.hpp"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/multithread_info.h>

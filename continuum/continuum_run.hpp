@@ -1,9 +1,9 @@
 // Entry point of the continuum method (what `shockbench run --method continuum` calls).
 #pragma once
 
-#include "workbench/mesh.hpp"
-#include "workbench/method.hpp"
-#include "workbench/scene.hpp"
+#include "workbench/geometry/mesh.hpp"
+#include "workbench/input/scene.hpp"
+#include "workbench/run/method.hpp"
 
 #include <memory>
 

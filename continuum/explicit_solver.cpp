@@ -3,10 +3,10 @@
 #include "continuum/internal_force.hpp"
 #include "continuum/mesh_import.hpp"
 #include "continuum/omega_max.hpp"
-#include "workbench/error.hpp"
-#include "workbench/geometry.hpp"
-#include "workbench/interrupt.hpp"
-#include "workbench/progress.hpp"
+#include "workbench/base/error.hpp"
+#include "workbench/geometry/geometry.hpp"
+#include "workbench/run/interrupt.hpp"
+#include "workbench/run/progress.hpp"
 
 #include <stdexcept>
 

@@ -20,9 +20,9 @@
 #include "continuum/gauges.hpp"
 #include "continuum/material_model.hpp"
 #include "continuum/rollers.hpp"
-#include "workbench/mesh.hpp"
+#include "workbench/geometry/mesh.hpp"
+#include "workbench/input/scene.hpp"
 #include "workbench/run/model.hpp"
-#include "workbench/scene.hpp"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/dofs/dof_handler.h>

@@ -1,6 +1,6 @@
 #include "continuum/gauges.hpp"
 
-#include "workbench/error.hpp"
+#include "workbench/base/error.hpp"
 
 #include <deal.II/base/mpi.templates.h>
 #include <deal.II/base/quadrature_lib.h>

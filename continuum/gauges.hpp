@@ -23,7 +23,7 @@
 // are exchanged by one reduction), so 1 and N ranks read bit-identical values from equal states.
 #pragma once
 
-#include "workbench/scene.hpp"
+#include "workbench/input/scene.hpp"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/dofs/dof_handler.h>

@@ -11,8 +11,8 @@
 
 #include "continuum/law_common.hpp"
 #include "continuum/spring_bundle.hpp"
-#include "workbench/error.hpp"
-#include "workbench/scene.hpp"
+#include "workbench/base/error.hpp"
+#include "workbench/input/scene.hpp"
 
 #include <algorithm>
 #include <array>

@@ -15,8 +15,8 @@
 // volume ratio J = det(I + grad u) is used where an EOS needs a finite compression.
 #pragma once
 
-#include "workbench/error.hpp"
-#include "workbench/scene.hpp"
+#include "workbench/base/error.hpp"
+#include "workbench/input/scene.hpp"
 
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>

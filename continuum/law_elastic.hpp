@@ -3,8 +3,8 @@
 #pragma once
 
 #include "continuum/law_common.hpp"
-#include "workbench/error.hpp"
-#include "workbench/scene.hpp"
+#include "workbench/base/error.hpp"
+#include "workbench/input/scene.hpp"
 
 #include <cmath>
 #include <string>

@@ -9,8 +9,8 @@
 #include "continuum/law_elastic.hpp"
 #include "continuum/law_eos_j2.hpp"
 #include "continuum/law_rock.hpp"
-#include "workbench/error.hpp"
-#include "workbench/scene.hpp"
+#include "workbench/base/error.hpp"
+#include "workbench/input/scene.hpp"
 
 #include <string>
 #include <variant>

@@ -31,9 +31,9 @@
 
 #include "continuum/law_common.hpp"
 #include "continuum/spring_bundle.hpp"
-#include "workbench/error.hpp"
-#include "workbench/hydro_compressive.hpp"
-#include "workbench/scene.hpp"
+#include "workbench/base/error.hpp"
+#include "workbench/input/scene.hpp"
+#include "workbench/physics/hydro_compressive.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,6 +1,6 @@
 #include "continuum/material_model.hpp"
 
-#include "workbench/error.hpp"
+#include "workbench/base/error.hpp"
 
 #include <cmath>
 #include <fmt/format.h>

@@ -10,7 +10,7 @@
 #pragma once
 
 #include "continuum/law_registry.hpp"
-#include "workbench/scene.hpp"
+#include "workbench/input/scene.hpp"
 
 #include <deal.II/grid/tria.h>
 

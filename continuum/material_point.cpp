@@ -1,7 +1,7 @@
 #include "continuum/material_point.hpp"
 
 #include "continuum/law_registry.hpp"
-#include "workbench/error.hpp"
+#include "workbench/base/error.hpp"
 
 #include <cmath>
 #include <fmt/format.h>

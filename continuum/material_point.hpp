@@ -1,11 +1,12 @@
 // The continuum half of the material-point driver: one body's continuum law at a single
-// quadrature point, driven along a homogeneous strain path (workbench/material_path.hpp) with the
-// same state update the solver's cell kernel calls (no viscosity: a homogeneous state has q = 0).
+// quadrature point, driven along a homogeneous strain path (workbench/run/material_path.hpp) with
+// the same state update the solver's cell kernel calls (no viscosity: a homogeneous state has q =
+// 0).
 #pragma once
 
 #include "continuum/law_common.hpp"
-#include "workbench/material_path.hpp"
-#include "workbench/scene.hpp"
+#include "workbench/input/scene.hpp"
+#include "workbench/run/material_path.hpp"
 
 #include <vector>
 

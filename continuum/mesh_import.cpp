@@ -1,7 +1,7 @@
 #include "continuum/mesh_import.hpp"
 
 #include "continuum/cell_order_cache.hpp"
-#include "workbench/error.hpp"
+#include "workbench/base/error.hpp"
 
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/tria_description.h>

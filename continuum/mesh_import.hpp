@@ -7,7 +7,7 @@
 // (continuum/gauges.hpp), which find the cell faces that lie on each plane.
 #pragma once
 
-#include "workbench/mesh.hpp"
+#include "workbench/geometry/mesh.hpp"
 
 #include <deal.II/grid/tria.h>
 

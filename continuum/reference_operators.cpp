@@ -1,6 +1,6 @@
 #include "continuum/reference_operators.hpp"
 
-#include "workbench/error.hpp"
+#include "workbench/base/error.hpp"
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>

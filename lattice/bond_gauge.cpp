@@ -1,6 +1,6 @@
 #include "lattice/bond_gauge.hpp"
 
-#include "workbench/error.hpp"
+#include "workbench/base/error.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -23,7 +23,7 @@
 
 #include "lattice/bond_group.hpp"
 #include "lattice/lattice.hpp"
-#include "workbench/mesh.hpp"
+#include "workbench/geometry/mesh.hpp"
 
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
 #include "lattice/force_gather.hpp"
 
-#include "workbench/error.hpp"
+#include "workbench/base/error.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>

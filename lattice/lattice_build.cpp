@@ -3,8 +3,8 @@
 #include "lattice/lattice_topology.hpp"
 #include "lattice/morton_order.hpp"
 #include "lattice/spring_stiffness.hpp"
-#include "workbench/error.hpp"
-#include "workbench/geometry.hpp"
+#include "workbench/base/error.hpp"
+#include "workbench/geometry/geometry.hpp"
 
 #include <algorithm>
 #include <array>

@@ -15,7 +15,7 @@
 #pragma once
 
 #include "lattice/lattice.hpp"
-#include "workbench/mesh.hpp"
+#include "workbench/geometry/mesh.hpp"
 
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
 #include "lattice/lattice_checks.hpp"
 
-#include "workbench/scene_checks.hpp"
+#include "workbench/input/scene_checks.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 #pragma once
 
 #include "lattice/lattice_solver.hpp"
-#include "workbench/scene.hpp"
+#include "workbench/input/scene.hpp"
 
 #include <string>
 #include <vector>

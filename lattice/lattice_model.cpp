@@ -2,7 +2,7 @@
 
 #include "lattice/lattice_checks.hpp"
 #include "lattice/lattice_summary.hpp"
-#include "workbench/progress.hpp"
+#include "workbench/run/progress.hpp"
 
 #include <fmt/format.h>
 

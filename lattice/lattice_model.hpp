@@ -8,8 +8,8 @@
 #include "lattice/lattice_scene.hpp"
 #include "lattice/lattice_snapshots.hpp"
 #include "lattice/lattice_solver.hpp"
+#include "workbench/input/scene.hpp"
 #include "workbench/run/model.hpp"
-#include "workbench/scene.hpp"
 
 #include <filesystem>
 #include <memory>

@@ -5,6 +5,8 @@
 #include "lattice/law_parameters.hpp"
 #include "workbench/run/driver.hpp"
 
+#include <fmt/format.h>
+
 namespace sb::lattice {
 std::vector<std::string> validate(const Scene& scene) {
   for (const auto& b : scene.bodies) // law parameters scale with d; their checks do not
@@ -17,6 +19,46 @@ nlohmann::json describe(const Scene& scene, const std::filesystem::path& cache_d
   LatticeModel model(scene, cache_dir, 1);
   model.setup();
   return model.description();
+}
+
+std::string describe_text(const Scene& scene, const std::filesystem::path& cache_dir) {
+  const nlohmann::json j = describe(scene, cache_dir);
+  std::string out;
+  out += fmt::format(
+      "  lattice at d = {:.3f} mm, realization {} ({} alpha, {} shear): {} particles, {} bonds; "
+      "dt = {:.4g} ns ({:.4g} ns in contact), about {} steps\n",
+      j["particle_size_m"].get<double>() * 1e3, j["realization"].get<long>(),
+      j["alpha_mode"].get<std::string>(), j["shear_form"].get<std::string>(),
+      j["particles"].get<size_t>(), j["bonds"].get<size_t>(),
+      j["time_step"]["dt_s"].get<double>() * 1e9, j["dt_in_contact_s"].get<double>() * 1e9,
+      j["steps_estimate"].get<long>());
+  out += fmt::format("    mean bond length {:.3f} mm, mean nearest spacing {:.3f} mm (requested "
+                     "d = {:.3f} mm is the tet mesh size)\n",
+                     j["mean_bond_length_m"].get<double>() * 1e3,
+                     j["mean_nearest_spacing_m"].get<double>() * 1e3,
+                     j["particle_size_m"].get<double>() * 1e3);
+  const auto& por = j["porosity"];
+  if (por["requested"].get<double>() > 0)
+    out += fmt::format("    porosity {:.4f} achieved (requested {:.4f}) in {}: {} particles drawn, "
+                       "{} mechanisms (fewer than 4 bonds or a flat star), {} dominating an "
+                       "indefinite patch (negative shear springs) and {} in {} clusters cut off "
+                       "by the pores removed with them\n",
+                       por["achieved"].get<double>(), por["requested"].get<double>(),
+                       por["bodies"].dump(), por["removed"].get<long>(),
+                       por["mechanisms_removed"].get<long>(), por["indefinite_removed"].get<long>(),
+                       por["detached_removed"].get<long>(), por["detached_clusters"].get<long>());
+  for (const auto& b : j["bodies"]) {
+    const auto& m = b["measured"];
+    if (!m.contains("E_Pa")) continue;
+    out += fmt::format(
+        "    {:<9} {:<10} E {:.2f} GPa (card {:.2f}, {:+.2f} %), nu {:.3f} (card {:.3f})\n",
+        b["name"].get<std::string>(), b["law"].get<std::string>(), m["E_Pa"].get<double>() * 1e-9,
+        b["card"]["E_Pa"].get<double>() * 1e-9, 100 * m["E_error"].get<double>(),
+        m["nu"].get<double>(), b["card"]["nu"].get<double>());
+  }
+  for (const auto& w : j["warnings"])
+    out += fmt::format("  warning: {}\n", w.get<std::string>());
+  return out;
 }
 
 MethodResult run(const Scene& scene, const RunContext& ctx) {

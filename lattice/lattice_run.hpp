@@ -1,8 +1,8 @@
 // Entry points the CLI calls for the lattice method (DLSM).
 #pragma once
 
-#include "workbench/method.hpp"
-#include "workbench/scene.hpp"
+#include "workbench/input/scene.hpp"
+#include "workbench/run/method.hpp"
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -25,5 +25,9 @@ MethodResult run(const Scene& scene, const RunContext& ctx);
 std::vector<std::string> validate(const Scene& scene);
 
 nlohmann::json describe(const Scene& scene, const std::filesystem::path& cache_dir);
+
+/// The lines `check` prints for the lattice: sizes after porosity, the time step (and in contact),
+/// the step estimate and, per body, the elastic constants the lattice has beside the card's.
+std::string describe_text(const Scene& scene, const std::filesystem::path& cache_dir);
 
 } // namespace sb::lattice

@@ -1,8 +1,8 @@
 #include "lattice/lattice_scene.hpp"
 
 #include "lattice/relaxed_calibration.hpp"
-#include "workbench/error.hpp"
-#include "workbench/geometry.hpp"
+#include "workbench/base/error.hpp"
+#include "workbench/geometry/geometry.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -10,7 +10,7 @@
 #include "lattice/law_parameters.hpp"
 #include "lattice/porosity.hpp"
 #include "lattice/rollers.hpp"
-#include "workbench/scene.hpp"
+#include "workbench/input/scene.hpp"
 
 #include <filesystem>
 #include <string>

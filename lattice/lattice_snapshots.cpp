@@ -1,6 +1,6 @@
 #include "lattice/lattice_snapshots.hpp"
 
-#include "workbench/vtk_output.hpp"
+#include "workbench/output/vtk_output.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>

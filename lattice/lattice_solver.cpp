@@ -1,6 +1,6 @@
 #include "lattice/lattice_solver.hpp"
 
-#include "workbench/error.hpp"
+#include "workbench/base/error.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,7 +1,7 @@
 #include "lattice/lattice_summary.hpp"
 
 #include "lattice/elasticity_measure.hpp"
-#include "workbench/material.hpp"
+#include "workbench/input/material.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 
 #include "lattice/lattice_scene.hpp"
 #include "lattice/lattice_solver.hpp"
-#include "workbench/scene.hpp"
+#include "workbench/input/scene.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -26,7 +26,7 @@
 
 #include "lattice/law_parameters.hpp"
 #include "lattice/spring_response.hpp"
-#include "workbench/hydro_compressive.hpp"
+#include "workbench/physics/hydro_compressive.hpp"
 
 #include <algorithm>
 

@@ -13,7 +13,7 @@
 
 namespace sb::lattice {
 
-using sb::rate_factor; // Eq. 21-22, workbench/hydro_compressive.hpp
+using sb::rate_factor; // Eq. 21-22, workbench/physics/hydro_compressive.hpp
 
 struct HydroRateLaw {
   static constexpr const char* name = "hydro_rate";

@@ -1,6 +1,6 @@
 #include "lattice/law_parameters.hpp"
 
-#include "workbench/error.hpp"
+#include "workbench/base/error.hpp"
 
 #include <fmt/format.h>
 

@@ -3,7 +3,7 @@
 // u* = sigma d / E (d = mean bond length; DESIGN.md "Material cards"), else "never".
 #pragma once
 
-#include "workbench/scene.hpp"
+#include "workbench/input/scene.hpp"
 
 #include <limits>
 #include <string>

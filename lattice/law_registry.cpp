@@ -5,7 +5,7 @@
 #include "lattice/law_elastic.hpp"
 #include "lattice/law_hydro.hpp"
 #include "lattice/law_hydro_rate.hpp"
-#include "workbench/error.hpp"
+#include "workbench/base/error.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>

@@ -5,7 +5,7 @@
 #include "lattice/lattice_build.hpp"
 #include "lattice/relaxed_calibration.hpp"
 #include "lattice/static_relaxation.hpp"
-#include "workbench/error.hpp"
+#include "workbench/base/error.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // The lattice half of the material-point driver: a cube of one body's lattice (side 10 d, the
 // same mesher, particle size, realization, alpha mode and spring calibration as the scene's
-// lattice) driven along a homogeneous strain path (workbench/material_path.hpp).
+// lattice) driven along a homogeneous strain path (workbench/run/material_path.hpp).
 //
 // Boundary: every surface particle follows the affine field u = e G0 X. Interior: the particles
 // are in static equilibrium at every point of the path, the lattice's own non-affine relaxation
@@ -22,8 +22,8 @@
 #include "lattice/force_gather.hpp"
 #include "lattice/lattice.hpp"
 #include "lattice/law_parameters.hpp"
-#include "workbench/material_path.hpp"
-#include "workbench/scene.hpp"
+#include "workbench/input/scene.hpp"
+#include "workbench/run/material_path.hpp"
 
 #include <filesystem>
 #include <string>

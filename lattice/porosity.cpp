@@ -2,7 +2,7 @@
 
 #include "lattice/lattice_topology.hpp"
 #include "lattice/local_stiffness.hpp"
-#include "workbench/error.hpp"
+#include "workbench/base/error.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>

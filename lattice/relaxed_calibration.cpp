@@ -3,9 +3,9 @@
 #include "lattice/elastic_operator.hpp"
 #include "lattice/lattice_build.hpp"
 #include "lattice/static_relaxation.hpp"
-#include "workbench/atomic_file.hpp"
-#include "workbench/error.hpp"
-#include "workbench/geometry.hpp"
+#include "workbench/base/error.hpp"
+#include "workbench/geometry/geometry.hpp"
+#include "workbench/output/atomic_file.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>

@@ -9,7 +9,7 @@
 // nu kept), so the lattice's relaxed M is the card's.
 #pragma once
 
-#include "workbench/mesh.hpp"
+#include "workbench/geometry/mesh.hpp"
 
 #include <filesystem>
 

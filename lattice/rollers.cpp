@@ -1,6 +1,6 @@
 #include "lattice/rollers.hpp"
 
-#include "workbench/error.hpp"
+#include "workbench/base/error.hpp"
 
 #include <array>
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "lattice/spring_stiffness.hpp"
 
-#include "workbench/error.hpp"
+#include "workbench/base/error.hpp"
 
 #include <cmath>
 #include <fmt/format.h>

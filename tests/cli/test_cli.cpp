@@ -1,7 +1,7 @@
 // The shockbench executable: exit codes, the one-line error text, and the output contract of
 // `analytic` (exact plateau and arrival against hand values).
 #include "cli_support.hpp"
-#include "workbench/gauge_record.hpp"
+#include "workbench/output/gauge_record.hpp"
 
 #include <algorithm>
 #include <array>

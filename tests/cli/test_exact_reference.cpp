@@ -1,7 +1,7 @@
 // The right exact reference for every scene (elastic layers, the elastic-plastic shock match, or
 // none), `check`'s law pairs, and the `material` command's output and refusals.
 #include "cli_support.hpp"
-#include "workbench/gauge_record.hpp"
+#include "workbench/output/gauge_record.hpp"
 
 #include <filesystem>
 #include <fstream>

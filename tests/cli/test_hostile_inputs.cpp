@@ -2,7 +2,7 @@
 // a user should get — a refusal of one line with exit 2, a warning before the run, a run that
 // keeps energy, a sweep that does not reuse a stale run, a clean interruption.
 #include "cli_support.hpp"
-#include "workbench/gauge_record.hpp"
+#include "workbench/output/gauge_record.hpp"
 
 #include <array>
 #include <chrono>

@@ -23,7 +23,7 @@
 #include <fstream>
 #include <string>
 
-#include "workbench/gauge_record.hpp"
+#include "workbench/output/gauge_record.hpp"
 
 namespace fs = std::filesystem;
 

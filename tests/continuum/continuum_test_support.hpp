@@ -4,8 +4,8 @@
 
 #include "continuum/continuum_run.hpp"
 #include "continuum/explicit_solver.hpp"
-#include "workbench/case_file.hpp"
-#include "workbench/geometry.hpp"
+#include "workbench/geometry/geometry.hpp"
+#include "workbench/input/case_file.hpp"
 #include "workbench/run/driver.hpp"
 
 #include <filesystem>

@@ -1,10 +1,10 @@
 // The verification scene cases/verification/confined_bar.toml (copper at 385 m/s on quasi-static
 // marble with a PMMA backing, all elastic, rollers: uniaxial strain) at reduced cross-section,
-// against the exact layered 1D solution of the workbench (workbench/scene_reference.hpp), which
-// is itself checked against the hand values 3.30 GPa and 1.53 GPa.
+// against the exact layered 1D solution of the workbench (workbench/reference/scene_reference.hpp),
+// which is itself checked against the hand values 3.30 GPa and 1.53 GPa.
 #include "continuum_test_support.hpp"
-#include "workbench/gauge_analysis.hpp"
-#include "workbench/scene_reference.hpp"
+#include "workbench/analysis/gauge_analysis.hpp"
+#include "workbench/reference/scene_reference.hpp"
 
 #include <gtest/gtest.h>
 

@@ -5,8 +5,8 @@
 #include "continuum/law_rock.hpp"
 #include "continuum/spring_bundle.hpp"
 #include "continuum_test_support.hpp"
-#include "workbench/error.hpp"
-#include "workbench/material.hpp"
+#include "workbench/base/error.hpp"
+#include "workbench/input/material.hpp"
 
 #include <gtest/gtest.h>
 

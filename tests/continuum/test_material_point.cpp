@@ -3,7 +3,7 @@
 #include "continuum/law_eos_j2.hpp"
 #include "continuum/material_point.hpp"
 #include "continuum/spring_bundle.hpp"
-#include "workbench/material.hpp"
+#include "workbench/input/material.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 
 #include "lattice/elastic_operator.hpp"
 
-#include "workbench/geometry.hpp"
+#include "workbench/geometry/geometry.hpp"
 
 #include <random>
 

@@ -4,7 +4,7 @@
 #include "lattice/force_gather.hpp"
 #include "lattice/lattice.hpp"
 #include "lattice/lattice_build.hpp"
-#include "workbench/mesh.hpp"
+#include "workbench/geometry/mesh.hpp"
 
 #include <Eigen/Dense>
 #include <filesystem>

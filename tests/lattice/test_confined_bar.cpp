@@ -3,7 +3,7 @@
 // tests/cli/test_lattice_ensemble.cpp and bench/lattice_convergence.)
 #include "lattice/lattice_run.hpp"
 #include "lattice_test_support.hpp"
-#include "workbench/case_file.hpp"
+#include "workbench/input/case_file.hpp"
 
 #include <gtest/gtest.h>
 

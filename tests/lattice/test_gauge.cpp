@@ -11,7 +11,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "workbench/error.hpp"
+#include "workbench/base/error.hpp"
 
 namespace sb::lattice {
 namespace {

@@ -1,7 +1,7 @@
 // Law parameters from a card (law_parameters.hpp): raw lattice parameters win, strengths map to
 // u* = sigma d / E, a law that needs a parameter the card lacks is one clear InputError.
 #include "lattice/law_parameters.hpp"
-#include "workbench/error.hpp"
+#include "workbench/base/error.hpp"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 // accuracy), and a damaging law's secant unloading.
 #include "lattice/material_block.hpp"
 #include "lattice/static_relaxation.hpp"
-#include "workbench/material.hpp"
+#include "workbench/input/material.hpp"
 
 #include <gtest/gtest.h>
 

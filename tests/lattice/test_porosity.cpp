@@ -9,7 +9,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "workbench/error.hpp"
+#include "workbench/base/error.hpp"
 
 namespace sb::lattice {
 namespace {

@@ -2,7 +2,7 @@
 // its body and what to change, and nothing non-finite leaves the solver.
 #include "lattice/lattice_solver.hpp"
 #include "lattice_test_support.hpp"
-#include "workbench/error.hpp"
+#include "workbench/base/error.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // Material cards and case files: the shipped inputs parse to the paper's values, and bad input is
 // refused with one line that names the file, the key, the value and what was expected.
-#include "workbench/case_file.hpp"
-#include "workbench/error.hpp"
-#include "workbench/material.hpp"
-#include "workbench/parameters.hpp"
+#include "workbench/base/error.hpp"
+#include "workbench/input/case_file.hpp"
+#include "workbench/input/material.hpp"
+#include "workbench/input/parameters.hpp"
 
 #include <filesystem>
 #include <fstream>

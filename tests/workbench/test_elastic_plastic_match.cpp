@@ -1,8 +1,8 @@
 // The elastic-plastic shock impedance match against its limits (no strength: the shock match's
 // closed form; acoustic bodies: the elastic match) and against the jump conditions across each
 // wave, which the bisection does not use.
-#include "workbench/elastic_plastic_match.hpp"
-#include "workbench/impedance.hpp"
+#include "workbench/reference/elastic_plastic_match.hpp"
+#include "workbench/reference/impedance.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // Ensemble statistics over lattice realizations (ensemble.hpp) and the window plateau
 // (gauge_analysis.hpp), against hand computations.
-#include "workbench/ensemble.hpp"
-#include "workbench/error.hpp"
-#include "workbench/gauge_analysis.hpp"
+#include "workbench/analysis/ensemble.hpp"
+#include "workbench/analysis/gauge_analysis.hpp"
+#include "workbench/base/error.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // Gauge analysis on synthetic signals whose answers are known in closed form, and on the exact
 // layered history (a second, independent source of signals).
-#include "workbench/error.hpp"
-#include "workbench/gauge_analysis.hpp"
-#include "workbench/layered_history.hpp"
-#include "workbench/material.hpp"
+#include "workbench/analysis/gauge_analysis.hpp"
+#include "workbench/base/error.hpp"
+#include "workbench/input/material.hpp"
+#include "workbench/reference/layered_history.hpp"
 
 #include <gtest/gtest.h>
 

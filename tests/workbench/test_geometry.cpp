@@ -1,9 +1,9 @@
 // Geometry import: the meshes of meshes/*.geo against the exact volumes, planes and areas of the
 // layered cylinder / prism, conformity of the specimen stack, parameter overrides, the mesh cache
 // and the errors for bad input.
-#include "workbench/error.hpp"
-#include "workbench/geometry.hpp"
-#include "workbench/mesh_cache.hpp"
+#include "workbench/base/error.hpp"
+#include "workbench/geometry/geometry.hpp"
+#include "workbench/geometry/mesh_cache.hpp"
 
 #include <gtest/gtest.h>
 

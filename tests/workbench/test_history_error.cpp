@@ -1,6 +1,6 @@
 // The history error every sweep and verification reports, against closed forms.
-#include "workbench/error.hpp"
-#include "workbench/history_error.hpp"
+#include "workbench/analysis/history_error.hpp"
+#include "workbench/base/error.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
 // Elastic and shock impedance matching against hand values (issue 2, item 6; DESIGN.md
 // "Analytic references").
-#include "workbench/error.hpp"
-#include "workbench/impedance.hpp"
-#include "workbench/material.hpp"
+#include "workbench/base/error.hpp"
+#include "workbench/input/material.hpp"
+#include "workbench/reference/impedance.hpp"
 
 #include <gtest/gtest.h>
 

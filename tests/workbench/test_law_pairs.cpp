@@ -1,8 +1,8 @@
 // bodies.X.law: one key names both methods' laws; per-method keys override at the same level;
 // the pairs that are counterparts and the warning for those that are not.
-#include "workbench/case_file.hpp"
-#include "workbench/error.hpp"
-#include "workbench/law_pairs.hpp"
+#include "workbench/base/error.hpp"
+#include "workbench/input/case_file.hpp"
+#include "workbench/input/law_pairs.hpp"
 
 #include <gtest/gtest.h>
 

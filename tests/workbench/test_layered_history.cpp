@@ -1,10 +1,10 @@
 // Exact layered 1D history (ray tracing) against hand values: arrival times = distance / c,
 // plateaus = impedance match, pulse duration 2 h_flyer / c_flyer, free-surface doubling of the
 // particle velocity, conservation of momentum and energy, the time the contact would go tensile.
-#include "workbench/error.hpp"
-#include "workbench/impedance.hpp"
-#include "workbench/layered_history.hpp"
-#include "workbench/material.hpp"
+#include "workbench/base/error.hpp"
+#include "workbench/input/material.hpp"
+#include "workbench/reference/impedance.hpp"
+#include "workbench/reference/layered_history.hpp"
 
 #include <gtest/gtest.h>
 

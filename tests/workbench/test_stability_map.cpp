@@ -1,6 +1,6 @@
 // The stability map's pieces against hand computations: the elastic speed bound of a layer stack
 // and the reading of a run's stop, refusal and warning lines.
-#include "workbench/stability_map.hpp"
+#include "workbench/analysis/stability_map.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Fits used by sweeps, against data built from known lines and power laws.
-#include "workbench/sweep_analysis.hpp"
-#include "workbench/sweep_report.hpp"
+#include "workbench/analysis/sweep_analysis.hpp"
+#include "workbench/output/sweep_report.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // Units and dimensions: every case and card value goes through parse_quantity.
-#include "workbench/units.hpp"
+#include "workbench/input/units.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
-// VTU / PVD output: files written by workbench/vtk_output.cpp are read back with VTK's own reader
-// and compared with what was written (counts, cell types, body ids, field values).
-#include "workbench/error.hpp"
-#include "workbench/geometry.hpp"
-#include "workbench/vtk_output.hpp"
+// VTU / PVD output: files written by workbench/output/vtk_output.cpp are read back with VTK's own
+// reader and compared with what was written (counts, cell types, body ids, field values).
+#include "workbench/base/error.hpp"
+#include "workbench/geometry/geometry.hpp"
+#include "workbench/output/vtk_output.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 #include "workbench/run/driver.hpp"
 
-#include "workbench/gauge_record.hpp"
-#include "workbench/interrupt.hpp"
-#include "workbench/progress.hpp"
+#include "workbench/output/gauge_record.hpp"
+#include "workbench/run/interrupt.hpp"
+#include "workbench/run/progress.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,9 +4,9 @@
 // a time, so an interrupted run stays readable) and the summary's common keys.
 #pragma once
 
-#include "workbench/method.hpp"
+#include "workbench/input/scene.hpp"
+#include "workbench/run/method.hpp"
 #include "workbench/run/model.hpp"
-#include "workbench/scene.hpp"
 
 #include <filesystem>
 

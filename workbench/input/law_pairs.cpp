@@ -1,0 +1,63 @@
+#include "workbench/input/law_pairs.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+
+namespace sb {
+
+const std::vector<LawPair>& law_pairs() {
+  static const std::vector<LawPair> pairs = {{"elastic", "elastic", "elastic"},
+                                             {"brittle", "brittle", "brittle"},
+                                             {"hydro", "hydro", "rock"},
+                                             {"hydro_rate", "hydro_rate", "rock_rate"}};
+  return pairs;
+}
+
+std::vector<std::string> law_pair_names() {
+  std::vector<std::string> names;
+  for (const auto& p : law_pairs())
+    names.push_back(p.law);
+  return names;
+}
+
+std::optional<LawPair> law_pair(const std::string& law) {
+  for (const auto& p : law_pairs())
+    if (p.law == law) return p;
+  return std::nullopt;
+}
+
+bool laws_are_counterparts(const Body& b) {
+  const auto& P = law_pairs();
+  return std::any_of(P.begin(), P.end(), [&](const LawPair& p) {
+    return p.lattice == b.lattice_law && p.continuum == b.continuum_law;
+  });
+}
+
+namespace {
+std::string counterpart_of(const std::string& lattice_law) {
+  for (const auto& p : law_pairs())
+    if (p.lattice == lattice_law) return p.continuum;
+  return "?";
+}
+} // namespace
+
+std::string law_pair_description(const Body& b) {
+  if (laws_are_counterparts(b))
+    return fmt::format("{} / {} (counterparts)", b.lattice_law, b.continuum_law);
+  return fmt::format("{} / {} (not counterparts: the lattice law's is {})", b.lattice_law,
+                     b.continuum_law, counterpart_of(b.lattice_law));
+}
+
+std::vector<std::string> law_pair_warnings(const Scene& s) {
+  std::vector<std::string> w;
+  for (const auto& b : s.bodies)
+    if (!laws_are_counterparts(b))
+      w.push_back(fmt::format("bodies.{}: lattice law '{}' and continuum law '{}' are not "
+                              "counterparts (the lattice law's is '{}'): a difference between "
+                              "the methods there is a difference of physics",
+                              b.name, b.lattice_law, b.continuum_law,
+                              counterpart_of(b.lattice_law)));
+  return w;
+}
+
+} // namespace sb
