@@ -22,6 +22,8 @@ namespace sb::lattice {
 
 /// `none`: normal springs only (the classical lattice spring model; a baseline for benchmarks).
 enum class ShearForm { conservative, paper, none };
+/// The Poisson ratio of an isotropic lattice of normal springs only (k_s = 0 in Eq. 5-6).
+constexpr double kNormalSpringPoissonRatio = 0.25;
 
 /// "conservative" | "paper" | "none"; anything else throws InputError naming lattice.shear_form.
 ShearForm parse_shear_form(const std::string& text);

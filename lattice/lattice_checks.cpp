@@ -48,6 +48,20 @@ std::vector<std::string> scene_warnings(const Scene& scene) {
             "energy)",
             b.name, b.material.file.string(), b.elastic_set, b.elastic.nu,
             kConservativeShearNuLimit));
+  if (scene.lattice.shear_form == "none")
+    for (const auto& b : scene.bodies) {
+      if (std::abs(b.elastic.nu - kNormalSpringPoissonRatio) < 1e-3) continue;
+      ElasticSet lattice = b.elastic;
+      lattice.nu = kNormalSpringPoissonRatio;
+      const double m_card = constrained_modulus(b.elastic),
+                   m_lattice = constrained_modulus(lattice);
+      w.push_back(fmt::format(
+          "bodies.{}: lattice.shear = \"none\" gives the lattice nu = {:.2f} (card {} elastic set "
+          "'{}': nu = {:.3f}); with the card's E its P-wave modulus is {:+.1f} % off the card's, "
+          "its longitudinal wave speed {:+.1f} %",
+          b.name, kNormalSpringPoissonRatio, b.material.file.string(), b.elastic_set, b.elastic.nu,
+          100 * (m_lattice / m_card - 1), 100 * (std::sqrt(m_lattice / m_card) - 1)));
+    }
   return w;
 }
 

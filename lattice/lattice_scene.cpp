@@ -35,7 +35,11 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
                                    "[bodies.{}] for",
                                    scene.case_file.string(), g.name, g.name));
     const Body& b = scene.bodies[s];
-    elastic.push_back({b.name, b.material.density, b.elastic.E, b.elastic.nu});
+    // Without shear springs the lattice's Poisson ratio is 1/4 (Eq. 5-6 with k_s = 0): the springs
+    // carry the card's E at that ratio (lattice_checks.cpp warns about the difference).
+    const double nu =
+        m.settings.shear_form == ShearForm::none ? kNormalSpringPoissonRatio : b.elastic.nu;
+    elastic.push_back({b.name, b.material.density, b.elastic.E, nu});
     m.scene_body.push_back(s);
   }
   for (const auto& b : scene.bodies)

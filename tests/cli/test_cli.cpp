@@ -84,6 +84,40 @@ TEST(Cli, CheckReportsTheLatticeItWouldRun) {
   EXPECT_LT(std::abs(std::stod(r.out.substr(pct + 13))), 2.0) << r.out;
 }
 
+// lattice.shear = "none" is a case value: the classic lattice of normal springs, whose Poisson
+// ratio is 1/4 whatever the card says. `check` says so per body with the P-wave modulus offset
+// (hand value for marble, E fixed: M(1/4) / M(0.2) = (0.75 / 0.625) / (0.8 / 0.72) = 1.08), and
+// the lattice it builds measures nu = 0.25 and the card's E.
+TEST(Cli, ShearNoneIsTheNormalSpringLatticeAndCheckSaysItsPoissonRatio) {
+  const Result r = shockbench("check " + bar + " --set 'lattice.shear=\"none\"'");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("bodies.marble2: lattice.shear = \"none\" gives the lattice nu = 0.25"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("nu = 0.200); with the card's E its P-wave modulus is +8.0 % off"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("(relaxed alpha, none shear)"), std::string::npos) << r.out;
+  const auto flyer = r.out.find("    flyer ");
+  ASSERT_NE(flyer, std::string::npos) << r.out;
+  // The relaxed calibration fits M at nu = 1/4 on a 10 d cube; the scene's lattice measures its
+  // E within 2 % of the card (as for the conservative lattice, test above), nu = 0.250.
+  const auto pct = r.out.find("card 130.80, ", flyer);
+  ASSERT_NE(pct, std::string::npos) << r.out;
+  EXPECT_LT(std::abs(std::stod(r.out.substr(pct + 13))), 2.0) << r.out;
+  EXPECT_NE(r.out.find("nu 0.250 (card 0.310)", flyer), std::string::npos) << r.out;
+
+  const fs::path out = sb::test::fresh_dir("cli", "shear-none");
+  const Result run = shockbench("run " + bar + " --method lattice --quiet --set " +
+                                "'lattice.shear=\"none\"' --out " + out.string());
+  ASSERT_EQ(run.code, 0) << run.out;
+  const auto s = sb::test::read_json(out / "summary.json")["methods"]["lattice"];
+  EXPECT_EQ(s["shear_form"], "none");
+  // Every law elastic and no shear springs: an elastic impact keeps its energy (1 %, the
+  // stability map's bound for the schemes).
+  EXPECT_LT(std::abs(s["energy"]["balance_error"].get<double>()), 0.01);
+}
+
 TEST(Cli, AnalyticMatchesHandValues) {
   const fs::path out = fs::temp_directory_path() / "sb_cli_analytic";
   fs::remove_all(out);

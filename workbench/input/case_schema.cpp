@@ -79,9 +79,12 @@ const Schema& case_schema() {
               "plane (the literal Eq. 8) or virial (particle virial of the slab's particles)",
               "\"slab\"")
         .choices = {"slab", "plane", "virial"};
-    s.declare("lattice.shear", T::string, dim::none, "multi-body shear force form",
+    s.declare("lattice.shear", T::string, dim::none,
+              "multi-body shear force form: conservative (energy-keeping), paper (the seed's "
+              "Eq. 3-4 as written) or none (the classic normal-spring lattice: nu = 1/4 whatever "
+              "the card says, springs from the card's E)",
               "\"conservative\"")
-        .choices = {"conservative", "paper"};
+        .choices = {"conservative", "paper", "none"};
     between(s.declare("lattice.dt_safety", T::number, dim::none,
                       "time step = safety x the stability bound", "0.5"),
             1e-3, 1.0);
