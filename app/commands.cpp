@@ -153,8 +153,10 @@ int check(const Options& o) {
   for (const auto& [name, m] : methods())
     if (m.describe) fmt::print("{}", m.describe(s, o.cache_dir));
   const Mesh hex = method_mesh(s, MeshKind::hexahedral, o.cache_dir);
-  fmt::print("  continuum at h = {:.3f} mm: {} hexahedra, {} nodes\n", s.continuum.mesh_size * 1e3,
-             hex.n_cells(), hex.nodes.size());
+  fmt::print("  continuum at h = {:.3f} mm: {} hexahedra, {} nodes; the cards' raw lattice "
+             "deformations over continuum.bond_length = {:.4g} mm\n",
+             s.continuum.mesh_size * 1e3, hex.n_cells(), hex.nodes.size(),
+             s.continuum.bond_length * 1e3);
   fmt::print("  methods in this build: {}\n", method_names());
   fmt::print("ok\n");
   return 0;

@@ -47,16 +47,11 @@ struct LawContext {
   double lattice_reference_length = 1e-3; // m: bond length the card's raw lattice u* refer to
 };
 
-/// Mean bond length of a lattice of particle size d, over d: the tet edges of gmsh's Delaunay
-/// meshes (measured 1.26 - 1.31 d on the shipped geometries at d = 1 mm, 1.32 d at 0.5 mm; `check`
-/// prints the scene's own).
-constexpr double kMeanBondLengthPerParticleSize = 1.28;
-
 /// The context of a scene's continuum laws: the card's raw lattice deformations (u_c1, u_n*, ...)
-/// are those of a lattice spring of the scene's mean bond length, so the counterpart laws divide
-/// them by 1.28 x lattice.particle_size to yield at the strain the lattice does.
+/// over continuum.bond_length are the strains the counterpart laws yield at (by default the
+/// lattice's mean bond length, so that they yield at the strain the lattice does).
 inline LawContext law_context(const sb::Scene& scene) {
-  return {kMeanBondLengthPerParticleSize * scene.lattice.particle_size};
+  return {scene.continuum.bond_length};
 }
 
 /// Lamé parameters from Young's modulus and Poisson's ratio.

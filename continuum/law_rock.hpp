@@ -105,9 +105,9 @@ template <bool rate_dependent> struct RockLawT : IsotropicElastic {
       law.eps_s = *m.strength.shear / E;
     if (!(law.curve.eps_c1 > 0) || !(law.curve.eps_c2 > law.curve.eps_c1))
       throw sb::InputError(where + "needs 0 < uc1 < uc2 (lattice.uc1, lattice.uc2)");
-    if (!(law.lambda_dp >= 0 && law.lambda_dp <= 1) || law.curve.beta_c1 > 1 ||
-        law.curve.beta_c2 > 1)
-      throw sb::InputError(where + "needs 0 <= lambda_dp <= 1 and beta <= 1");
+    // lambda_dp's range [0, 1] is the card and case schemas' (material.cpp, case_schema.cpp).
+    if (law.curve.beta_c1 > 1 || law.curve.beta_c2 > 1)
+      throw sb::InputError(where + "needs beta <= 1");
     if (rate_dependent) {
       if (!raw.v_ref || !raw.alpha || !(*raw.v_ref > 0) || !(*raw.alpha > 0))
         throw sb::InputError(where + "needs lattice.v_ref > 0 and lattice.alpha > 0");

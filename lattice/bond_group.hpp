@@ -17,6 +17,7 @@
 #endif
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace sb::lattice {
@@ -54,6 +55,9 @@ public:
   /// True when the law is f_n = k_n delta whatever the deformation, with no state: the solver
   /// may then skip the per-bond sweep and compute the particle forces in one fused pass.
   virtual bool linear() const = 0;
+  /// The law's stable-step contribution: the largest tangent stiffness of its normal springs
+  /// over k_n (the Gershgorin bound scales the body's k_n by it, stable_time_step.hpp).
+  virtual double tangent_ratio() const = 0;
 
   double dissipated() const { return dissipated_; } // J, accumulated since the start
   std::size_t begin() const { return begin_; }
@@ -114,6 +118,13 @@ template <class Law, class = void> struct IsLinearLaw : std::false_type {};
 template <class Law>
 struct IsLinearLaw<Law, std::void_t<decltype(Law::linear)>> : std::bool_constant<Law::linear> {};
 
+/// Laws whose tangent stiffness can exceed k_n declare `static double tangent_ratio(params)`.
+template <class Law, class = void> struct HasTangentRatio : std::false_type {};
+template <class Law>
+struct HasTangentRatio<Law,
+                       std::void_t<decltype(Law::tangent_ratio(std::declval<LawParameters>()))>>
+    : std::true_type {};
+
 template <class Law> class LawBondGroup final : public BondGroup {
 public:
   LawBondGroup(std::size_t begin, std::size_t end, const LawParameters& p)
@@ -152,6 +163,11 @@ public:
 
   bool linear() const override {
     return IsLinearLaw<Law>::value;
+  }
+
+  double tangent_ratio() const override {
+    if constexpr (HasTangentRatio<Law>::value) return Law::tangent_ratio(params_);
+    return 1.0;
   }
 
   std::size_t broken_count() const override {

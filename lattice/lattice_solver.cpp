@@ -27,8 +27,7 @@ Solver::Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
   // Largest tangent stiffness of each body's normal springs relative to k_n.
   std::vector<double> tangent(lattice_.body_names.size(), 1.0);
   for (const auto& g : groups_) {
-    const auto& p = g->parameters();
-    const double t = std::max({1.0, std::abs(p.beta_c1), std::abs(p.beta_c2)});
+    const double t = g->tangent_ratio();
     for (std::size_t b = g->begin(); b < g->end(); ++b)
       tangent[lattice_.bonds.body[b]] = std::max(tangent[lattice_.bonds.body[b]], t);
   }

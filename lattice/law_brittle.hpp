@@ -16,6 +16,8 @@ struct BrittleLaw {
     unsigned char broken = 0;
   };
 
+  static LawParameters from_card(const Body& body, double d) { return break_parameters(body, d); }
+
   static SpringResponse respond(const LawParameters& p, State& st, const BondDeformation& d) {
     SpringResponse r;
     if (!st.broken && (d.delta >= p.un_star || d.shear_norm >= p.us_star)) {

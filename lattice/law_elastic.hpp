@@ -12,6 +12,8 @@ struct ElasticLaw {
   static constexpr bool linear = true; // f_n = k_n delta at every deformation (fused kernel)
   struct State {};
 
+  static LawParameters from_card(const Body&, double) { return {}; }
+
   static SpringResponse respond(const LawParameters&, State&, const BondDeformation& d) {
     return {d.kn * d.delta, 1.0, 0.0};
   }

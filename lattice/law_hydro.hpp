@@ -26,9 +26,12 @@
 
 #include "lattice/law_parameters.hpp"
 #include "lattice/spring_response.hpp"
+#include "workbench/base/error.hpp"
 #include "workbench/physics/hydro_compressive.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
 
 namespace sb::lattice {
 
@@ -126,6 +129,36 @@ struct HydroLaw {
   static constexpr bool guards_negative_shear = true;
   using State = HydroHistory;
   static bool yielded(const State& st) { return hydro_yielded(st); }
+
+  /// The breaks (brittle's), then Eq. 10: u_c1 raw or strength.compressive d / E, u_c2, beta_c1,
+  /// beta_c2 and lambda_dp (Eq. 19; its range is the card schema's) raw. Throws InputError.
+  static LawParameters from_card(const Body& body, double d, const char* law = name) {
+    LawParameters p = break_parameters(body, d);
+    const auto& raw = body.material.lattice;
+    if (raw.uc1)
+      p.uc1 = *raw.uc1;
+    else if (body.material.strength.compressive)
+      p.uc1 = *body.material.strength.compressive * d / body.elastic.E;
+    else
+      throw InputError(law_needs(body, law, "uc1") + " or strength.compressive");
+    if (raw.uc2) p.uc2 = *raw.uc2;
+    if (raw.beta_c1) p.beta_c1 = *raw.beta_c1;
+    if (raw.beta_c2) p.beta_c2 = *raw.beta_c2;
+    if (raw.lambda_dp) p.lambda_dp = *raw.lambda_dp;
+    if (!(p.uc1 > 0) || !(p.uc2 > p.uc1))
+      throw InputError(fmt::format("bodies.{}: hydro law needs 0 < uc1 < uc2 (got uc1 = {} m, "
+                                   "uc2 = {} m)",
+                                   body.name, p.uc1, p.uc2));
+    if (p.beta_c1 > 1 || p.beta_c2 > 1)
+      throw InputError(fmt::format("bodies.{}: beta_c1 = {}, beta_c2 = {}: the hydro law needs "
+                                   "beta <= 1 (a yield cannot stiffen the spring)",
+                                   body.name, p.beta_c1, p.beta_c2));
+    return p;
+  }
+  /// Stable-step contribution: the largest tangent stiffness of the spring over k_n.
+  static double tangent_ratio(const LawParameters& p) {
+    return std::max({1.0, std::abs(p.beta_c1), std::abs(p.beta_c2)});
+  }
 
   static SpringResponse respond(const LawParameters& p, State& st, const BondDeformation& d) {
     return hydro_update(p, p.uc1, p.uc2, st, d);

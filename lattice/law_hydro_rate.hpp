@@ -22,6 +22,22 @@ struct HydroRateLaw {
   using State = HydroHistory;
   static bool yielded(const State& st) { return hydro_yielded(st); }
 
+  /// Hydro's parameters, then Eq. 21-22's v_ref and alpha (raw, both > 0). Throws InputError.
+  static LawParameters from_card(const Body& body, double d) {
+    LawParameters p = HydroLaw::from_card(body, d, name);
+    const auto& raw = body.material.lattice;
+    if (!raw.v_ref) throw InputError(law_needs(body, name, "v_ref"));
+    if (!raw.alpha) throw InputError(law_needs(body, name, "alpha"));
+    p.v_ref = *raw.v_ref;
+    p.rate_alpha = *raw.alpha;
+    if (!(p.v_ref > 0) || !(p.rate_alpha > 0))
+      throw InputError(fmt::format("bodies.{}: hydro_rate needs v_ref > 0 and alpha > 0 (got {} "
+                                   "m/s, {})",
+                                   body.name, p.v_ref, p.rate_alpha));
+    return p;
+  }
+  static double tangent_ratio(const LawParameters& p) { return HydroLaw::tangent_ratio(p); }
+
   static SpringResponse respond(const LawParameters& p, State& st, const BondDeformation& d) {
     const double c = -d.delta, c_prev = -st.delta_prev, threshold = 0.99 * p.uc1;
     double factor = 1.0;

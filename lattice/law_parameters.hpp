@@ -23,13 +23,23 @@ struct LawParameters {
   double rate_alpha = 0.0; // Eq. 21-22: rate coefficient alpha
 };
 
-/// The laws a body may name in lattice_law (defined with the law table, law_registry.cpp).
+/// Where a law's card parameter comes from, for its messages: "bodies.B (card F): lattice law
+/// 'L' needs lattice.KEY".
+std::string law_needs(const Body& body, const char* law, const char* key);
+
+/// Eq. 2 and 4 from the card: u_n*, u_s* raw where the card gives them, else from the tensile
+/// and shear strengths as u* = sigma d / E (d the mean bond length), else never. What every law
+/// that breaks reads (brittle, hydro, hydro_rate).
+LawParameters break_parameters(const Body& body, double mean_bond_length);
+
+/// The laws a body may name in lattice_law (the registry, law_registry.hpp).
 bool is_known_law(const std::string& law);
 std::string known_laws(); // "elastic, brittle, hydro, hydro_rate"
 
-/// Resolves the parameters `law` needs for `body`. Throws InputError (naming the body, the card
-/// and the missing key) when the law needs a parameter the card gives neither raw nor as a
-/// strength (hydro: uc1 or strength.compressive; hydro_rate: also v_ref and alpha).
+/// Resolves the parameters `law` needs for `body` by the law's own from_card(). Throws
+/// InputError (naming the body, the card and the missing key) when the law needs a parameter the
+/// card gives neither raw nor as a strength (hydro: uc1 or strength.compressive; hydro_rate: also
+/// v_ref and alpha), or for an unknown law.
 LawParameters resolve_law_parameters(const Body& body, const std::string& law,
                                      double mean_bond_length);
 

@@ -1,61 +1,22 @@
-// The bond laws by name: each law lives in its own header (law_*.hpp); this table is the only
-// place that lists them.
-#include "lattice/bond_group.hpp"
-#include "lattice/law_brittle.hpp"
-#include "lattice/law_elastic.hpp"
-#include "lattice/law_hydro.hpp"
-#include "lattice/law_hydro_rate.hpp"
-#include "workbench/base/error.hpp"
-
-#include <algorithm>
-#include <fmt/format.h>
-#include <functional>
-#include <utility>
-#include <vector>
+#include "lattice/law_registry.hpp"
 
 namespace sb::lattice {
-namespace {
-
-using Factory =
-    std::function<std::unique_ptr<BondGroup>(std::size_t, std::size_t, const LawParameters&)>;
-
-template <class Law> std::pair<std::string, Factory> entry() {
-  return {Law::name, [](std::size_t b, std::size_t e, const LawParameters& p) {
-            return std::unique_ptr<BondGroup>(new LawBondGroup<Law>(b, e, p));
-          }};
-}
-
-// In the order the error messages list them.
-const std::vector<std::pair<std::string, Factory>>& registry() {
-  static const std::vector<std::pair<std::string, Factory>> table = {
-      entry<ElasticLaw>(), entry<BrittleLaw>(), entry<HydroLaw>(), entry<HydroRateLaw>()};
-  return table;
-}
-
-auto find_law(const std::string& law) {
-  return std::find_if(registry().begin(), registry().end(),
-                      [&](const auto& e) { return e.first == law; });
-}
-
-} // namespace
 
 bool is_known_law(const std::string& law) {
-  return find_law(law) != registry().end();
+  return LatticeLaws::known(law);
 }
 
 std::string known_laws() {
-  std::string s;
-  for (const auto& e : registry())
-    s += (s.empty() ? "" : ", ") + e.first;
-  return s;
+  return LatticeLaws::known_list();
+}
+
+LawParameters resolve_law_parameters(const Body& body, const std::string& law, double d) {
+  return LatticeLaws::from_card(law, body, d);
 }
 
 std::unique_ptr<BondGroup> make_bond_group(const std::string& law, std::size_t begin,
                                            std::size_t end, const LawParameters& p) {
-  const auto it = find_law(law);
-  if (it == registry().end())
-    throw InputError(fmt::format("lattice law '{}': expected one of {}", law, known_laws()));
-  return it->second(begin, end, p);
+  return LatticeLaws::make_group(law, begin, end, p);
 }
 
 std::vector<std::unique_ptr<BondGroup>> make_bond_groups(const Lattice& L,

@@ -2,14 +2,18 @@
 // hydro-compressive curve of the rock law and its rate form), and bad input / instability
 // reporting (one clear line each).
 #include "continuum/dof_nodes.hpp"
+#include "continuum/law_registry.hpp"
 #include "continuum/law_rock.hpp"
 #include "continuum/spring_bundle.hpp"
 #include "continuum_test_support.hpp"
 #include "workbench/base/error.hpp"
+#include "workbench/input/case_schema.hpp"
+#include "workbench/input/law_pairs.hpp"
 #include "workbench/input/material.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -262,6 +266,18 @@ TEST(Instability, AnOvercompressedFlyerStopsTheRunAndSaysWhere) {
     std::printf("%s\n", msg.c_str());
     EXPECT_NE(msg.find("unstable at step"), std::string::npos) << msg;
     EXPECT_NE(msg.find(") m"), std::string::npos) << msg;
+  }
+}
+
+// The continuum's law list (continuum/law_registry.hpp) and the case schema's choices for
+// bodies.*.continuum_law name the same laws, and every pair of bodies.*.law names one of them.
+TEST(LawRegistry, TheCaseSchemaOffersExactlyTheRegisteredContinuumLaws) {
+  const sb::ParamDecl* d = sb::case_schema().match("bodies.flyer.continuum_law");
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->choices, ContinuumLaws::names());
+  for (const auto& pair : sb::law_pairs()) {
+    const auto names = ContinuumLaws::names();
+    EXPECT_NE(std::find(names.begin(), names.end(), pair.continuum), names.end()) << pair.law;
   }
 }
 

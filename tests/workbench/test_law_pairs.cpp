@@ -40,6 +40,36 @@ TEST(LawPairs, OneKeyChoosesBothLawsAndPerMethodKeysOverride) {
   EXPECT_EQ(law_pair_description(s.body("marble1")), "hydro_rate / rock_rate (counterparts)");
 }
 
+// continuum.bond_length is the continuum's own key: by default the lattice's mean bond length
+// (1.28 x lattice.particle_size, the product exactly, written back as derived), and when a case
+// pins it, a lattice at another particle size no longer moves the continuum's thresholds, and
+// check says by how much the pair's strains then differ (hand value 1.28 x 0.64 mm / 1.28 mm =
+// 0.640).
+TEST(LawPairs, TheContinuumBondLengthIsItsOwnKeyAndCheckWarnsWhenThePairsDiffer) {
+  const auto headline = root / "cases/zhao2021/lgg_385.toml";
+  const std::vector<std::string> pair{"bodies.marble1.law=\"hydro_rate\"",
+                                      "bodies.marble2.law=\"hydro_rate\""};
+  const Scene s = load_scene_without_geometry(headline, pair);
+  EXPECT_EQ(s.continuum.bond_length, kMeanBondLengthPerParticleSize * s.lattice.particle_size);
+  EXPECT_NE(s.resolved_toml.find("[from lattice.particle_size]"), std::string::npos);
+  for (const auto& w : law_pair_warnings(s))
+    EXPECT_EQ(w.find("continuum.bond_length"), std::string::npos) << w;
+
+  auto pinned = pair;
+  pinned.push_back("continuum.bond_length=\"1.28 mm\"");
+  pinned.push_back("lattice.particle_size=\"0.64 mm\"");
+  const Scene p = load_scene_without_geometry(headline, pinned);
+  EXPECT_DOUBLE_EQ(p.continuum.bond_length, 1.28e-3);
+  std::size_t told = 0;
+  for (const auto& w : law_pair_warnings(p))
+    if (w.find("continuum.bond_length = 1.28 mm but the lattice's bonds are about 0.8192 mm") !=
+        std::string::npos) {
+      EXPECT_NE(w.find("0.640 x the lattice's yield and break strains"), std::string::npos) << w;
+      ++told;
+    }
+  EXPECT_EQ(told, 2u); // marble1 and marble2 (hydro_rate / rock_rate with the card's raw uc1)
+}
+
 TEST(LawPairs, AnUnknownPairNameIsOneLine) {
   try {
     load_scene_without_geometry(root / "cases/zhao2021/lgg_385.toml",

@@ -143,6 +143,13 @@ Scene read_case(const fs::path& case_file, const std::vector<std::string>& overr
   C.viscosity = t.boolean("continuum.viscosity");
   C.viscosity_linear = t.number("continuum.viscosity_linear");
   C.viscosity_quadratic = t.number("continuum.viscosity_quadratic");
+  if (t.given("continuum.bond_length")) {
+    C.bond_length = t.number("continuum.bond_length");
+  } else { // the value itself, not its text, so that the default is the product exactly
+    C.bond_length = kMeanBondLengthPerParticleSize * L.particle_size;
+    t.set_derived("continuum.bond_length", fmt::format("{:.6g} mm", C.bond_length * 1e3),
+                  "from lattice.particle_size");
+  }
 
   s.output.gauge_interval = t.number("output.gauge_interval");
   s.output.snapshot_interval = t.number("output.snapshot_interval");

@@ -111,6 +111,12 @@ const Schema& case_schema() {
     positive(
         s.declare("continuum.mesh_size", T::number, dim::length, "hex mesh size h", "\"1 mm\""));
     between(s.declare("continuum.degree", T::integer, dim::none, "FE_Q degree", "1"), 1, 2);
+    positive(s.declare("continuum.bond_length", T::number, dim::length,
+                       "the length the cards' raw lattice deformations (lattice.un_star, us_star, "
+                       "uc1, uc2) are divided by to give the continuum brittle and rock laws' "
+                       "strains; default: the mean bond length of the scene's lattice, 1.28 x "
+                       "lattice.particle_size, where each pair yields at the lattice's strain "
+                       "(written back to scene.toml as derived)"));
     between(s.declare(
                 "continuum.cfl", T::number, dim::none,
                 "dt = cfl x min(min over cells of h/c with h = V/A_max/degree, 2/omega_max of the "

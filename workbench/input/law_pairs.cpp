@@ -1,6 +1,7 @@
 #include "workbench/input/law_pairs.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 
 namespace sb {
@@ -57,6 +58,21 @@ std::vector<std::string> law_pair_warnings(const Scene& s) {
                               "the methods there is a difference of physics",
                               b.name, b.lattice_law, b.continuum_law,
                               counterpart_of(b.lattice_law)));
+  // The pairs turn the card's raw deformations into the same strains only when the continuum
+  // divides them by the lattice's mean bond length.
+  const double lattice_bond = kMeanBondLengthPerParticleSize * s.lattice.particle_size;
+  if (std::abs(s.continuum.bond_length / lattice_bond - 1) > 1e-3)
+    for (const auto& b : s.bodies) {
+      const auto& raw = b.material.lattice;
+      const bool uses_raw = raw.un_star || raw.us_star || raw.uc1 || raw.uc2;
+      if (laws_are_counterparts(b) && b.lattice_law != "elastic" && uses_raw)
+        w.push_back(fmt::format(
+            "bodies.{}: continuum.bond_length = {:.4g} mm but the lattice's bonds are about "
+            "{:.4g} mm (1.28 x lattice.particle_size): the card's raw lattice deformations give "
+            "the continuum law {:.3f} x the lattice's yield and break strains",
+            b.name, s.continuum.bond_length * 1e3, lattice_bond * 1e3,
+            lattice_bond / s.continuum.bond_length));
+    }
   return w;
 }
 

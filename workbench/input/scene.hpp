@@ -47,8 +47,16 @@ struct LatticeSettings {
   double contact_stiffness_factor = 2.0;  // x K_p (surface_contact.hpp), as the schema
 };
 
+/// Mean bond length of a lattice of particle size d, over d: the tet edges of gmsh's Delaunay
+/// meshes (measured 1.26 - 1.31 d on the shipped geometries at d = 1 mm, 1.32 d at 0.5 mm; `check`
+/// prints the scene's own).
+constexpr double kMeanBondLengthPerParticleSize = 1.28;
+
 struct ContinuumSettings {
   double mesh_size = 1e-3; // m
+  /// m: the cards' raw lattice deformations over it are the brittle / rock laws' strains
+  /// (continuum.bond_length; by default the lattice's mean bond length, 1.28 x particle size).
+  double bond_length = kMeanBondLengthPerParticleSize * 1e-3;
   int degree = 1;
   double cfl = 0.9; // as the schema (case_schema.cpp), which every case file goes through
   double viscosity_linear = 0.06;
