@@ -128,3 +128,23 @@ foreach(src ${BENCH_SOURCES})
   endif()
   set_target_properties(${bname} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()
+
+# Every bench program runs once under CTest in a short mode (small sizes, few steps, one round):
+# the figures are not checked here (the README's come from the full runs), but a bench that no
+# longer builds, aborts or fails its own checks fails CI. continuum_mpi_ranks runs in
+# ContinuumMpi.TwoRanksWriteTheGaugesOfOne above.
+set(SB_BENCH_SHORT_ARGS
+    "continuum_matrix_free@${PROJECT_BINARY_DIR}@4"
+    "lattice_convergence@2@--realizations@2@--threads@2"
+    "lattice_shear_forms@300"
+    "lattice_throughput@10@1@10@1@1"
+    "lattice_vs_lammps@${PROJECT_BINARY_DIR}@${PROJECT_SOURCE_DIR}/cases/zhao2021/lgg_385.toml@20"
+    "normal_spring_layouts@${PROJECT_SOURCE_DIR}/cases/zhao2021/lgg_385.toml@5@1")
+foreach(entry ${SB_BENCH_SHORT_ARGS})
+  string(REPLACE "@" ";" words "${entry}")
+  list(POP_FRONT words bname)
+  if(TARGET ${bname})
+    add_test(NAME Bench.${bname}.RunsInShortMode COMMAND $<TARGET_FILE:${bname}> ${words})
+    set_tests_properties(Bench.${bname}.RunsInShortMode PROPERTIES TIMEOUT 600 LABELS bench)
+  endif()
+endforeach()

@@ -3,7 +3,8 @@
 // textbook FEValues cell loop (same point routine) and the assembled sparse stiffness matvec, for
 // FE_Q degree 1 and 2, one thread (figures are per core), with the memory each needs.
 //
-//   bench/continuum_matrix_free [BUILD_DIR]      (mesh cache in BUILD_DIR/bench-cache)
+//   bench/continuum_matrix_free [BUILD_DIR] [h_mm]   (mesh cache in BUILD_DIR/bench-cache;
+//                                                     h = 1 mm, the headline's; CI runs h = 4)
 //
 // The flyer is set up as an ordinary body (no contact pairing), since only the force is timed.
 // "scene laws" = the case's laws (copper eos_j2, marble rock, PMMA elastic) with the artificial
@@ -63,6 +64,11 @@ int main(int argc, char** argv) {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   dealii::MultithreadInfo::set_thread_limit(1);
   const std::filesystem::path build = argc > 1 ? argv[1] : ".";
+  const double h_mm = argc > 2 ? std::atof(argv[2]) : 1.0;
+  if (!(h_mm > 0)) {
+    std::fprintf(stderr, "continuum_matrix_free: h_mm = '%s': expected a positive size\n", argv[2]);
+    return 2;
+  }
   const auto cache = build / "bench-cache";
   const auto case_file =
       std::filesystem::path(SB_SOURCE_DIR) / "cases" / "zhao2021" / "lgg_385.toml";
@@ -74,8 +80,8 @@ int main(int argc, char** argv) {
         for (const char* b : {"flyer", "marble1", "marble2", "pmma"})
           o.push_back(std::string("bodies.") + b + ".continuum_law=\"elastic\"");
       // The assembled Q2 matrix of the 1 mm mesh would need ~6 GB: degree 2 assembles at 2 mm.
-      const bool coarse = elastic && degree == 2;
-      if (coarse) o.push_back("continuum.mesh_size=\"2 mm\"");
+      const bool coarse = elastic && degree == 2 && h_mm < 2;
+      o.push_back("continuum.mesh_size=\"" + std::to_string(coarse ? 2.0 : h_mm) + " mm\"");
       sb::Scene scene = sb::load_scene(case_file, o, cache);
       scene.flyer.clear(); // no contact pairing: only the internal force is timed
       const sb::Mesh mesh =
@@ -93,9 +99,9 @@ int main(int argc, char** argv) {
       ForceOptions opt;
       opt.dt = solver->dt();
       const double dofs = solver->dof_handler().n_dofs();
-      std::printf("degree %d, %s%s: %u cells, %.0f DoFs\n", degree,
+      std::printf("degree %d, %s, h = %g mm: %u cells, %.0f DoFs\n", degree,
                   elastic ? "elastic" : "scene laws (eos_j2, rock, elastic; viscosity on)",
-                  coarse ? ", h = 2 mm" : ", h = 1 mm",
+                  coarse ? 2.0 : h_mm,
                   solver->dof_handler().get_triangulation().n_active_cells(), dofs);
       Row mf{time_per_call([&] { solver->internal_force(u, v, f, opt); }),
              double(solver->memory_bytes())};
