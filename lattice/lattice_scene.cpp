@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <stdexcept>
 
 namespace sb::lattice {
 
@@ -28,12 +29,13 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
   const Mesh mesh = generate_mesh(scene.geometry, scene.geometry_parameters, ls.particle_size,
                                   MeshKind::tetrahedral, cache_dir, ls.realization);
   std::vector<BodyElastic> elastic;
+  // load_scene has matched the geometry's volumes and the case's bodies (case_file.cpp, with the
+  // message a user gets); the lattice's mesh of the same .geo has the same volumes.
+  if (mesh.bodies.size() != scene.bodies.size())
+    throw std::logic_error("lattice: the mesh's volumes are not the scene's bodies");
   for (const auto& g : mesh.bodies) {
     const int s = scene.body_index(g.name);
-    if (s < 0)
-      throw InputError(fmt::format("{}: the geometry has a volume '{}' that the case defines no "
-                                   "[bodies.{}] for",
-                                   scene.case_file.string(), g.name, g.name));
+    if (s < 0) throw std::logic_error("lattice: mesh volume '" + g.name + "' is not a body");
     const Body& b = scene.bodies[s];
     // Without shear springs the lattice's Poisson ratio is 1/4 (Eq. 5-6 with k_s = 0): the springs
     // carry the card's E at that ratio (lattice_checks.cpp warns about the difference).
@@ -42,10 +44,6 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
     elastic.push_back({b.name, b.material.density, b.elastic.E, nu});
     m.scene_body.push_back(s);
   }
-  for (const auto& b : scene.bodies)
-    if (mesh.body_index(b.name) < 0)
-      throw InputError(fmt::format("{}: bodies.{}: the geometry {} has no volume of that name",
-                                   scene.case_file.string(), b.name, scene.geometry.string()));
   m.relaxation_kappa.assign(elastic.size(), 1.0);
   if (alpha == AlphaMode::relaxed) {
     // One calibration per Poisson ratio (kappa does not depend on E or density).
