@@ -5,6 +5,7 @@
 #include "app/methods.hpp"
 #include "workbench/analysis/compare.hpp"
 #include "workbench/analysis/ensemble.hpp"
+#include "workbench/analysis/figure_error.hpp"
 #include "workbench/analysis/history_error.hpp"
 #include "workbench/analysis/run_summary.hpp"
 #include "workbench/base/error.hpp"
@@ -216,7 +217,10 @@ MethodRun run_one(const Scene& s, const Options& o, const std::string& name, con
   const nlohmann::json fig = gauge_figures(s, r.gauges);
   j["gauges"] = fig["gauges"];
   j["between_gauges"] = fig["between_gauges"];
-  if (exact) j["history_error"] = history_errors(*exact, r.gauges);
+  if (exact) {
+    j["history_error"] = history_errors(*exact, r.gauges);
+    j["figure_error"] = figure_errors(gauge_figures(s, *exact), fig);
+  }
   if (writer)
     fmt::print("{}: {} steps, dt = {:.4g} ns, wall {:.2f} s -> {}\n", name, j.value("steps", 0L),
                j.value("dt_s", 0.0) * 1e9, wall, (ctx.out_dir / "gauges.csv").string());
@@ -236,7 +240,7 @@ nlohmann::json run_realizations(const Scene& s, const Options& o,
                                  "is, not one of a family; set lattice.realization >= 1",
                                  o.realizations, r0));
   std::vector<GaugeRecord> histories;
-  std::vector<nlohmann::json> gauges, pairs, errors, runs;
+  std::vector<nlohmann::json> gauges, pairs, errors, figure_errs, runs;
   double wall = 0;
   for (long r = r0; r < r0 + o.realizations && !interrupt_requested(); ++r) {
     std::vector<std::string> overrides = o.overrides;
@@ -251,6 +255,7 @@ nlohmann::json run_realizations(const Scene& s, const Options& o,
     gauges.push_back(run.summary["gauges"]);
     pairs.push_back(run.summary["between_gauges"]);
     if (run.summary.contains("history_error")) errors.push_back(run.summary["history_error"]);
+    if (run.summary.contains("figure_error")) figure_errs.push_back(run.summary["figure_error"]);
     wall += run.summary.value("wall_time_s", 0.0);
     run.summary["realization"] = r;
     runs.push_back(run.summary);
@@ -268,6 +273,10 @@ nlohmann::json run_realizations(const Scene& s, const Options& o,
   j["gauges"] = ensemble_means(e["gauges"]);
   j["between_gauges"] = ensemble_means(e["between_gauges"]);
   if (e.contains("history_error")) j["history_error"] = ensemble_means(e["history_error"]);
+  if (figure_errs.size() == runs.size()) {
+    e["figure_error"] = ensemble_figures(figure_errs);
+    j["figure_error"] = ensemble_means(e["figure_error"]);
+  }
   j["ensemble"] = e;
   j["runs"] = runs;
   j["wall_time_s"] = wall;

@@ -56,6 +56,16 @@ nlohmann::json table_row(const SweepJob& job, const nlohmann::json& m) {
   if (m.contains("history_error"))
     for (const auto& [g, e] : m["history_error"].items())
       row[g + ".history_error"] = e;
+  // Figure errors against the exact reference (figure_error.hpp), with an ensemble's CI.
+  if (m.contains("figure_error"))
+    for (const auto& [g, errs] : m["figure_error"].items())
+      for (const auto& [q, e] : errs.items()) {
+        const std::string col = (g == "between_gauges" ? std::string() : g + ".") + q + "_error";
+        row[col] = e;
+        const nlohmann::json::json_pointer ci("/ensemble/figure_error/" + g + "/" + q +
+                                              "/ci95_half_width");
+        if (m.contains(ci)) row[col + "_ci95"] = m[ci];
+      }
   if (m.contains("between_gauges") && !m["between_gauges"].empty()) {
     const auto& p = m["between_gauges"][0];
     if (p.contains("layer")) row["hugoniot.layer"] = p["layer"];

@@ -7,6 +7,12 @@
 
 using namespace sb;
 
+namespace {
+std::string fmt_mm(double mm) {
+  return std::to_string(mm) + " mm";
+}
+} // namespace
+
 TEST(SweepAnalysis, LineFitRecoversCopperHugoniot) {
   // Points on Us = 3940 + 1.49 up (LASL copper) are fitted exactly, with zero standard error.
   std::vector<double> up{100, 200, 300, 400, 500}, Us;
@@ -66,4 +72,33 @@ TEST(SweepStudies, HugoniotFitUsesSteadyPointsAndListsTheDroppedOnes) {
   EXPECT_EQ(g["fit"]["points"].get<int>(), 3);
   ASSERT_EQ(g["dropped"].size(), 1u);
   EXPECT_EQ(g["dropped"][0]["why"], "ramp wave: rise time grows");
+}
+
+// The resolution study reads each row's plateau and arrival errors (mean |error| over the
+// gauges) beside the history error: a first-order plateau error e = h (h in m x 10, so 2 % at
+// 2 mm, 1 % at 1 mm, 0.5 % at 0.5 mm) at wall time 1 / h^3 gives order 1 and the wall time at
+// 1 % error exactly the 1 mm run's (1e-9 / h^3 = 1 s at h = 1 mm).
+TEST(SweepStudies, ResolutionStudyReadsThePlateauAndArrivalErrors) {
+  std::vector<nlohmann::json> rows;
+  for (double h_mm : {2.0, 1.0, 0.5}) {
+    const double h = h_mm * 1e-3;
+    rows.push_back({{"continuum.mesh_size", fmt_mm(h_mm)},
+                    {"method", "continuum"},
+                    {"wall_time_s", 1e-9 / (h * h * h)},
+                    {"gauge1.plateau_error", -10 * h},
+                    {"gauge2.plateau_error", 10 * h}, // the mean of |e| over the gauges: 10 h
+                    {"gauge1.arrival_error", 0.5 * 10 * h},
+                    {"gauge2.arrival_error", 1.5 * 10 * h},
+                    {"wave_speed_error", -0.2 * h}});
+  }
+  const auto s = sb::sweep_studies(rows, {{"continuum.mesh_size", {}}});
+  ASSERT_TRUE(s.contains("resolution")) << s.dump();
+  const auto& g = s["resolution"].begin().value();
+  ASSERT_TRUE(g.contains("plateau_error")) << g.dump();
+  EXPECT_NEAR(g["plateau_error"]["observed_order"].get<double>(), 1.0, 1e-9);
+  EXPECT_NEAR(g["plateau_error"]["wall_time_at_error"]["1%"].get<double>(), 1.0, 1e-9);
+  EXPECT_EQ(g["plateau_error"]["wall_time_at_error"]["5%"].get<double>(), 0.125); // the 2 mm run
+  EXPECT_NEAR(g["arrival_error"]["observed_order"].get<double>(), 1.0, 1e-9);
+  EXPECT_NEAR(g["points"][1]["wave_speed_error"].get<double>(), 2e-4, 1e-15);
+  EXPECT_FALSE(g.contains("observed_order")) << "no history errors in these rows";
 }

@@ -96,6 +96,13 @@ hugoniot_study(const std::vector<nlohmann::json>& rows,
   return study;
 }
 
+// The errors a resolution study reads from each row (by column suffix), by the name it gives them.
+const std::vector<std::pair<std::string, std::string>> kResolutionMetrics = {
+    {"history_error", "history_error"},
+    {"plateau_error", "plateau_error"},
+    {"arrival_error", "arrival_error"},
+    {"wave_speed_error", "wave_speed_error"}};
+
 nlohmann::json
 resolution_study(const std::vector<nlohmann::json>& rows,
                  const std::vector<std::pair<std::string, std::vector<std::string>>>& axes,
@@ -103,40 +110,49 @@ resolution_study(const std::vector<nlohmann::json>& rows,
   nlohmann::json study = nlohmann::json::object();
   for (const auto& [label, list] : groups(rows, axes, axis)) {
     nlohmann::json g;
-    std::vector<double> size, err, wall;
+    struct Series {
+      std::vector<double> size, error, wall;
+    };
+    std::map<std::string, Series> series;
     for (const auto* r : list) {
       nlohmann::json p;
       p["size_m"] = si((*r)[axis].get<std::string>());
       for (const char* q : {"wall_time_s", "max_rss_MiB", "gauge2.peak_Pa", "gauge2.plateau_Pa"})
         if (auto v = number_at(*r, q)) p[q] = *v;
-      // The error of a run: the mean of its gauges' relative L2 history errors.
-      double sum = 0;
-      int n = 0;
-      for (const auto& [k, v] : r->items())
-        if (k.size() > 14 && ends_with(k, ".history_error") && v.is_number()) {
-          sum += v.get<double>();
-          ++n;
-        }
-      if (n) {
-        p["history_error"] = sum / n;
+      // A run's errors: the mean over its gauges of the relative L2 history error, of |plateau
+      // error| and of |arrival error|, and |wave speed error| (figure_error.hpp).
+      for (const auto& [metric, suffix] : kResolutionMetrics) {
+        double sum = 0;
+        int n = 0;
+        for (const auto& [k, v] : r->items())
+          if (ends_with(k, suffix) &&
+              (k.size() == suffix.size() || k[k.size() - suffix.size() - 1] == '.') &&
+              v.is_number()) {
+            sum += std::abs(v.get<double>());
+            ++n;
+          }
+        if (!n) continue;
+        p[metric] = sum / n;
         if (p.contains("wall_time_s")) {
-          size.push_back(p["size_m"]);
-          err.push_back(sum / n);
-          wall.push_back(p["wall_time_s"]);
+          series[metric].size.push_back(p["size_m"]);
+          series[metric].error.push_back(sum / n);
+          series[metric].wall.push_back(p["wall_time_s"]);
         }
       }
       g["points"].push_back(p);
     }
-    if (size.size() >= 2) {
+    for (const auto& [metric, s] : series) {
+      if (s.size.size() < 2) continue;
+      nlohmann::json& m = metric == "history_error" ? g : g[metric];
       try {
-        const LineFit f = convergence_order(size, err);
-        g["observed_order"] = f.slope;
-        g["observed_order_error"] = f.slope_error;
+        const LineFit f = convergence_order(s.size, s.error);
+        m["observed_order"] = f.slope;
+        m["observed_order_error"] = f.slope_error;
       } catch (const InputError&) {
       }
       for (double target : {0.01, 0.02, 0.05}) {
-        const auto c = cost_at_error(wall, err, target);
-        g["wall_time_at_error"][fmt::format("{:g}%", target * 100)] =
+        const auto c = cost_at_error(s.wall, s.error, target);
+        m["wall_time_at_error"][fmt::format("{:g}%", target * 100)] =
             c ? nlohmann::json(*c) : nlohmann::json("not reached");
       }
     }
@@ -208,8 +224,9 @@ std::string sweep_table(const nlohmann::json& summary) {
     keys.push_back(k);
   for (const auto& k : keys)
     out += fmt::format("{:>24}", k);
-  out += fmt::format(" {:>10} {:>10} {:>12} {:>12} {:>12} {:>10}\n", "method", "wall [s]",
-                     "g1 peak GPa", "g2 peak GPa", "Us [m/s]", "err g2");
+  out += fmt::format(" {:>10} {:>10} {:>12} {:>12} {:>12} {:>10} {:>10} {:>10}\n", "method",
+                     "wall [s]", "g1 peak GPa", "g2 peak GPa", "Us [m/s]", "L2 err g2", "plat g2 %",
+                     "arr g2 %");
   for (const auto& r : summary["rows"]) {
     for (const auto& k : keys)
       out += fmt::format("{:>24}", r[k].get<std::string>());
@@ -218,12 +235,26 @@ std::string sweep_table(const nlohmann::json& summary) {
                  ? fmt::format(fmt::runtime(fmt_), r[key].get<double>() * scale)
                  : std::string("-");
     };
-    out +=
-        fmt::format(" {:>10} {:>10} {:>12} {:>12} {:>12} {:>10}\n", r["method"].get<std::string>(),
-                    f("wall_time_s", 1, "{:.2f}"), f("gauge1.peak_Pa", 1e-9, "{:.4f}"),
-                    f("gauge2.peak_Pa", 1e-9, "{:.4f}"), f("hugoniot.Us_m_per_s", 1, "{:.1f}"),
-                    f("gauge2.history_error", 1, "{:.4f}"));
+    out += fmt::format(
+        " {:>10} {:>10} {:>12} {:>12} {:>12} {:>10} {:>10} {:>10}\n",
+        r["method"].get<std::string>(), f("wall_time_s", 1, "{:.2f}"),
+        f("gauge1.peak_Pa", 1e-9, "{:.4f}"), f("gauge2.peak_Pa", 1e-9, "{:.4f}"),
+        f("hugoniot.Us_m_per_s", 1, "{:.1f}"), f("gauge2.history_error", 1, "{:.4f}"),
+        f("gauge2.plateau_error", 100, "{:+.2f}"), f("gauge2.arrival_error", 100, "{:+.2f}"));
   }
+  // Run time against error, per group: the wall time at which each error falls to 1 / 2 / 5 %.
+  if (summary.contains("studies") && summary["studies"].contains("resolution"))
+    for (const auto& [label, g] : summary["studies"]["resolution"].items())
+      for (const char* metric : {"plateau_error", "arrival_error", "wave_speed_error"}) {
+        if (!g.contains(metric) || !g[metric].contains("wall_time_at_error")) continue;
+        std::string cells;
+        for (const auto& [target, wall] : g[metric]["wall_time_at_error"].items())
+          cells += fmt::format("  {}: {}", target,
+                               wall.is_number() ? fmt::format("{:.2f} s", wall.get<double>())
+                                                : wall.get<std::string>());
+        out += fmt::format("{} {}: order {:.2f};{}\n", label, metric,
+                           g[metric].value("observed_order", 0.0), cells);
+      }
   return out;
 }
 
@@ -340,6 +371,38 @@ void write_sweep_report(const std::filesystem::path& dir, const nlohmann::json& 
     render_plot(te, plots / "time_vs_error");
     body += html_figure(plots / "error_vs_size.png", "Error against resolution");
     body += html_figure(plots / "time_vs_error.png", "Run time against error");
+    // The figures' errors converge at the scheme's order (a history's L2 error of a jump does
+    // not): the Pareto plot of wall time against the plateau and arrival errors.
+    Plot pareto{"Run time against the plateau and arrival errors (mean |error| over the gauges)",
+                "relative error",
+                "wall time [s]",
+                {},
+                true,
+                true};
+    body += "<table><tr><th>group</th><th>error</th><th>observed order</th><th>wall at 1%</th>"
+            "<th>wall at 2%</th><th>wall at 5%</th></tr>\n";
+    for (const auto& [label, g] : studies["resolution"].items())
+      for (const char* metric : {"plateau_error", "arrival_error", "wave_speed_error"}) {
+        Series s{label + ", " + metric, {}, {}, "linespoints"};
+        for (const auto& p : g["points"])
+          if (p.contains(metric) && p.contains("wall_time_s") && p[metric].get<double>() > 0) {
+            s.x.push_back(p[metric]);
+            s.y.push_back(p["wall_time_s"]);
+          }
+        if (std::string(metric) != "wave_speed_error" && !s.x.empty()) pareto.series.push_back(s);
+        if (!g.contains(metric)) continue;
+        const std::string base = "/studies/resolution/" + label + "/" + metric + "/";
+        body += "<tr><td>" + label + "</td><td>" + metric + "</td>" +
+                html_number(summary, base + "observed_order") +
+                html_number(summary, base + "wall_time_at_error/1%") +
+                html_number(summary, base + "wall_time_at_error/2%") +
+                html_number(summary, base + "wall_time_at_error/5%") + "</tr>\n";
+      }
+    body += "</table>\n";
+    if (!pareto.series.empty()) {
+      render_plot(pareto, plots / "time_vs_figure_error");
+      body += html_figure(plots / "time_vs_figure_error.png", "Run time against figure error");
+    }
   }
   body += histories_section(dir, summary);
   write_file_atomically(dir / "report.html", html_page("shockbench sweep", body));
