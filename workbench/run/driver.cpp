@@ -39,7 +39,15 @@ public:
   Cadence(const RunSettings& s, double dt)
       : rows_(s.gauge_interval > 0 ? s.gauge_interval : dt, s.end_time),
         end_(s.end_time * (1 - 1e-12)), snapshot_interval_(s.snapshot_interval),
-        energy_interval_(s.end_time / std::max(s.energy_moments, 1)) {}
+        energy_interval_(s.end_time / energy_moments(s, dt)) {}
+
+  /// An energy balance costs about one force evaluation: at most one per 20 steps (the
+  /// headline continuum's 106 steps get 5 moments, the lattice's 400 steps 20).
+  static int energy_moments(const RunSettings& s, double dt) {
+    const double steps = dt > 0 ? s.end_time / dt : 0.0;
+    return static_cast<int>(std::clamp(std::floor(steps / 20), 1.0,
+                                       static_cast<double>(std::max(s.energy_moments, 1))));
+  }
 
   GaugeResampler& rows() { return rows_; }
   bool is_end(double t) const { return t >= end_; }

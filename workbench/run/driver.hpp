@@ -13,10 +13,11 @@
 namespace sb {
 
 struct RunSettings {
-  double end_time = 0;           // s
-  double gauge_interval = 0;     // s between gauges.csv rows; <= 0: every step
-  double snapshot_interval = 0;  // s between field snapshots; <= 0: none
-  int energy_moments = 20;       // the energy balance at this many moments (plus t = 0)
+  double end_time = 0;          // s
+  double gauge_interval = 0;    // s between gauges.csv rows; <= 0: every step
+  double snapshot_interval = 0; // s between field snapshots; <= 0: none
+  int energy_moments =
+      20; // the energy balance at up to this many moments (plus t = 0), at most one per 20 steps
   std::filesystem::path out_dir; // gauges.csv goes here (empty: no file)
   bool progress = false;         // progress line on stderr (step, simulated time, ETA)
 };
