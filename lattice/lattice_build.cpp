@@ -25,8 +25,7 @@ namespace {
 
 struct EdgeEntry {
   int a, b; // particles, a < b
-  int body;
-  double volume; // volume of the tet that holds this edge
+  int tet;  // the tet that holds this edge (its body and volume are looked up: 12 bytes, not 24)
 };
 
 // Sorts v by (first(x), then `less` within equal first), first(x) in [0, n): a counting sort by
@@ -88,6 +87,7 @@ Lattice build_lattice(const Mesh& mesh, const std::vector<BodyElastic>& bodies, 
   std::vector<double> body_share(n * nbody, 0.0); // nodal volume per body
   rep.body_volume.assign(nbody, 0.0);
 
+  std::vector<double> tet_volume_of(ntet); // |volume| of each tet, for the edges' shares
   std::vector<EdgeEntry> edges;
   edges.reserve(6 * ntet);
   std::vector<std::array<int, 4>> tet_faces; // sorted face vertices + the opposite vertex
@@ -103,6 +103,7 @@ Lattice build_lattice(const Mesh& mesh, const std::vector<BodyElastic>& bodies, 
                             mesh.nodes[mesh.cells[4 * c + 2]], mesh.nodes[mesh.cells[4 * c + 3]]);
     if (vol < 0) ++rep.inverted_tets;
     vol = std::abs(vol);
+    tet_volume_of[c] = vol;
     if (!(vol > 0))
       throw InputError(fmt::format("lattice: tetrahedron {} of body '{}' has zero volume", c,
                                    bodies[body].name));
@@ -114,7 +115,7 @@ Lattice build_lattice(const Mesh& mesh, const std::vector<BodyElastic>& bodies, 
     }
     for (int a = 0; a < 4; ++a)
       for (int b = a + 1; b < 4; ++b)
-        edges.push_back({std::min(v[a], v[b]), std::max(v[a], v[b]), body, vol});
+        edges.push_back({std::min(v[a], v[b]), std::max(v[a], v[b]), static_cast<int>(c)});
     for (int skip = 0; skip < 4; ++skip) {
       std::array<int, 4> f;
       int m = 0;
@@ -162,6 +163,9 @@ Lattice build_lattice(const Mesh& mesh, const std::vector<BodyElastic>& bodies, 
     for (int a = 0; a < 3; ++a)
       L.boundary.normal.push_back(nrm[a] * s);
   }
+  // The faces are done with: released before the edges' sort copies them (the build's peak
+  // memory is that sort: 2 x 6 entries per tet).
+  std::vector<std::array<int, 4>>().swap(tet_faces);
 
   // Unique edges with the volume each body contributes to them.
   sort_by_first(
@@ -175,7 +179,7 @@ Lattice build_lattice(const Mesh& mesh, const std::vector<BodyElastic>& bodies, 
     std::size_t f = e;
     std::fill(share.begin(), share.end(), 0.0);
     while (f < edges.size() && edges[f].a == edges[e].a && edges[f].b == edges[e].b) {
-      share[edges[f].body] += edges[f].volume;
+      share[mesh.cell_body[edges[f].tet]] += tet_volume_of[edges[f].tet];
       ++f;
     }
     const int i = edges[e].a, j = edges[e].b;
