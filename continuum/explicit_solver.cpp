@@ -89,6 +89,13 @@ private:
   void set_initial_velocity();
   /// Forces at u_n, then v(n-1/2) -> v(n+1/2) (a half step at n = 0); what `out` asks is kept.
   void force_and_kick(const StepOutputs& out);
+  /// Throws logic_error unless this step kept its stresses and v(n-1/2) (StepOutputs asked).
+  void require_kept_outputs(const char* what) const {
+    const long n = static_cast<long>(n_);
+    if (recorded_stress_step_ != n || kept_velocity_step_ != n)
+      throw std::logic_error(std::string("continuum: ") + what +
+                             " asked at a step whose outputs were not kept");
+  }
   [[noreturn]] void report_instability(unsigned long step, double time) const;
   double max_node_speed() const;          // |v| of the fastest node whose DoFs this rank owns, m/s
   std::vector<unsigned int> owned_nodes_; // indices into nodes_ of the nodes this rank owns
@@ -370,9 +377,7 @@ void ExplicitSolver<degree>::report_instability(unsigned long step, double time)
 
 template <int degree> void ExplicitSolver<degree>::write_fields(unsigned int index) {
   if (opt_.out_dir.empty()) return;
-  if (recorded_stress_step_ != static_cast<long>(n_) ||
-      kept_velocity_step_ != static_cast<long>(n_))
-    throw std::logic_error("continuum: fields asked at a step whose outputs were not kept");
+  require_kept_outputs("fields");
   const double time = this->time();
   const auto dir = opt_.out_dir / "fields";
   if (rank_ == 0) std::filesystem::create_directories(dir);
@@ -484,9 +489,7 @@ template <int degree> std::vector<std::string> ExplicitSolver<degree>::gauge_nam
 
 template <int degree> void ExplicitSolver<degree>::sample(std::vector<double>& values) {
   // The instability check ran in the step; the gauges read the stresses its force pass recorded.
-  if (recorded_stress_step_ != static_cast<long>(n_) ||
-      kept_velocity_step_ != static_cast<long>(n_))
-    throw std::logic_error("continuum: gauges asked at a step whose outputs were not kept");
+  require_kept_outputs("gauges");
   max_speed_ = std::max(max_speed_, max_node_speed());
   values = gauges_.read(model_.recorded_stress(), model_.record_slots(), v_before_, v_);
 }

@@ -62,7 +62,6 @@ public:
   double dissipated() const { return dissipated_; } // J, accumulated since the start
   std::size_t begin() const { return begin_; }
   std::size_t end() const { return end_; }
-  const LawParameters& parameters() const { return params_; }
 
 protected:
   std::size_t begin_, end_;

@@ -146,7 +146,7 @@ Scene read_case(const fs::path& case_file, const std::vector<std::string>& overr
   if (t.given("continuum.bond_length")) {
     C.bond_length = t.number("continuum.bond_length");
   } else { // the value itself, not its text, so that the default is the product exactly
-    C.bond_length = kMeanBondLengthPerParticleSize * L.particle_size;
+    C.bond_length = mean_bond_length(L.particle_size);
     t.set_derived("continuum.bond_length", fmt::format("{:.6g} mm", C.bond_length * 1e3),
                   "from lattice.particle_size");
   }

@@ -60,7 +60,7 @@ std::vector<std::string> law_pair_warnings(const Scene& s) {
                               counterpart_of(b.lattice_law)));
   // The pairs turn the card's raw deformations into the same strains only when the continuum
   // divides them by the lattice's mean bond length.
-  const double lattice_bond = kMeanBondLengthPerParticleSize * s.lattice.particle_size;
+  const double lattice_bond = mean_bond_length(s.lattice.particle_size);
   if (std::abs(s.continuum.bond_length / lattice_bond - 1) > 1e-3)
     for (const auto& b : s.bodies) {
       const auto& raw = b.material.lattice;

@@ -51,12 +51,16 @@ struct LatticeSettings {
 /// meshes (measured 1.26 - 1.31 d on the shipped geometries at d = 1 mm, 1.32 d at 0.5 mm; `check`
 /// prints the scene's own).
 constexpr double kMeanBondLengthPerParticleSize = 1.28;
+/// The mean bond length of a lattice of particle size d (continuum.bond_length's default).
+inline double mean_bond_length(double particle_size) {
+  return kMeanBondLengthPerParticleSize * particle_size;
+}
 
 struct ContinuumSettings {
   double mesh_size = 1e-3; // m
   /// m: the cards' raw lattice deformations over it are the brittle / rock laws' strains
   /// (continuum.bond_length; by default the lattice's mean bond length, 1.28 x particle size).
-  double bond_length = kMeanBondLengthPerParticleSize * 1e-3;
+  double bond_length = mean_bond_length(1e-3);
   int degree = 1;
   double cfl = 0.9; // as the schema (case_schema.cpp), which every case file goes through
   double viscosity_linear = 0.06;

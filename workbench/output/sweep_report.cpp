@@ -96,12 +96,9 @@ hugoniot_study(const std::vector<nlohmann::json>& rows,
   return study;
 }
 
-// The errors a resolution study reads from each row (by column suffix), by the name it gives them.
-const std::vector<std::pair<std::string, std::string>> kResolutionMetrics = {
-    {"history_error", "history_error"},
-    {"plateau_error", "plateau_error"},
-    {"arrival_error", "arrival_error"},
-    {"wave_speed_error", "wave_speed_error"}};
+// The errors a resolution study reads from each row: columns "<gauge>.<metric>" or "<metric>".
+const std::vector<std::string> kResolutionMetrics = {"history_error", "plateau_error",
+                                                     "arrival_error", "wave_speed_error"};
 
 nlohmann::json
 resolution_study(const std::vector<nlohmann::json>& rows,
@@ -121,13 +118,11 @@ resolution_study(const std::vector<nlohmann::json>& rows,
         if (auto v = number_at(*r, q)) p[q] = *v;
       // A run's errors: the mean over its gauges of the relative L2 history error, of |plateau
       // error| and of |arrival error|, and |wave speed error| (figure_error.hpp).
-      for (const auto& [metric, suffix] : kResolutionMetrics) {
+      for (const std::string& metric : kResolutionMetrics) {
         double sum = 0;
         int n = 0;
         for (const auto& [k, v] : r->items())
-          if (ends_with(k, suffix) &&
-              (k.size() == suffix.size() || k[k.size() - suffix.size() - 1] == '.') &&
-              v.is_number()) {
+          if ((k == metric || ends_with(k, "." + metric)) && v.is_number()) {
             sum += std::abs(v.get<double>());
             ++n;
           }

@@ -127,10 +127,10 @@ MethodResult run_model(Model& model, const RunSettings& settings) {
     model.step(next);
     outputs();
     const bool last = stop || cadence.is_end(model.time());
-    if (cadence.history_due(model.time()) || last) {
-      const EnergyBalance e = model.energy();
-      if (cadence.history_due(model.time())) record_energy(e);
-      e1 = e;
+    const bool moment = cadence.history_due(model.time());
+    if (moment || last) {
+      e1 = model.energy();
+      if (moment) record_energy(e1);
     }
     progress.update(model.steps(), model.time());
     if (stop) {
