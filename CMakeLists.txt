@@ -45,9 +45,8 @@ if(LATTICE_SOURCES)
 endif()
 
 # ---- continuum: explicit deal.II model --------------------------------------------------------
-option(SB_WITH_CONTINUUM "build the deal.II continuum solver" ON)
 file(GLOB CONTINUUM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/continuum/*.cpp)
-if(CONTINUUM_SOURCES AND SB_WITH_CONTINUUM)
+if(CONTINUUM_SOURCES)
   find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
   # deal_ii_setup_target() uses the plain target_link_libraries signature; an interface target
   # with the same include directories and library keeps every target on the keyword signature.
@@ -62,18 +61,21 @@ if(CONTINUUM_SOURCES AND SB_WITH_CONTINUUM)
   target_link_libraries(sb_continuum PUBLIC sb_workbench sb_dealii)
 endif()
 
+# Each method registers its laws with the input layer from a static object in its law_registry.cpp
+# (workbench/input/law_catalog.hpp): the case schema's law names and the card's law keys come from
+# the registries. Every program that reads a case links both methods whole, so that those objects
+# are kept although nothing calls them.
+function(sb_link_methods target)
+  target_link_libraries(${target} PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,sb_lattice>"
+                                          "$<LINK_LIBRARY:WHOLE_ARCHIVE,sb_continuum>")
+endfunction()
+
 # ---- the app: the command-line program on top of the workbench and the methods ------------------
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/*.cpp)
 add_executable(shockbench ${CLI_SOURCES})
 target_link_libraries(shockbench PRIVATE sb_workbench CLI11::CLI11)
-if(TARGET sb_lattice AND EXISTS ${PROJECT_SOURCE_DIR}/lattice/lattice_run.hpp)
-  target_link_libraries(shockbench PRIVATE sb_lattice)
-  target_compile_definitions(shockbench PRIVATE SB_HAVE_LATTICE=1)
-endif()
-if(TARGET sb_continuum AND EXISTS ${PROJECT_SOURCE_DIR}/continuum/continuum_run.hpp)
-  target_link_libraries(shockbench PRIVATE sb_continuum)
-  target_compile_definitions(shockbench PRIVATE SB_HAVE_CONTINUUM=1)
-endif()
+sb_link_methods(shockbench)
+target_compile_definitions(shockbench PRIVATE SB_HAVE_LATTICE=1 SB_HAVE_CONTINUUM=1)
 set_target_properties(shockbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # ---- tests --------------------------------------------------------------------------------------
@@ -84,16 +86,15 @@ function(sb_test_suite name dir)
   if(SOURCES)
     add_executable(${name} ${SOURCES})
     target_link_libraries(${name} PRIVATE GTest::gtest_main ${ARGN})
+    sb_link_methods(${name})
     target_compile_definitions(${name} PRIVATE SB_BINARY_DIR="${PROJECT_BINARY_DIR}")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1200)
   endif()
 endfunction()
 sb_test_suite(tests_workbench workbench sb_workbench)
-if(TARGET sb_lattice)
-  sb_test_suite(tests_lattice lattice sb_lattice)
-endif()
+sb_test_suite(tests_lattice lattice)
 if(TARGET sb_continuum)
-  sb_test_suite(tests_continuum continuum sb_continuum)
+  sb_test_suite(tests_continuum continuum)
   # 1 rank against 2 ranks through Open MPI's launcher (Debian's openmpi-bin, scripts/install-deps).
   find_program(SB_MPIEXEC NAMES mpiexec mpirun REQUIRED)
   add_test(NAME ContinuumMpi.TwoRanksWriteTheGaugesOfOne
@@ -120,12 +121,7 @@ foreach(src ${BENCH_SOURCES})
   get_filename_component(bname ${src} NAME_WE)
   add_executable(${bname} ${src})
   target_link_libraries(${bname} PRIVATE sb_workbench)
-  if(TARGET sb_lattice)
-    target_link_libraries(${bname} PRIVATE sb_lattice)
-  endif()
-  if(bname MATCHES "^continuum_" AND TARGET sb_continuum)
-    target_link_libraries(${bname} PRIVATE sb_continuum)
-  endif()
+  sb_link_methods(${bname})
   set_target_properties(${bname} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()
 

@@ -24,6 +24,8 @@ namespace sb::continuum {
 
 struct BrittleLaw : IsotropicElastic {
   static constexpr const char* name = "brittle";
+  static constexpr const char* counterpart = "brittle";
+  static void declare_card_keys(sb::Schema& card) { sb::declare_break_keys(card); }
   struct State {
     std::uint32_t broken = 0; // bit k: direction k broke
     double dissipated = 0;    // J/m^3
@@ -39,15 +41,9 @@ struct BrittleLaw : IsotropicElastic {
     static_cast<IsotropicElastic&>(law) = IsotropicElastic::from(body, name);
     law.bundle = SpringBundle::from(law.lame);
     const auto& m = body.material;
-    const double E = body.elastic.E, l = ctx.lattice_reference_length;
-    if (m.lattice.un_star)
-      law.eps_t = *m.lattice.un_star / l;
-    else if (m.strength.tensile)
-      law.eps_t = *m.strength.tensile / E;
-    if (m.lattice.us_star)
-      law.eps_s = *m.lattice.us_star / l;
-    else if (m.strength.shear)
-      law.eps_s = *m.strength.shear / E;
+    const BreakStrains b = break_strains(body, ctx.lattice_reference_length);
+    law.eps_t = b.tensile;
+    law.eps_s = b.shear;
     if (!(law.eps_t > 0) || !(law.eps_s > 0))
       throw sb::InputError("body '" + body.name + "' (material '" + m.name +
                            "'): continuum law 'brittle' needs positive lattice.un_star / "

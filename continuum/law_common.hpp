@@ -4,6 +4,8 @@
 //
 // A law is a small struct with
 //   static constexpr const char* name;            // the case-file tag (continuum_law = "...")
+//   static constexpr const char* counterpart;     // the lattice law of the same physics, or ""
+//   static void declare_card_keys(sb::Schema&);   // the card keys it reads (law_catalog.hpp)
 //   struct State { ... };                          // per-quadrature-point history (may be empty)
 //   static constexpr bool has_state;
 //   static Law from_body(const sb::Body&, const LawContext&);  // card -> parameters, InputError
@@ -16,12 +18,15 @@
 #pragma once
 
 #include "workbench/base/error.hpp"
+#include "workbench/input/dlsm_card_keys.hpp"
+#include "workbench/input/parameters.hpp"
 #include "workbench/input/scene.hpp"
 
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace sb::continuum {
@@ -52,6 +57,28 @@ struct LawContext {
 /// lattice's mean bond length, so that they yield at the strain the lattice does).
 inline LawContext law_context(const sb::Scene& scene) {
   return {scene.continuum.bond_length};
+}
+
+/// The break strains of the brittle and rock laws (the lattice's Eq. 2 and 4 as strains): the
+/// card's raw lattice.un_star / us_star over the bond length l, else strength.tensile / shear
+/// over E (the lattice maps strengths the same way, u* = sigma l / E), else never.
+struct BreakStrains {
+  double tensile = std::numeric_limits<double>::infinity();
+  double shear = std::numeric_limits<double>::infinity();
+};
+inline BreakStrains break_strains(const sb::Body& body, double l) {
+  const auto& m = body.material;
+  const double E = body.elastic.E;
+  BreakStrains b;
+  if (const auto u = m.law_constant("lattice.un_star"))
+    b.tensile = *u / l;
+  else if (m.strength.tensile)
+    b.tensile = *m.strength.tensile / E;
+  if (const auto u = m.law_constant("lattice.us_star"))
+    b.shear = *u / l;
+  else if (m.strength.shear)
+    b.shear = *m.strength.shear / E;
+  return b;
 }
 
 /// Lamé parameters from Young's modulus and Poisson's ratio.

@@ -13,6 +13,8 @@ namespace sb::continuum {
 
 struct ElasticLaw : IsotropicElastic {
   static constexpr const char* name = "elastic";
+  static constexpr const char* counterpart = "elastic";
+  static void declare_card_keys(sb::Schema&) {} // E and nu only
   struct State {};
   static constexpr bool has_state = false;
 

@@ -33,6 +33,8 @@ inline double hugoniot_pressure(double rho0, double C0, double s, double eta) {
 
 struct EosJ2Law {
   static constexpr const char* name = "eos_j2";
+  static constexpr const char* counterpart = ""; // no lattice law carries an EOS (issue 12)
+  static void declare_card_keys(sb::Schema&) {}  // eos.* and strength.yield are the card's own
   struct State {
     Sym2 plastic_strain;       // deviatoric plastic strain
     double volume_ratio = 1.0; // J at the last committed step

@@ -10,6 +10,7 @@
 #include "continuum/law_eos_j2.hpp"
 #include "continuum/law_rock.hpp"
 #include "workbench/base/error.hpp"
+#include "workbench/input/law_catalog.hpp"
 #include "workbench/input/scene.hpp"
 
 #include <string>
@@ -29,6 +30,11 @@ template <class... Laws> struct LawList {
   using Material = std::variant<LawWithStates<Laws>...>;
 
   static std::vector<std::string> names() { return {Laws::name...}; }
+
+  /// What the input layer learns of each law (law_catalog.hpp): its name, counterpart, card keys.
+  static std::vector<sb::LawDeclaration> declarations(sb::LawMethod method) {
+    return sb::law_declarations<Laws...>(method);
+  }
 
   static Material make(const sb::Body& body, const LawContext& ctx) {
     Material m;

@@ -52,6 +52,12 @@ struct TriLinearCurve {
 
 template <bool rate_dependent> struct RockLawT : IsotropicElastic {
   static constexpr const char* name = rate_dependent ? "rock_rate" : "rock";
+  static constexpr const char* counterpart = rate_dependent ? "hydro_rate" : "hydro";
+  static void declare_card_keys(sb::Schema& card) {
+    sb::declare_break_keys(card);
+    sb::declare_hydro_keys(card);
+    if (rate_dependent) sb::declare_rate_keys(card);
+  }
   struct NoClock {};
   using Clock = std::conditional_t<rate_dependent, std::array<double, kBundleDirections>, NoClock>;
   static Clock unloaded_clock() {
@@ -78,41 +84,37 @@ template <bool rate_dependent> struct RockLawT : IsotropicElastic {
 
   static RockLawT from_body(const sb::Body& body, const LawContext& ctx) {
     const auto& m = body.material;
-    const auto& raw = m.lattice;
+    const auto raw = [&](const char* key) { return m.law_constant(std::string("lattice.") + key); };
     const std::string where = std::string("body '") + body.name + "' (material '" + m.name +
                               "'): continuum law '" + name + "' ";
     const double E = body.elastic.E, l = ctx.lattice_reference_length;
     RockLawT law;
     static_cast<IsotropicElastic&>(law) = IsotropicElastic::from(body, name);
     law.bundle = SpringBundle::from(law.lame);
-    if (raw.uc1)
-      law.curve.eps_c1 = *raw.uc1 / l;
+    if (const auto uc1 = raw("uc1"))
+      law.curve.eps_c1 = *uc1 / l;
     else if (m.strength.compressive)
       law.curve.eps_c1 = *m.strength.compressive / E;
     else
       throw sb::InputError(where + "needs lattice.uc1 or strength.compressive");
-    law.curve.beta_c1 = raw.beta_c1.value_or(0.0);
-    law.curve.beta_c2 = raw.beta_c2.value_or(0.0);
-    law.lambda_dp = raw.lambda_dp.value_or(1.0);
-    if (raw.uc2) law.curve.eps_c2 = *raw.uc2 / l;
-    if (raw.un_star)
-      law.eps_t = *raw.un_star / l;
-    else if (m.strength.tensile)
-      law.eps_t = *m.strength.tensile / E;
-    if (raw.us_star)
-      law.eps_s = *raw.us_star / l;
-    else if (m.strength.shear)
-      law.eps_s = *m.strength.shear / E;
+    law.curve.beta_c1 = raw("beta_c1").value_or(0.0);
+    law.curve.beta_c2 = raw("beta_c2").value_or(0.0);
+    law.lambda_dp = raw("lambda_dp").value_or(1.0);
+    if (const auto uc2 = raw("uc2")) law.curve.eps_c2 = *uc2 / l;
+    const BreakStrains breaks = break_strains(body, l);
+    law.eps_t = breaks.tensile;
+    law.eps_s = breaks.shear;
     if (!(law.curve.eps_c1 > 0) || !(law.curve.eps_c2 > law.curve.eps_c1))
       throw sb::InputError(where + "needs 0 < uc1 < uc2 (lattice.uc1, lattice.uc2)");
     // lambda_dp's range [0, 1] is the card and case schemas' (material.cpp, case_schema.cpp).
     if (law.curve.beta_c1 > 1 || law.curve.beta_c2 > 1)
       throw sb::InputError(where + "needs beta <= 1");
     if (rate_dependent) {
-      if (!raw.v_ref || !raw.alpha || !(*raw.v_ref > 0) || !(*raw.alpha > 0))
+      const auto v_ref = raw("v_ref"), alpha = raw("alpha");
+      if (!v_ref || !alpha || !(*v_ref > 0) || !(*alpha > 0))
         throw sb::InputError(where + "needs lattice.v_ref > 0 and lattice.alpha > 0");
-      law.alpha = *raw.alpha;
-      law.rate_ref = *raw.v_ref / l;
+      law.alpha = *alpha;
+      law.rate_ref = *v_ref / l;
     }
     return law;
   }

@@ -8,13 +8,6 @@
 
 namespace sb::lattice {
 
-GaugeKind parse_gauge_kind(const std::string& text) {
-  if (text == "slab") return GaugeKind::slab;
-  if (text == "plane") return GaugeKind::plane;
-  if (text == "virial") return GaugeKind::virial;
-  throw InputError(fmt::format("lattice.gauge = \"{}\": expected slab | plane | virial", text));
-}
-
 BondGauges::BondGauges(const Lattice& L, const std::vector<GaugeDefinition>& gauges, double slab,
                        GaugeKind kind) {
   if (kind == GaugeKind::plane) slab = 0;

@@ -37,10 +37,7 @@ struct GaugeDefinition {
   double radius = 0; // m
 };
 
-enum class GaugeKind { slab, plane, virial };
-
-/// "slab" | "plane" | "virial"; anything else throws InputError naming lattice.gauge.
-GaugeKind parse_gauge_kind(const std::string& text);
+// GaugeKind (lattice.gauge, lattice_settings.hpp): slab, plane or virial.
 
 class BondGauges {
 public:

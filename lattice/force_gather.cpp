@@ -7,25 +7,6 @@
 
 namespace sb::lattice {
 
-ShearForm parse_shear_form(const std::string& text) {
-  if (text == "conservative") return ShearForm::conservative;
-  if (text == "paper") return ShearForm::paper;
-  if (text == "none") return ShearForm::none;
-  throw InputError(fmt::format(
-      "lattice.shear_form = '{}': expected \"conservative\", \"paper\" or \"none\"", text));
-}
-
-const char* shear_form_name(ShearForm form) {
-  switch (form) {
-  case ShearForm::conservative:
-    return "conservative";
-  case ShearForm::paper:
-    return "paper";
-  default:
-    return "none";
-  }
-}
-
 namespace {
 
 template <ShearForm Form>

@@ -1,7 +1,7 @@
 // Kernels that turn the per-bond forces of a sweep into particle forces, per particle (a
 // gather over its CSR row: no write conflicts, deterministic for any thread count).
 //
-// Two shear forms (lattice.shear_form):
+// Two shear forms (lattice.shear; `none` keeps normal springs only):
 //  - `paper`: the seed's reading of Eq. 4, the shear force f_s = k_s s of each bond applied as
 //    an equal and opposite pair, +f_s on i and -f_s on j. It is not the gradient of the shear
 //    energy (s depends on the neighbours' displacements through the least-squares strains), so
@@ -14,20 +14,20 @@
 
 #include "lattice/bond_group.hpp"
 #include "lattice/lattice.hpp"
+#include "workbench/input/lattice_settings.hpp"
 
 #include <string>
 #include <vector>
 
 namespace sb::lattice {
 
-/// `none`: normal springs only (the classical lattice spring model; a baseline for benchmarks).
-enum class ShearForm { conservative, paper, none };
 /// The Poisson ratio of an isotropic lattice of normal springs only (k_s = 0 in Eq. 5-6).
 constexpr double kNormalSpringPoissonRatio = 0.25;
 
-/// "conservative" | "paper" | "none"; anything else throws InputError naming lattice.shear_form.
-ShearForm parse_shear_form(const std::string& text);
-const char* shear_form_name(ShearForm form);
+/// "conservative" | "paper" | "none" (the case's lattice.shear).
+inline const char* shear_form_name(ShearForm form) {
+  return enum_name(form);
+}
 
 /// force[3p..] = sum over p's bonds of +-(f_n n) (and +-f_s for `paper`); for `conservative`
 /// also hstress[6p..] = H_p (xx yy zz yz xz xy). Overwrites force (and hstress).

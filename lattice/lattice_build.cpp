@@ -13,14 +13,6 @@
 
 namespace sb::lattice {
 
-AlphaMode parse_alpha_mode(const std::string& text) {
-  if (text == "local") return AlphaMode::local;
-  if (text == "global") return AlphaMode::global;
-  if (text == "relaxed") return AlphaMode::relaxed;
-  throw InputError(fmt::format(
-      "lattice.alpha_mode = '{}': expected \"local\", \"global\" or \"relaxed\"", text));
-}
-
 namespace {
 
 struct EdgeEntry {

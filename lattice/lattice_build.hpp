@@ -16,17 +16,15 @@
 
 #include "lattice/lattice.hpp"
 #include "workbench/geometry/mesh.hpp"
+#include "workbench/input/lattice_settings.hpp"
 
 #include <string>
 #include <vector>
 
 namespace sb::lattice {
 
-/// `relaxed` builds like `local`; the caller stiffens the materials (relaxed_calibration.hpp).
-enum class AlphaMode { local, global, relaxed };
-
-/// "local" | "global" | "relaxed"; anything else throws InputError naming lattice.alpha_mode.
-AlphaMode parse_alpha_mode(const std::string& text);
+// AlphaMode (lattice_settings.hpp): `relaxed` builds like `local`; the caller stiffens the
+// materials (relaxed_calibration.hpp).
 
 struct BodyElastic {
   std::string name;

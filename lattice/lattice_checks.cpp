@@ -38,7 +38,7 @@ long estimated_steps(const Scene& scene, const Solver& solver) {
 std::vector<std::string> scene_warnings(const Scene& scene) {
   std::vector<std::string> w =
       resolution_warnings(scene, "lattice.particle_size", scene.lattice.particle_size, "particles");
-  if (scene.lattice.shear_form == "conservative")
+  if (scene.lattice.shear_form == ShearForm::conservative)
     for (const auto& b : scene.bodies)
       if (b.elastic.nu > kConservativeShearNuLimit)
         w.push_back(fmt::format(
@@ -48,7 +48,7 @@ std::vector<std::string> scene_warnings(const Scene& scene) {
             "energy)",
             b.name, b.material.file.string(), b.elastic_set, b.elastic.nu,
             kConservativeShearNuLimit));
-  if (scene.lattice.shear_form == "none")
+  if (scene.lattice.shear_form == ShearForm::none)
     for (const auto& b : scene.bodies) {
       if (std::abs(b.elastic.nu - kNormalSpringPoissonRatio) < 1e-3) continue;
       ElasticSet lattice = b.elastic;

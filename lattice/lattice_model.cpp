@@ -33,7 +33,7 @@ void LatticeModel::setup() {
                solver_->lattice().particle_count(), solver_->lattice().bond_count(),
                solver_->lattice().mean_bond_length() * 1e3, solver_->dt() * 1e9,
                scene_.lattice.dt_safety, solver_->bound().dt_critical * 1e9,
-               scene_.lattice.shear_form, scene_.lattice.alpha_mode);
+               enum_name(scene_.lattice.shear_form), enum_name(scene_.lattice.alpha_mode));
 }
 
 void LatticeModel::start(const StepOutputs&) {
@@ -106,7 +106,7 @@ nlohmann::json LatticeModel::summary(double loop_seconds) const {
   for (std::size_t g = 0; g < gauges_->size(); ++g)
     gauge_setup.push_back({{"name", gauges_->names()[g]},
                            {"bonds_cut", gauges_->bonds_cut(g)},
-                           {"kind", scene_.lattice.gauge_kind},
+                           {"kind", enum_name(scene_.lattice.gauge_kind)},
                            {"slab_m", gauge_slab_}});
   s["gauge_setup"] = gauge_setup;
   return s;

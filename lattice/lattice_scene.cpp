@@ -15,12 +15,9 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
                              int threads) {
   SceneModel m;
   const LatticeSettings& ls = scene.lattice;
-  const AlphaMode alpha = parse_alpha_mode(ls.alpha_mode);
-  m.settings.shear_form = parse_shear_form(ls.shear_form);
-  m.gauge_kind = parse_gauge_kind(ls.gauge_kind);
-  if (!(ls.dt_safety > 0) || ls.dt_safety > 1)
-    throw InputError(
-        fmt::format("lattice.dt_safety = {}: expected 0 < dt_safety <= 1", ls.dt_safety));
+  const AlphaMode alpha = ls.alpha_mode; // the case schema checked every setting's range
+  m.settings.shear_form = ls.shear_form;
+  m.gauge_kind = ls.gauge_kind;
   m.settings.dt_safety = ls.dt_safety;
   m.settings.damping = ls.damping;
   m.settings.contact_stiffness_factor = ls.contact_stiffness_factor;

@@ -20,8 +20,8 @@ nlohmann::json describe_model(const Scene& scene, const SceneModel& m, int threa
   j["mean_nearest_spacing_m"] = L.mean_nearest_spacing();
   j["particle_size_m"] = scene.lattice.particle_size;
   j["realization"] = scene.lattice.realization;
-  j["alpha_mode"] = scene.lattice.alpha_mode;
-  j["shear_form"] = scene.lattice.shear_form;
+  j["alpha_mode"] = enum_name(scene.lattice.alpha_mode);
+  j["shear_form"] = enum_name(scene.lattice.shear_form);
   j["bonded_components"] =
       L.particle_count()
           ? *std::max_element(L.particles.component.begin(), L.particles.component.end()) + 1

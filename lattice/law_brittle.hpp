@@ -16,6 +16,7 @@ struct BrittleLaw {
     unsigned char broken = 0;
   };
 
+  static void declare_card_keys(Schema& card) { declare_break_keys(card); }
   static LawParameters from_card(const Body& body, double d) { return break_parameters(body, d); }
 
   static SpringResponse respond(const LawParameters& p, State& st, const BondDeformation& d) {

@@ -12,6 +12,7 @@ struct ElasticLaw {
   static constexpr bool linear = true; // f_n = k_n delta at every deformation (fused kernel)
   struct State {};
 
+  static void declare_card_keys(Schema&) {} // E and nu only
   static LawParameters from_card(const Body&, double) { return {}; }
 
   static SpringResponse respond(const LawParameters&, State&, const BondDeformation& d) {

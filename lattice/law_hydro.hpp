@@ -130,21 +130,25 @@ struct HydroLaw {
   using State = HydroHistory;
   static bool yielded(const State& st) { return hydro_yielded(st); }
 
+  static void declare_card_keys(Schema& card) {
+    declare_break_keys(card);
+    declare_hydro_keys(card);
+  }
   /// The breaks (brittle's), then Eq. 10: u_c1 raw or strength.compressive d / E, u_c2, beta_c1,
   /// beta_c2 and lambda_dp (Eq. 19; its range is the card schema's) raw. Throws InputError.
   static LawParameters from_card(const Body& body, double d, const char* law = name) {
     LawParameters p = break_parameters(body, d);
-    const auto& raw = body.material.lattice;
-    if (raw.uc1)
-      p.uc1 = *raw.uc1;
+    const MaterialCard& c = body.material;
+    if (const auto uc1 = c.law_constant("lattice.uc1"))
+      p.uc1 = *uc1;
     else if (body.material.strength.compressive)
       p.uc1 = *body.material.strength.compressive * d / body.elastic.E;
     else
       throw InputError(law_needs(body, law, "uc1") + " or strength.compressive");
-    if (raw.uc2) p.uc2 = *raw.uc2;
-    if (raw.beta_c1) p.beta_c1 = *raw.beta_c1;
-    if (raw.beta_c2) p.beta_c2 = *raw.beta_c2;
-    if (raw.lambda_dp) p.lambda_dp = *raw.lambda_dp;
+    p.uc2 = c.law_constant("lattice.uc2").value_or(p.uc2);
+    p.beta_c1 = c.law_constant("lattice.beta_c1").value_or(p.beta_c1);
+    p.beta_c2 = c.law_constant("lattice.beta_c2").value_or(p.beta_c2);
+    p.lambda_dp = c.law_constant("lattice.lambda_dp").value_or(p.lambda_dp);
     if (!(p.uc1 > 0) || !(p.uc2 > p.uc1))
       throw InputError(fmt::format("bodies.{}: hydro law needs 0 < uc1 < uc2 (got uc1 = {} m, "
                                    "uc2 = {} m)",

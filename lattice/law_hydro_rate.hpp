@@ -22,14 +22,19 @@ struct HydroRateLaw {
   using State = HydroHistory;
   static bool yielded(const State& st) { return hydro_yielded(st); }
 
+  static void declare_card_keys(Schema& card) {
+    HydroLaw::declare_card_keys(card);
+    declare_rate_keys(card);
+  }
   /// Hydro's parameters, then Eq. 21-22's v_ref and alpha (raw, both > 0). Throws InputError.
   static LawParameters from_card(const Body& body, double d) {
     LawParameters p = HydroLaw::from_card(body, d, name);
-    const auto& raw = body.material.lattice;
-    if (!raw.v_ref) throw InputError(law_needs(body, name, "v_ref"));
-    if (!raw.alpha) throw InputError(law_needs(body, name, "alpha"));
-    p.v_ref = *raw.v_ref;
-    p.rate_alpha = *raw.alpha;
+    const auto v_ref = body.material.law_constant("lattice.v_ref");
+    const auto alpha = body.material.law_constant("lattice.alpha");
+    if (!v_ref) throw InputError(law_needs(body, name, "v_ref"));
+    if (!alpha) throw InputError(law_needs(body, name, "alpha"));
+    p.v_ref = *v_ref;
+    p.rate_alpha = *alpha;
     if (!(p.v_ref > 0) || !(p.rate_alpha > 0))
       throw InputError(fmt::format("bodies.{}: hydro_rate needs v_ref > 0 and alpha > 0 (got {} "
                                    "m/s, {})",

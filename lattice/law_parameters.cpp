@@ -10,15 +10,17 @@ std::string law_needs(const Body& body, const char* law, const char* key) {
 }
 
 LawParameters break_parameters(const Body& body, double d) {
-  const auto& raw = body.material.lattice;
+  const MaterialCard& c = body.material;
   const auto& st = body.material.strength;
   // u* = sigma d / E: the deformation at which a spring of the lattice carries the strength.
   const auto from_strength = [&](const std::optional<double>& sigma) {
     return sigma ? *sigma * d / body.elastic.E : LawParameters::never;
   };
   LawParameters p;
-  p.un_star = raw.un_star ? *raw.un_star : from_strength(st.tensile);
-  p.us_star = raw.us_star ? *raw.us_star : from_strength(st.shear);
+  const auto un_star = c.law_constant("lattice.un_star");
+  const auto us_star = c.law_constant("lattice.us_star");
+  p.un_star = un_star ? *un_star : from_strength(st.tensile);
+  p.us_star = us_star ? *us_star : from_strength(st.shear);
   return p;
 }
 

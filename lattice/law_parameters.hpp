@@ -3,6 +3,8 @@
 // u* = sigma d / E (d = mean bond length; DESIGN.md "Material cards"), else "never".
 #pragma once
 
+#include "workbench/input/dlsm_card_keys.hpp"
+#include "workbench/input/parameters.hpp"
 #include "workbench/input/scene.hpp"
 
 #include <limits>

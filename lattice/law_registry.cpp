@@ -1,6 +1,13 @@
 #include "lattice/law_registry.hpp"
 
 namespace sb::lattice {
+namespace {
+// The lattice's laws, announced to the input layer before main() runs, so that the case schema's
+// names and the card's keys come from LatticeLaws (the programs link this library whole:
+// sb_link_methods in CMakeLists.txt).
+[[maybe_unused]] const bool registered =
+    sb::register_laws(LatticeLaws::declarations(sb::LawMethod::lattice));
+} // namespace
 
 bool is_known_law(const std::string& law) {
   return LatticeLaws::known(law);

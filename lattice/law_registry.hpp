@@ -16,6 +16,7 @@
 #include "lattice/law_hydro.hpp"
 #include "lattice/law_hydro_rate.hpp"
 #include "workbench/base/error.hpp"
+#include "workbench/input/law_catalog.hpp"
 
 #include <memory>
 #include <string>
@@ -25,6 +26,11 @@ namespace sb::lattice {
 
 template <class... Laws> struct LawList {
   static std::vector<std::string> names() { return {Laws::name...}; }
+
+  /// What the input layer learns of each law (law_catalog.hpp): its name, counterpart, card keys.
+  static std::vector<sb::LawDeclaration> declarations(sb::LawMethod method) {
+    return sb::law_declarations<Laws...>(method);
+  }
 
   static bool known(const std::string& law) { return ((law == Laws::name) || ...); }
 

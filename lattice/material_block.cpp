@@ -45,8 +45,8 @@ MaterialBlock build_material_block(const Scene& scene, const Body& body,
   const LatticeSettings& ls = scene.lattice;
   MaterialBlock b;
   b.realization = realization;
-  b.shear_form = parse_shear_form(ls.shear_form);
-  const AlphaMode alpha = parse_alpha_mode(ls.alpha_mode);
+  b.shear_form = ls.shear_form;
+  const AlphaMode alpha = ls.alpha_mode;
   // The relaxed mode's calibration cube is this block: the same mesh, so the same kappa_M.
   const Mesh cube = calibration_cube_mesh(ls.particle_size, cache_dir, 10, realization);
   BodyElastic elastic{"cube", body.material.density, body.elastic.E, body.elastic.nu};

@@ -57,8 +57,8 @@ TEST(MaterialPoint, EosJ2FollowsTheHugoniotPlusTwoThirdsOfTheYield) {
 
 TEST(MaterialPoint, BrittleBundleBreaksEachDirectionAtTheTensileStrain) {
   sb::Body b = body("marble", "brittle");
-  b.material.lattice.un_star.reset(); // from strength.tensile / E
-  b.material.lattice.us_star.reset();
+  b.material.law_constants.erase("lattice.un_star"); // from strength.tensile / E
+  b.material.law_constants.erase("lattice.us_star");
   b.material.strength.shear = 1e9; // far away: only the tensile breaks
   const double eps_t = *b.material.strength.tensile / b.elastic.E;
   // Pure shear eps_xz = gamma / 2: direction n has eps_n = gamma n_x n_z, largest (gamma / 2) at

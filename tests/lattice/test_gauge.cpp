@@ -48,7 +48,6 @@ TEST(Gauge, RejectsAPlaneThatCutsNoBond) {
   EXPECT_THROW(
       BondGauges(L, {{"mid", {2e-3, 2e-3, 2e-3}, {0, 0, 1}, 1e-3}}, 0.0, GaugeKind::virial),
       InputError);
-  EXPECT_THROW(parse_gauge_kind("virial2"), InputError);
 }
 
 // Rollers: the particles on a roller face get one constrained direction (its normal), those on

@@ -34,11 +34,11 @@ TEST(LawParameters, StrengthsBecomeUltimateDeformations) {
 TEST(LawParameters, RawParametersWin) {
   Body b = marble();
   b.material.strength.compressive = 120e6;
-  b.material.lattice.uc1 = 0.03e-3;
-  b.material.lattice.uc2 = 0.1e-3;
-  b.material.lattice.beta_c1 = 0.1;
-  b.material.lattice.v_ref = 0.255;
-  b.material.lattice.alpha = 0.43;
+  b.material.law_constants["lattice.uc1"] = 0.03e-3;
+  b.material.law_constants["lattice.uc2"] = 0.1e-3;
+  b.material.law_constants["lattice.beta_c1"] = 0.1;
+  b.material.law_constants["lattice.v_ref"] = 0.255;
+  b.material.law_constants["lattice.alpha"] = 0.43;
   const LawParameters p = resolve_law_parameters(b, "hydro_rate", 1e-3);
   EXPECT_EQ(p.uc1, 0.03e-3);
   EXPECT_EQ(p.uc2, 0.1e-3);
@@ -50,7 +50,7 @@ TEST(LawParameters, RawParametersWin) {
 TEST(LawParameters, MissingOrUnknownIsOneClearError) {
   Body b = marble();
   EXPECT_THROW(resolve_law_parameters(b, "hydro", 1e-3), InputError); // no uc1, no strength
-  b.material.lattice.uc1 = 3e-6;
+  b.material.law_constants["lattice.uc1"] = 3e-6;
   EXPECT_THROW(resolve_law_parameters(b, "hydro_rate", 1e-3), InputError); // no v_ref
   EXPECT_THROW(resolve_law_parameters(b, "plastic", 1e-3), InputError);
   try {

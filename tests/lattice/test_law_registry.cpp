@@ -1,10 +1,12 @@
-// The lattice's law list (lattice/law_registry.hpp) is the one place the laws are named: the case
-// schema's choices for bodies.*.lattice_law and the law pairs of bodies.*.law must name the same
-// laws (the schema lives in the workbench, which includes no method, so this test is what keeps
-// the two lists from drifting). And each law's stable-step contribution is its own.
+// The lattice's law list (lattice/law_registry.hpp) is the one place the laws are named: its
+// registrar hands them to the input layer (workbench/input/law_catalog.hpp), so the case schema's
+// choices for bodies.*.lattice_law, the pairs of bodies.*.law and the card's keys are the laws'
+// own; this test checks that the registration reached them. And each law's stable-step
+// contribution is its own.
 #include "lattice/law_registry.hpp"
 #include "workbench/input/case_schema.hpp"
 #include "workbench/input/law_pairs.hpp"
+#include "workbench/input/material.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,6 +21,9 @@ TEST(LawRegistry, TheCaseSchemaOffersExactlyTheRegisteredLaws) {
   EXPECT_EQ(d->choices, LatticeLaws::names());
   for (const auto& pair : law_pairs())
     EXPECT_TRUE(LatticeLaws::known(pair.lattice)) << "bodies.*.law = " << pair.law;
+  // hydro_rate declares the rate keys: the card schema and the case's per-body override have them.
+  EXPECT_NE(card_schema().match("lattice.v_ref"), nullptr);
+  EXPECT_NE(case_schema().match("bodies.marble1.lattice.v_ref"), nullptr);
 }
 
 TEST(LawRegistry, EachLawGivesItsOwnStableStepContribution) {

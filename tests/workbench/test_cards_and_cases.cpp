@@ -78,8 +78,8 @@ TEST(MaterialCards, ShippedCardsHoldTable1) {
   EXPECT_DOUBLE_EQ(marble.elastic_set("quasi_static").nu, 0.20);
   EXPECT_DOUBLE_EQ(marble.elastic_set("dynamic").E, 55.1e9);
   EXPECT_DOUBLE_EQ(marble.elastic_set("dynamic").nu, 0.31);
-  EXPECT_DOUBLE_EQ(*marble.lattice.uc1, 0.03e-3);
-  EXPECT_DOUBLE_EQ(*marble.lattice.v_ref, 0.255);
+  EXPECT_DOUBLE_EQ(*marble.law_constant("lattice.uc1"), 0.03e-3);
+  EXPECT_DOUBLE_EQ(*marble.law_constant("lattice.v_ref"), 0.255);
   const auto cu = read_material_card(root / "cases/materials/copper.toml");
   EXPECT_DOUBLE_EQ(cu.density, 8930.0);
   EXPECT_DOUBLE_EQ(cu.elastic_set("dynamic").E, 130.8e9);
@@ -144,8 +144,8 @@ TEST(CaseFiles, SetOverridesAnyKey) {
   EXPECT_DOUBLE_EQ(s.impact_velocity, 550.0);
   EXPECT_DOUBLE_EQ(s.lattice.particle_size, 0.5e-3);
   EXPECT_DOUBLE_EQ(s.body("marble1").elastic.E, 55.1e9);
-  EXPECT_DOUBLE_EQ(*s.body("marble1").material.lattice.uc1, 0.003e-3);
-  EXPECT_DOUBLE_EQ(*s.body("marble2").material.lattice.uc1, 0.03e-3); // untouched
+  EXPECT_DOUBLE_EQ(*s.body("marble1").material.law_constant("lattice.uc1"), 0.003e-3);
+  EXPECT_DOUBLE_EQ(*s.body("marble2").material.law_constant("lattice.uc1"), 0.03e-3); // untouched
   // The resolved scene records the override as its source value.
   EXPECT_NE(s.resolved_toml.find("impact.velocity = \"550 m/s\""), std::string::npos);
 }

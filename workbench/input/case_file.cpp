@@ -90,7 +90,7 @@ Scene read_case(const fs::path& case_file, const std::vector<std::string>& overr
     }
     b.lattice_law = t.string(p + "lattice_law");
     b.continuum_law = t.string(p + "continuum_law");
-    overlay_lattice_raw(t, p + "lattice.", b.material.lattice);
+    overlay_law_constants(t, p, b.material);
     if (b.continuum_law == "eos_j2" && !b.material.eos)
       throw InputError(fmt::format("{}: key '{}continuum_law' = \"eos_j2\": card {} has no [eos]",
                                    label, p, card_file.string()));
@@ -118,38 +118,12 @@ Scene read_case(const fs::path& case_file, const std::vector<std::string>& overr
   }
   s.roller_surfaces = t.string_list("boundary.rollers");
 
-  auto& L = s.lattice;
-  L.particle_size = t.number("lattice.particle_size");
-  L.alpha_mode = t.string("lattice.alpha");
-  L.shear_form = t.string("lattice.shear");
-  L.gauge_kind = t.string("lattice.gauge");
-  L.dt_safety = t.number("lattice.dt_safety");
-  L.porosity = t.number("lattice.porosity");
-  L.seed = t.integer("lattice.seed");
-  L.realization = t.integer("lattice.realization");
-  L.porous_bodies = t.string_list("lattice.porous_bodies");
-  for (const auto& b : L.porous_bodies)
-    if (s.body_index(b) < 0)
-      throw InputError(fmt::format("{}: key 'lattice.porous_bodies': \"{}\" is not a body of the "
-                                   "case (expected one of its [bodies.*] names)",
-                                   label, b));
-  L.damping = t.number("lattice.damping");
-  L.contact_stiffness_factor = t.number("lattice.contact_stiffness_factor");
-
-  auto& C = s.continuum;
-  C.mesh_size = t.number("continuum.mesh_size");
-  C.degree = static_cast<int>(t.integer("continuum.degree"));
-  C.cfl = t.number("continuum.cfl");
-  C.viscosity = t.boolean("continuum.viscosity");
-  C.viscosity_linear = t.number("continuum.viscosity_linear");
-  C.viscosity_quadratic = t.number("continuum.viscosity_quadratic");
-  if (t.given("continuum.bond_length")) {
-    C.bond_length = t.number("continuum.bond_length");
-  } else { // the value itself, not its text, so that the default is the product exactly
-    C.bond_length = mean_bond_length(L.particle_size);
-    t.set_derived("continuum.bond_length", fmt::format("{:.6g} mm", C.bond_length * 1e3),
-                  "from lattice.particle_size");
-  }
+  std::vector<std::string> body_names;
+  for (const auto& b : s.bodies)
+    body_names.push_back(b.name);
+  s.lattice = LatticeSettings::parse(t, body_names);
+  s.continuum = ContinuumSettings::parse(t, mean_bond_length(s.lattice.particle_size),
+                                         "from lattice.particle_size");
 
   s.output.gauge_interval = t.number("output.gauge_interval");
   s.output.snapshot_interval = t.number("output.snapshot_interval");

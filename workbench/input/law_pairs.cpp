@@ -1,16 +1,28 @@
 #include "workbench/input/law_pairs.hpp"
 
+#include "workbench/input/law_catalog.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <stdexcept>
 
 namespace sb {
 
+// A continuum law names its counterpart (law_catalog.hpp): the pairs are those names.
 const std::vector<LawPair>& law_pairs() {
-  static const std::vector<LawPair> pairs = {{"elastic", "elastic", "elastic"},
-                                             {"brittle", "brittle", "brittle"},
-                                             {"hydro", "hydro", "rock"},
-                                             {"hydro_rate", "hydro_rate", "rock_rate"}};
+  static const std::vector<LawPair> pairs = [] {
+    std::vector<LawPair> p;
+    const auto lattice = registered_law_names(LawMethod::lattice);
+    for (const auto& law : registered_laws()) {
+      if (law.method != LawMethod::continuum || law.counterpart.empty()) continue;
+      if (std::find(lattice.begin(), lattice.end(), law.counterpart) == lattice.end())
+        throw std::logic_error("law_pairs: continuum law '" + law.name + "' names counterpart '" +
+                               law.counterpart + "', which is no registered lattice law");
+      p.push_back({law.counterpart, law.counterpart, law.name});
+    }
+    return p;
+  }();
   return pairs;
 }
 
@@ -63,8 +75,10 @@ std::vector<std::string> law_pair_warnings(const Scene& s) {
   const double lattice_bond = mean_bond_length(s.lattice.particle_size);
   if (std::abs(s.continuum.bond_length / lattice_bond - 1) > 1e-3)
     for (const auto& b : s.bodies) {
-      const auto& raw = b.material.lattice;
-      const bool uses_raw = raw.un_star || raw.us_star || raw.uc1 || raw.uc2;
+      const auto& c = b.material;
+      const bool uses_raw = c.law_constant("lattice.un_star") ||
+                            c.law_constant("lattice.us_star") || c.law_constant("lattice.uc1") ||
+                            c.law_constant("lattice.uc2");
       if (laws_are_counterparts(b) && b.lattice_law != "elastic" && uses_raw)
         w.push_back(fmt::format(
             "bodies.{}: continuum.bond_length = {:.4g} mm but the lattice's bonds are about "

@@ -1,13 +1,30 @@
 #include "workbench/input/material.hpp"
 
 #include "workbench/base/error.hpp"
+#include "workbench/input/law_catalog.hpp"
 #include "workbench/input/parameters.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
+#include <stdexcept>
 
 namespace sb {
-namespace {
+
+const Schema& law_key_schema() {
+  static const Schema schema = [] {
+    if (registered_laws().empty())
+      throw std::logic_error("law_key_schema: no law is registered (the program links no method; "
+                             "see sb_link_methods in CMakeLists.txt)");
+    Schema s;
+    for (const auto& law : registered_laws())
+      law.declare_card_keys(s);
+    for (const auto& d : s.declarations())
+      if (d.type != ParamType::number)
+        throw std::logic_error("law_key_schema: law key '" + d.key + "' is not a number");
+    return s;
+  }();
+  return schema;
+}
 
 // Every key a material card may hold, declared once.
 const Schema& card_schema() {
@@ -33,27 +50,13 @@ const Schema& card_schema() {
     s.declare("eos.C0", T::number, dim::velocity, "bulk sound speed of the Us-up Hugoniot").min = 0;
     s.declare("eos.s", T::number, dim::none, "slope of the Us-up Hugoniot").min = 0;
     s.declare("eos.gamma0", T::number, dim::none, "Grueneisen parameter").min = 0;
-    for (const char* k : {"un_star", "us_star", "uc1", "uc2"})
-      s.declare(std::string("lattice.") + k, T::number, dim::length,
-                std::string("raw DLSM deformation ") + k + " (paper Eq. 2, 4, 10)")
-          .min = 0;
-    s.declare("lattice.beta_c1", T::number, dim::none,
-              "stiffness factor after first yield (Eq. 10)");
-    s.declare("lattice.beta_c2", T::number, dim::none,
-              "stiffness factor after second yield (Eq. 10)");
-    auto& l = s.declare("lattice.lambda_dp", T::number, dim::none,
-                        "damage (1) - plastic (0) coupling (Eq. 19)");
-    l.min = 0;
-    l.max = 1;
-    positive(s.declare("lattice.v_ref", T::number, dim::velocity,
-                       "reference deformation rate (Eq. 21)"));
-    s.declare("lattice.alpha", T::number, dim::none, "rate coefficient (Eq. 21-22)").min = 0;
+    // The keys the laws read, declared by the laws (law_catalog.hpp).
+    for (const auto& law : registered_laws())
+      law.declare_card_keys(s);
     return s;
   }();
   return schema;
 }
-
-} // namespace
 
 const ElasticSet& MaterialCard::elastic_set(const std::string& set) const {
   const auto it = elastic.find(set);
@@ -96,23 +99,19 @@ MaterialCard read_material_card(const std::filesystem::path& file) {
   c.strength.yield = t.optional_number("strength.yield");
   const bool any_eos = t.has("eos.C0") || t.has("eos.s") || t.has("eos.gamma0");
   if (any_eos) c.eos = ShockEos{t.number("eos.C0"), t.number("eos.s"), t.number("eos.gamma0")};
-  overlay_lattice_raw(t, "lattice.", c.lattice);
+  overlay_law_constants(t, "", c);
   return c;
 }
 
-void overlay_lattice_raw(const ParameterTable& t, const std::string& prefix,
-                         LatticeRawParameters& L) {
-  const std::pair<const char*, std::optional<double>*> fields[] = {{"un_star", &L.un_star},
-                                                                   {"us_star", &L.us_star},
-                                                                   {"uc1", &L.uc1},
-                                                                   {"uc2", &L.uc2},
-                                                                   {"beta_c1", &L.beta_c1},
-                                                                   {"beta_c2", &L.beta_c2},
-                                                                   {"lambda_dp", &L.lambda_dp},
-                                                                   {"v_ref", &L.v_ref},
-                                                                   {"alpha", &L.alpha}};
-  for (const auto& [key, field] : fields)
-    if (t.has(prefix + key)) *field = t.number(prefix + key);
+std::optional<double> MaterialCard::law_constant(const std::string& key) const {
+  const auto it = law_constants.find(key);
+  if (it == law_constants.end()) return std::nullopt;
+  return it->second;
+}
+
+void overlay_law_constants(const ParameterTable& t, const std::string& prefix, MaterialCard& c) {
+  for (const auto& d : law_key_schema().declarations())
+    if (t.has(prefix + d.key)) c.law_constants[d.key] = t.number(prefix + d.key);
 }
 
 double constrained_modulus(const ElasticSet& e) {

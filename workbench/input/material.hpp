@@ -21,19 +21,6 @@ struct ShockEos {
   double gamma0 = 0; // -
 };
 
-/// The seed paper's raw lattice parameters (Eq. 2, 4, 10-22), each optional.
-struct LatticeRawParameters {
-  std::optional<double> un_star;   // ultimate normal (tensile) deformation, m
-  std::optional<double> us_star;   // ultimate shear deformation, m
-  std::optional<double> uc1;       // first hydro-compressive yield deformation, m (magnitude)
-  std::optional<double> uc2;       // second hydro-compressive yield deformation, m (magnitude)
-  std::optional<double> beta_c1;   // stiffness reduction after first yield
-  std::optional<double> beta_c2;   // stiffness reduction after second yield
-  std::optional<double> lambda_dp; // damage (1) - plastic (0) coupling
-  std::optional<double> v_ref;     // reference deformation rate, m/s
-  std::optional<double> alpha;     // rate coefficient
-};
-
 /// Macroscopic strengths (stresses, Pa), each optional; a strength maps to u* = sigma d / E.
 struct Strengths {
   std::optional<double> tensile;
@@ -51,19 +38,29 @@ struct MaterialCard {
   std::string default_elastic_set;           // the set a scene gets when it names none
   Strengths strength;
   std::optional<ShockEos> eos;
-  LatticeRawParameters lattice;
+  /// The numbers the laws declared as card keys (dlsm_card_keys.hpp, a law's declare_card_keys)
+  /// that the card gives, by full key ("lattice.uc1"), SI; a case's bodies.X.lattice.* override.
+  std::map<std::string, double> law_constants;
 
   const ElasticSet& elastic_set(const std::string& set) const; // throws InputError
+  /// The card's value of a law key, or nullopt when it gives none.
+  std::optional<double> law_constant(const std::string& key) const;
 };
 
 /// Reads and validates one card. Errors name the file, key, value and expectation.
 MaterialCard read_material_card(const std::filesystem::path& file);
 
+class Schema;
 class ParameterTable;
-/// Sets every raw lattice parameter that `t` holds under `prefix` ("lattice." in a card,
-/// "bodies.<name>.lattice." in a case, which overrides the card).
-void overlay_lattice_raw(const ParameterTable& t, const std::string& prefix,
-                         LatticeRawParameters& L);
+/// The keys the registered laws read from a card (law_catalog.hpp), numbers all: a card holds
+/// them as they are ("lattice.uc1"), a case overrides them per body ("bodies.X.lattice.uc1").
+const Schema& law_key_schema();
+/// Every key a card may hold: its own (density, elastic sets, strengths, EOS) and the laws' keys.
+const Schema& card_schema();
+
+/// Sets every law constant that `t` holds as prefix + key ("" in a card, "bodies.<name>." in a
+/// case, which overrides the card).
+void overlay_law_constants(const ParameterTable& t, const std::string& prefix, MaterialCard& card);
 
 /// Longitudinal (uniaxial-strain) wave speed c_L = sqrt(E(1-nu)/((1+nu)(1-2nu) rho)).
 double longitudinal_wave_speed(const ElasticSet& e, double density);

@@ -3,6 +3,8 @@
 #pragma once
 
 #include "workbench/geometry/mesh.hpp"
+#include "workbench/input/continuum_settings.hpp"
+#include "workbench/input/lattice_settings.hpp"
 #include "workbench/input/material.hpp"
 
 #include <filesystem>
@@ -31,41 +33,6 @@ struct GaugeSpec {
   std::string surface; // physical surface in the .geo
   double radius = 0;   // m, gauge disk radius around the plane's center
   GaugePlane plane;    // filled from the geometry
-};
-
-struct LatticeSettings {
-  double particle_size = 1e-3;             // m
-  std::string alpha_mode = "relaxed";      // "local" | "global" | "relaxed" (as the schema)
-  std::string shear_form = "conservative"; // "conservative" | "paper"
-  std::string gauge_kind = "slab";         // "slab" | "plane" | "virial" (bond_gauge.hpp)
-  double dt_safety = 0.5;
-  double porosity = 0.0;
-  long seed = 1;        // porosity's random draws
-  long realization = 1; // which lattice of this size (mesh_realization.hpp); 0 = gmsh's mesh
-  std::vector<std::string> porous_bodies; // empty: every body but the flyer
-  double damping = 0.0;                   // 1/s, mass-proportional; 0 = none
-  double contact_stiffness_factor = 2.0;  // x K_p (surface_contact.hpp), as the schema
-};
-
-/// Mean bond length of a lattice of particle size d, over d: the tet edges of gmsh's Delaunay
-/// meshes (measured 1.26 - 1.31 d on the shipped geometries at d = 1 mm, 1.32 d at 0.5 mm; `check`
-/// prints the scene's own).
-constexpr double kMeanBondLengthPerParticleSize = 1.28;
-/// The mean bond length of a lattice of particle size d (continuum.bond_length's default).
-inline double mean_bond_length(double particle_size) {
-  return kMeanBondLengthPerParticleSize * particle_size;
-}
-
-struct ContinuumSettings {
-  double mesh_size = 1e-3; // m
-  /// m: the cards' raw lattice deformations over it are the brittle / rock laws' strains
-  /// (continuum.bond_length; by default the lattice's mean bond length, 1.28 x particle size).
-  double bond_length = mean_bond_length(1e-3);
-  int degree = 1;
-  double cfl = 0.9; // as the schema (case_schema.cpp), which every case file goes through
-  double viscosity_linear = 0.06;
-  double viscosity_quadratic = 1.5;
-  bool viscosity = true;
 };
 
 struct OutputSettings {

@@ -1,0 +1,48 @@
+#include "workbench/input/dlsm_card_keys.hpp"
+
+#include "workbench/input/parameters.hpp"
+
+#include <string>
+
+namespace sb {
+namespace {
+bool declared(const Schema& s, const char* key) {
+  for (const auto& d : s.declarations())
+    if (d.key == key) return true;
+  return false;
+}
+} // namespace
+
+void declare_break_keys(Schema& s) {
+  if (declared(s, "lattice.un_star")) return;
+  using T = ParamType;
+  for (const char* k : {"un_star", "us_star"})
+    s.declare(std::string("lattice.") + k, T::number, dim::length,
+              std::string("raw DLSM deformation ") + k + " (paper Eq. 2, 4)")
+        .min = 0;
+}
+
+void declare_hydro_keys(Schema& s) {
+  if (declared(s, "lattice.uc1")) return;
+  using T = ParamType;
+  for (const char* k : {"uc1", "uc2"})
+    s.declare(std::string("lattice.") + k, T::number, dim::length,
+              std::string("raw DLSM deformation ") + k + " (paper Eq. 10)")
+        .min = 0;
+  s.declare("lattice.beta_c1", T::number, dim::none, "stiffness factor after first yield (Eq. 10)");
+  s.declare("lattice.beta_c2", T::number, dim::none,
+            "stiffness factor after second yield (Eq. 10)");
+  between(s.declare("lattice.lambda_dp", T::number, dim::none,
+                    "damage (1) - plastic (0) coupling (Eq. 19)"),
+          0.0, 1.0);
+}
+
+void declare_rate_keys(Schema& s) {
+  if (declared(s, "lattice.v_ref")) return;
+  using T = ParamType;
+  positive(
+      s.declare("lattice.v_ref", T::number, dim::velocity, "reference deformation rate (Eq. 21)"));
+  s.declare("lattice.alpha", T::number, dim::none, "rate coefficient (Eq. 21-22)").min = 0;
+}
+
+} // namespace sb

@@ -1,0 +1,81 @@
+#include "workbench/input/lattice_settings.hpp"
+
+#include "workbench/base/error.hpp"
+#include "workbench/input/parameters.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+
+namespace sb {
+
+void LatticeSettings::declare(Schema& s) {
+  using T = ParamType;
+  const Dimension per_time{0, 0, -1};
+  positive(s.declare("lattice.particle_size", T::number, dim::length,
+                     "DLSM particle size d = the tet mesh size (the paper's: ~1e5 particles at "
+                     "1 mm on its plate; the mean bond length is ~1.28 d, the mean nearest "
+                     "spacing ~0.95 d, both printed by `check`)",
+                     "\"1 mm\""));
+  s.declare("lattice.alpha", T::string, dim::none,
+            "lattice coefficient alpha3D: local (per particle), global (Eq. 7 per body) or "
+            "relaxed (local, stiffened by the measured non-affine relaxation 1/kappa_M: the "
+            "mode whose ensemble mean converges to the card, README 'Lattice accuracy')",
+            "\"relaxed\"")
+      .choices = enum_choices<AlphaMode>();
+  s.declare("lattice.gauge", T::string, dim::none,
+            "stress gauge: slab (Eq. 8 averaged over the planes within d of the gauge plane), "
+            "plane (the literal Eq. 8) or virial (particle virial of the slab's particles)",
+            "\"slab\"")
+      .choices = enum_choices<GaugeKind>();
+  s.declare("lattice.shear", T::string, dim::none,
+            "multi-body shear force form: conservative (energy-keeping), paper (the seed's "
+            "Eq. 3-4 as written) or none (the classic normal-spring lattice: nu = 1/4 whatever "
+            "the card says, springs from the card's E)",
+            "\"conservative\"")
+      .choices = enum_choices<ShearForm>();
+  between(s.declare("lattice.dt_safety", T::number, dim::none,
+                    "time step = safety x the stability bound", "0.5"),
+          1e-3, 1.0);
+  between(s.declare("lattice.porosity", T::number, dim::none,
+                    "fraction of particles removed at random (paper Sec. 3.4)", "0.0"),
+          0.0, 0.9);
+  s.declare("lattice.seed", T::integer, dim::none, "random seed for porosity", "1");
+  non_negative(s.declare("lattice.realization", T::integer, dim::none,
+                         "which lattice of this particle size: r >= 1 moves every node by a "
+                         "seeded random step (mesh_realization.hpp), r = 0 is gmsh's mesh as is; "
+                         "`run --realizations N` runs r = 1 ... N",
+                         "1"));
+  s.declare("lattice.porous_bodies", T::string_list, dim::none,
+            "bodies that lose particles to porosity ([] = every body but the flyer)", "[]");
+  non_negative(s.declare("lattice.damping", T::number, per_time,
+                         "mass-proportional damping coefficient (0 = none)", "0.0"));
+  positive(s.declare("lattice.contact_stiffness_factor", T::number, dim::none,
+                     "contact spring / the normal stiffness K_p = sum k_n (n_b . n_p)^2 with "
+                     "which a surface particle is held to its body (surface_contact.hpp); 2 is "
+                     "the softest that gives the bulk front's own rise (README)",
+                     "2.0"));
+}
+
+LatticeSettings LatticeSettings::parse(const ParameterTable& t,
+                                       const std::vector<std::string>& bodies) {
+  LatticeSettings L;
+  L.particle_size = t.number("lattice.particle_size");
+  L.alpha_mode = enum_value<AlphaMode>(t.string("lattice.alpha"));
+  L.shear_form = enum_value<ShearForm>(t.string("lattice.shear"));
+  L.gauge_kind = enum_value<GaugeKind>(t.string("lattice.gauge"));
+  L.dt_safety = t.number("lattice.dt_safety");
+  L.porosity = t.number("lattice.porosity");
+  L.seed = t.integer("lattice.seed");
+  L.realization = t.integer("lattice.realization");
+  L.porous_bodies = t.string_list("lattice.porous_bodies");
+  for (const auto& b : L.porous_bodies)
+    if (std::find(bodies.begin(), bodies.end(), b) == bodies.end())
+      throw InputError(fmt::format("{}: key 'lattice.porous_bodies': \"{}\" is not a body of the "
+                                   "case (expected one of its [bodies.*] names)",
+                                   t.file_label(), b));
+  L.damping = t.number("lattice.damping");
+  L.contact_stiffness_factor = t.number("lattice.contact_stiffness_factor");
+  return L;
+}
+
+} // namespace sb

@@ -1,0 +1,69 @@
+// The lattice's case keys ([lattice]), typed: declared once with their type, dimension, default
+// and doc string (declare) and read once from a checked table (parse), as deal.II's classes do
+// with declare_parameters / parse_parameters. The lattice reads these values, never the strings.
+#pragma once
+
+#include "workbench/input/named_enum.hpp"
+
+#include <string>
+#include <vector>
+
+namespace sb {
+
+class Schema;
+class ParameterTable;
+
+/// The multi-body shear force form (lattice.shear; force_gather.hpp). `none`: normal springs only,
+/// the classic lattice spring model, whose Poisson ratio is 1/4 whatever the card says.
+enum class ShearForm { conservative, paper, none };
+template <> struct EnumNames<ShearForm> {
+  static constexpr NamedValue<ShearForm> values[] = {{"conservative", ShearForm::conservative},
+                                                     {"paper", ShearForm::paper},
+                                                     {"none", ShearForm::none}};
+};
+
+/// The lattice coefficient alpha3D (lattice.alpha; lattice_build.hpp). `relaxed` builds like
+/// `local` and is then stiffened by the measured non-affine relaxation (relaxed_calibration.hpp).
+enum class AlphaMode { local, global, relaxed };
+template <> struct EnumNames<AlphaMode> {
+  static constexpr NamedValue<AlphaMode> values[] = {
+      {"local", AlphaMode::local}, {"global", AlphaMode::global}, {"relaxed", AlphaMode::relaxed}};
+};
+
+/// The numerical stress gauge (lattice.gauge; bond_gauge.hpp).
+enum class GaugeKind { slab, plane, virial };
+template <> struct EnumNames<GaugeKind> {
+  static constexpr NamedValue<GaugeKind> values[] = {
+      {"slab", GaugeKind::slab}, {"plane", GaugeKind::plane}, {"virial", GaugeKind::virial}};
+};
+
+struct LatticeSettings {
+  double particle_size = 1e-3; // m
+  AlphaMode alpha_mode = AlphaMode::relaxed;
+  ShearForm shear_form = ShearForm::conservative;
+  GaugeKind gauge_kind = GaugeKind::slab;
+  double dt_safety = 0.5;
+  double porosity = 0.0;
+  long seed = 1;        // porosity's random draws
+  long realization = 1; // which lattice of this size (mesh_realization.hpp); 0 = gmsh's mesh
+  std::vector<std::string> porous_bodies; // empty: every body but the flyer
+  double damping = 0.0;                   // 1/s, mass-proportional; 0 = none
+  double contact_stiffness_factor = 2.0;  // x K_p (surface_contact.hpp)
+
+  /// Declares every lattice.* key of a case.
+  static void declare(Schema& schema);
+  /// The values of a table checked against a schema with declare()'s keys; `bodies` are the
+  /// case's body names (lattice.porous_bodies must name them). Throws InputError.
+  static LatticeSettings parse(const ParameterTable& table, const std::vector<std::string>& bodies);
+};
+
+/// Mean bond length of a lattice of particle size d, over d: the tet edges of gmsh's Delaunay
+/// meshes (measured 1.26 - 1.31 d on the shipped geometries at d = 1 mm, 1.32 d at 0.5 mm; `check`
+/// prints the scene's own).
+constexpr double kMeanBondLengthPerParticleSize = 1.28;
+/// The mean bond length of a lattice of particle size d (continuum.bond_length's default).
+inline double mean_bond_length(double particle_size) {
+  return kMeanBondLengthPerParticleSize * particle_size;
+}
+
+} // namespace sb
