@@ -61,6 +61,12 @@ if(CONTINUUM_SOURCES)
   target_link_libraries(sb_continuum PUBLIC sb_workbench sb_dealii)
 endif()
 
+# ---- coupling: the continuum-to-lattice handoff (bridging domain) ---------------------------
+file(GLOB COUPLING_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/coupling/*.cpp)
+add_library(sb_coupling STATIC ${COUPLING_SOURCES})
+target_include_directories(sb_coupling PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sb_coupling PUBLIC Eigen3::Eigen)
+
 # Each method registers its laws with the input layer from a static object in its law_registry.cpp
 # (workbench/input/law_catalog.hpp): the case schema's law names and the card's law keys come from
 # the registries. Every program that reads a case links both methods whole, so that those objects
@@ -93,6 +99,7 @@ function(sb_test_suite name dir)
 endfunction()
 sb_test_suite(tests_workbench workbench sb_workbench)
 sb_test_suite(tests_lattice lattice)
+sb_test_suite(tests_coupling coupling sb_coupling)
 if(TARGET sb_continuum)
   sb_test_suite(tests_continuum continuum)
   # 1 rank against 2 ranks through Open MPI's launcher (Debian's openmpi-bin, scripts/install-deps).
@@ -120,7 +127,7 @@ file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
 foreach(src ${BENCH_SOURCES})
   get_filename_component(bname ${src} NAME_WE)
   add_executable(${bname} ${src})
-  target_link_libraries(${bname} PRIVATE sb_workbench)
+  target_link_libraries(${bname} PRIVATE sb_workbench sb_coupling)
   sb_link_methods(${bname})
   set_target_properties(${bname} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()
@@ -131,6 +138,7 @@ endforeach()
 # ContinuumMpi.TwoRanksWriteTheGaugesOfOne above.
 set(SB_BENCH_SHORT_ARGS
     "continuum_matrix_free@${PROJECT_BINARY_DIR}@4"
+    "coupling_reflection@short"
     "lattice_convergence@2@--realizations@2@--threads@2"
     "lattice_shear_forms@300"
     "lattice_throughput@10@1@10@1@1"
