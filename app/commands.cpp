@@ -4,6 +4,7 @@
 #include "app/launcher.hpp"
 #include "app/methods.hpp"
 #include "workbench/analysis/compare.hpp"
+#include "workbench/analysis/coupling_plan.hpp"
 #include "workbench/analysis/ensemble.hpp"
 #include "workbench/analysis/figure_error.hpp"
 #include "workbench/analysis/history_error.hpp"
@@ -158,6 +159,10 @@ int check(const Options& o) {
              "deformations over continuum.bond_length = {:.4g} mm\n",
              s.continuum.mesh_size * 1e3, hex.n_cells(), hex.nodes.size(),
              s.continuum.bond_length * 1e3);
+  if (s.coupling)
+    fmt::print("{}",
+               describe_coupling_plan(
+                   s, plan_coupling(s, method_mesh(s, MeshKind::tetrahedral, o.cache_dir), hex)));
   fmt::print("  methods in this build: {}\n", method_names());
   fmt::print("ok\n");
   return 0;

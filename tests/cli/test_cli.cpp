@@ -51,6 +51,12 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
        "key 'lattice.porous_bodies': \"granite\" is not a body of the case"},
       {"check " + bar + " --set lattice.alpha=affine", "lattice.alpha"},
       {"run " + bar + " --method magic --out /tmp/sb_never", "--method 'magic': expected"},
+      {"check " + bar + " --set 'coupling.lattice_region.bodies=[\"granite\"]'",
+       "key 'coupling.lattice_region.bodies': \"granite\" is not a body of the case"},
+      {"check " + bar + " --set coupling.lattice_region.z_max='90 mm'",
+       "key 'coupling.lattice_region.z_max': the interface plane z = 90 mm leaves one region "
+       "empty"},
+      {"check " + bar + " --set coupling.overlap=0", "coupling.overlap"},
   };
   for (const auto& b : bad) {
     const Result r = shockbench(b.args);
@@ -59,6 +65,29 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
     // One line: the message and its newline, nothing else (no stack dump).
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
   }
+}
+
+// A [coupling] table: the interface plane is the top of the listed bodies (marble1 is 0 .. 2 mm in
+// plate_impact.geo), the overlap 4 d beyond it, and `check` counts both regions on the meshes
+// the methods get (the lattice's particles are its tet mesh's nodes: the count check prints for
+// the lattice above is the whole).
+TEST(Cli, CheckPlansTheCoupledRegions) {
+  const Result r = shockbench("check " + (root / "cases/zhao2021/lgg_385_coupled.toml").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("coupling (bridging): lattice below z = 6.000 mm, continuum above z = "
+                       "2.000 mm, overlap 2.000 .. 6.000 mm (4 x lattice.particle_size)"),
+            std::string::npos)
+      << r.out;
+  const auto at = r.out.find("lattice region: ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  unsigned long part = 0, whole = 0;
+  ASSERT_EQ(std::sscanf(r.out.c_str() + at, "lattice region: %lu of %lu particles", &part, &whole),
+            2);
+  EXPECT_NE(r.out.find(std::to_string(whole) + " particles, "), std::string::npos)
+      << "the plan's whole is the lattice's particle count\n"
+      << r.out;
+  EXPECT_GT(part, 0u);
+  EXPECT_LT(part, whole);
 }
 
 // `check` builds the lattice the run would get and reports it: porosity only in the bodies the

@@ -411,5 +411,21 @@ TEST(Geometry, PlaneFitOfATiltedSquare) {
   EXPECT_NEAR(p.extent_radius, 1, 1e-12); // centre to the edges y = 0, y = 2
 }
 
+// h = V / A_max of a hexahedron: a 1 x 2 x 3 box has V = 6 and largest face 2 x 3 = 6, so h = 1;
+// a cube of side 2 has h = 2 (the continuum's h / c step estimate uses this length).
+TEST(Geometry, HexCellSizeIsVolumeOverTheLargestFace) {
+  for (const Vec3 side : {Vec3{1, 2, 3}, Vec3{2, 2, 2}}) {
+    Mesh m;
+    m.kind = MeshKind::hexahedral;
+    const double a = side[0], b = side[1], c = side[2];
+    m.nodes = {{0, 0, 0}, {a, 0, 0}, {a, b, 0}, {0, b, 0},
+               {0, 0, c}, {a, 0, c}, {a, b, c}, {0, b, c}};
+    m.cells = {0, 1, 2, 3, 4, 5, 6, 7};
+    m.cell_body = {0};
+    const double expected = a * b * c / std::max({a * b, b * c, a * c});
+    EXPECT_NEAR(hex_cell_size(m, 0), expected, 1e-14 * expected);
+  }
+}
+
 } // namespace
 } // namespace sb

@@ -38,6 +38,10 @@ std::vector<std::string> geometry_parameter_names(const std::filesystem::path& g
 /// (trilinear map, 2x2x2 Gauss points).
 double body_volume(const Mesh& mesh, int body);
 
+/// The size h = V / A_max of hexahedron `cell` (its volume over its largest face's area, faces by
+/// the cross product of their diagonals): the length the continuum's h / c step estimate uses.
+double hex_cell_size(const Mesh& mesh, size_t cell);
+
 /// Signed volume of the tetrahedron (a, b, c, d): positive when (b-a, c-a, d-a) is right-handed.
 double tet_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 

@@ -122,6 +122,20 @@ double body_volume(const Mesh& mesh, int body) {
   return volume;
 }
 
+double hex_cell_size(const Mesh& mesh, size_t cell) {
+  const int* v = &mesh.cells[cell * 8];
+  Vec3 x[8];
+  for (int a = 0; a < 8; ++a)
+    x[a] = mesh.nodes[static_cast<size_t>(v[a])];
+  // gmsh's hexahedron: 0-3 the bottom quad, 4-7 the top one above them.
+  constexpr int faces[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                               {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  double a_max = 0;
+  for (const auto& f : faces)
+    a_max = std::max(a_max, 0.5 * norm(cross(sub(x[f[2]], x[f[0]]), sub(x[f[3]], x[f[1]]))));
+  return std::abs(hex_volume(x)) / a_max;
+}
+
 double surface_area(const Mesh& mesh, int surface) {
   double area = 0;
   for (size_t f = 0; f < mesh.face_surface.size(); ++f)

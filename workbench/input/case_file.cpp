@@ -124,6 +124,7 @@ Scene read_case(const fs::path& case_file, const std::vector<std::string>& overr
   s.lattice = LatticeSettings::parse(t, body_names);
   s.continuum = ContinuumSettings::parse(t, mean_bond_length(s.lattice.particle_size),
                                          "from lattice.particle_size");
+  s.coupling = CouplingSettings::parse(t, body_names);
 
   s.output.gauge_interval = t.number("output.gauge_interval");
   s.output.snapshot_interval = t.number("output.snapshot_interval");
@@ -137,6 +138,35 @@ Scene read_case(const fs::path& case_file, const std::vector<std::string>& overr
   }
   s.resolved_toml = t.resolved_toml();
   return s;
+}
+
+// The interface plane is the top of the lattice region: the highest of lattice_region.z_max and
+// the listed bodies' tops; both regions must hold part of the scene.
+void place_coupling_planes(Scene& s, const std::string& label) {
+  CouplingSettings& c = *s.coupling;
+  double z_i = c.z_max.value_or(std::numeric_limits<double>::lowest());
+  for (const auto& name : c.lattice_bodies)
+    z_i = std::max(z_i, s.body(name).z_max);
+  double bottom = std::numeric_limits<double>::max(), top = std::numeric_limits<double>::lowest();
+  for (const auto& b : s.bodies) {
+    bottom = std::min(bottom, b.z_min);
+    top = std::max(top, b.z_max);
+  }
+  const std::string key =
+      c.z_max ? "coupling.lattice_region.z_max" : "coupling.lattice_region.bodies";
+  if (!(z_i > bottom) || !(z_i < top))
+    throw InputError(
+        fmt::format("{}: key '{}': the interface plane z = {:.4g} mm leaves one region "
+                    "empty (the scene spans z = {:.4g} .. {:.4g} mm; the lattice takes "
+                    "what is below the plane, the continuum what is above)",
+                    label, key, z_i * 1e3, bottom * 1e3, top * 1e3));
+  c.interface_z = z_i;
+  c.overlap_end_z = z_i + c.overlap_per_particle_size * s.lattice.particle_size;
+  if (!(c.overlap_end_z < top))
+    throw InputError(
+        fmt::format("{}: key 'coupling.overlap' = {:g}: the overlap ends at z = {:.4g} "
+                    "mm, beyond the scene's top at {:.4g} mm",
+                    label, c.overlap_per_particle_size, c.overlap_end_z * 1e3, top * 1e3));
 }
 
 } // namespace
@@ -227,6 +257,7 @@ Scene load_scene(const fs::path& case_file, const std::vector<std::string>& over
                       "the body (surface \"{}\" reaches only {:.6g} mm from its centre)",
                       label, g.name, g.radius * 1e3, g.surface, g.plane.extent_radius * 1e3));
   }
+  if (s.coupling) place_coupling_planes(s, label);
   refuse_impossible_scene(s);
   return s;
 }

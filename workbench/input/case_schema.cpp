@@ -1,12 +1,28 @@
 #include "workbench/input/case_schema.hpp"
 
+#include "workbench/base/error.hpp"
+
 #include "workbench/input/continuum_settings.hpp"
+#include "workbench/input/coupling_settings.hpp"
 #include "workbench/input/lattice_settings.hpp"
 #include "workbench/input/law_catalog.hpp"
 #include "workbench/input/law_pairs.hpp"
 #include "workbench/input/material.hpp"
 
+#include <algorithm>
+#include <fmt/format.h>
+
 namespace sb {
+
+void require_case_bodies(const ParameterTable& t, const std::string& key,
+                         const std::vector<std::string>& names,
+                         const std::vector<std::string>& bodies) {
+  for (const auto& b : names)
+    if (std::find(bodies.begin(), bodies.end(), b) == bodies.end())
+      throw InputError(fmt::format("{}: key '{}': \"{}\" is not a body of the case (expected one "
+                                   "of its [bodies.*] names)",
+                                   t.file_label(), key, b));
+}
 
 const Schema& case_schema() {
   static const Schema schema = [] {
@@ -68,6 +84,7 @@ const Schema& case_schema() {
 
     LatticeSettings::declare(s);
     ContinuumSettings::declare(s);
+    CouplingSettings::declare(s);
 
     s.declare("sweep.vary", T::string_list, dim::none,
               "the grid `shockbench sweep` runs when no --vary is given (KEY=V1,V2,...)", "[]");

@@ -1,6 +1,7 @@
 #include "workbench/input/lattice_settings.hpp"
 
 #include "workbench/base/error.hpp"
+#include "workbench/input/case_schema.hpp"
 #include "workbench/input/parameters.hpp"
 
 #include <algorithm>
@@ -68,11 +69,7 @@ LatticeSettings LatticeSettings::parse(const ParameterTable& t,
   L.seed = t.integer("lattice.seed");
   L.realization = t.integer("lattice.realization");
   L.porous_bodies = t.string_list("lattice.porous_bodies");
-  for (const auto& b : L.porous_bodies)
-    if (std::find(bodies.begin(), bodies.end(), b) == bodies.end())
-      throw InputError(fmt::format("{}: key 'lattice.porous_bodies': \"{}\" is not a body of the "
-                                   "case (expected one of its [bodies.*] names)",
-                                   t.file_label(), b));
+  require_case_bodies(t, "lattice.porous_bodies", L.porous_bodies, bodies);
   L.damping = t.number("lattice.damping");
   L.contact_stiffness_factor = t.number("lattice.contact_stiffness_factor");
   return L;

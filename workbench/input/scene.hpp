@@ -4,6 +4,7 @@
 
 #include "workbench/geometry/mesh.hpp"
 #include "workbench/input/continuum_settings.hpp"
+#include "workbench/input/coupling_settings.hpp"
 #include "workbench/input/lattice_settings.hpp"
 #include "workbench/input/material.hpp"
 
@@ -52,6 +53,7 @@ struct Scene {
   std::vector<std::string> roller_surfaces; // lateral faces with zero normal displacement
   LatticeSettings lattice;
   ContinuumSettings continuum;
+  std::optional<CouplingSettings> coupling; // a [coupling] table: the handoff's regions
   OutputSettings output;
   std::vector<std::string> sweep_axes;     // sweep.vary: the study this case stands for
   std::filesystem::path experiment_gauges; // empty when the case gives no experiment
