@@ -81,7 +81,6 @@ file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/*.cpp)
 add_executable(shockbench ${CLI_SOURCES})
 target_link_libraries(shockbench PRIVATE sb_workbench CLI11::CLI11)
 sb_link_methods(shockbench)
-target_compile_definitions(shockbench PRIVATE SB_HAVE_LATTICE=1 SB_HAVE_CONTINUUM=1)
 set_target_properties(shockbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # ---- tests --------------------------------------------------------------------------------------

@@ -13,12 +13,8 @@
 #include "workbench/output/plot.hpp"
 #include "workbench/reference/scene_reference.hpp"
 
-#ifdef SB_HAVE_LATTICE
-#include "lattice/material_block.hpp"
-#endif
-#ifdef SB_HAVE_CONTINUUM
 #include "continuum/material_point.hpp"
-#endif
+#include "lattice/material_block.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -61,7 +57,6 @@ MaterialStudy run_material_study(const Scene& scene, const Body& body, StrainPat
   MaterialStudy study;
   study.kind = kind;
   using clock = std::chrono::steady_clock;
-#ifdef SB_HAVE_CONTINUUM
   {
     const auto t0 = clock::now();
     study.curves.push_back(
@@ -69,8 +64,6 @@ MaterialStudy run_material_study(const Scene& scene, const Body& body, StrainPat
          continuum::drive_material_point(body, continuum::law_context(scene), kind, schedule), 0});
     study.curves.back().wall_s = std::chrono::duration<double>(clock::now() - t0).count();
   }
-#endif
-#ifdef SB_HAVE_LATTICE
   for (long r = 0; r < realizations; ++r) {
     const auto t0 = clock::now();
     const long realization = scene.lattice.realization + r;
@@ -87,7 +80,6 @@ MaterialStudy run_material_study(const Scene& scene, const Body& body, StrainPat
           realization, rep.unconverged, schedule.time.size(), rep.worst_residual));
     study.curves.push_back(std::move(c));
   }
-#endif
   if (study.curves.empty()) throw InputError("material: this build has no method");
 
   // Figures: each curve's peak; each lattice block against the continuum curve.

@@ -4,28 +4,20 @@
 
 #include <fmt/format.h>
 
-#ifdef SB_HAVE_LATTICE
-#include "lattice/lattice_run.hpp"
-#endif
-#ifdef SB_HAVE_CONTINUUM
 #include "continuum/continuum_run.hpp"
-#endif
+#include "lattice/lattice_run.hpp"
 
 namespace sb::cli {
 const std::map<std::string, MethodEntry>& methods() {
   static const std::map<std::string, MethodEntry> table = [] {
     std::map<std::string, MethodEntry> t;
-#ifdef SB_HAVE_LATTICE
     t["lattice"] = {[](const Scene& s, const RunContext& c) { return lattice::run(s, c); }, false,
                     [](const Scene& s, const std::filesystem::path& cache) {
                       return lattice::describe_text(s, cache);
                     },
                     [](const Scene& s) { return lattice::validate(s); }};
-#endif
-#ifdef SB_HAVE_CONTINUUM
     t["continuum"] = {[](const Scene& s, const RunContext& c) { return continuum::run(s, c); },
                       true, nullptr, [](const Scene& s) { return continuum::validate(s); }};
-#endif
     return t;
   }();
   return table;
