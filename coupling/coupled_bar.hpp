@@ -57,7 +57,6 @@ public:
   double wave_speed() const { return c_; }
   const std::vector<double>& lattice_positions() const { return xL_; }
   const std::vector<double>& lattice_velocity() const { return vL_; }
-  const std::vector<double>& lattice_displacement() const { return uL_; }
   double bond_stiffness() const { return k_bond_; }
   double particle_mass() const { return m_particle_; }
 

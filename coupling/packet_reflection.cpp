@@ -71,11 +71,8 @@ PacketResult measure_packet_reflection(const PacketSpec& p) {
   for (long n = 0; n < steps; ++n) {
     bar.step();
     reference.step();
-    out.max_velocity_mismatch = std::max(out.max_velocity_mismatch, bar.velocity_mismatch());
   }
   out.steps = steps;
-  out.particles = static_cast<long>(bar.lattice_positions().size());
-  out.nodes = static_cast<long>(std::lround((s.length - s.z_begin) / h)) + 1;
   const double left = bar.lattice_energy_left_of(s.z_begin);
   const double left_reference = reference.lattice_energy_left_of(s.z_begin);
   out.reflected = (left - left_reference) / out.incident_energy;

@@ -16,13 +16,11 @@ struct PacketSpec {
 };
 
 struct PacketResult {
-  double incident_energy = 0;       // J
-  double reflected = 0;             // fraction of the incident energy left in the lattice-only part
-  double reference_left = 0;        // the reference run's fraction there (subtracted)
-  double energy_drift = 0;          // |E(T) - E(0)| / E(0) of the coupled run
-  double max_velocity_mismatch = 0; // max over steps of |g| on the velocities, m/s
+  double incident_energy = 0; // J
+  double reflected = 0;       // fraction of the incident energy left in the lattice-only part
+  double reference_left = 0;  // the reference run's fraction there (subtracted)
+  double energy_drift = 0;    // |E(T) - E(0)| / E(0) of the coupled run
   long steps = 0;
-  long particles = 0, nodes = 0;
 };
 
 /// Runs the coupled bar and the reference (a = 1 m, c = 1 m/s). Throws std::invalid_argument for
