@@ -65,7 +65,9 @@ endif()
 file(GLOB COUPLING_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/coupling/*.cpp)
 add_library(sb_coupling STATIC ${COUPLING_SOURCES})
 target_include_directories(sb_coupling PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sb_coupling PUBLIC Eigen3::Eigen)
+# It sits on both methods (coupled_model.cpp), which every program linking it gets whole from
+# sb_link_methods (a library linked both whole and plain is refused by CMake).
+target_link_libraries(sb_coupling PUBLIC sb_workbench sb_dealii Eigen3::Eigen)
 
 # Each method registers its laws with the input layer from a static object in its law_registry.cpp
 # (workbench/input/law_catalog.hpp): the case schema's law names and the card's law keys come from
@@ -79,7 +81,7 @@ endfunction()
 # ---- the app: the command-line program on top of the workbench and the methods ------------------
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/*.cpp)
 add_executable(shockbench ${CLI_SOURCES})
-target_link_libraries(shockbench PRIVATE sb_workbench CLI11::CLI11)
+target_link_libraries(shockbench PRIVATE sb_workbench sb_coupling CLI11::CLI11)
 sb_link_methods(shockbench)
 set_target_properties(shockbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
@@ -138,6 +140,7 @@ endforeach()
 set(SB_BENCH_SHORT_ARGS
     "continuum_matrix_free@${PROJECT_BINARY_DIR}@4"
     "coupling_reflection@short"
+    "coupled_vs_lattice@--case@${PROJECT_SOURCE_DIR}/cases/verification/confined_bar_coupled.toml@--realizations@1"
     "lattice_convergence@2@--realizations@2@--threads@2"
     "lattice_shear_forms@300"
     "lattice_throughput@10@1@10@1@1"

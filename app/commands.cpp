@@ -371,7 +371,7 @@ nlohmann::json run_methods(const Scene& s, const Options& o, const std::vector<s
 
 int run(const Options& o) {
   const Scene s = load_scene(o.case_file, o.overrides, o.cache_dir);
-  const nlohmann::json summary = run_methods(s, o, chosen_methods(o.method), nullptr);
+  const nlohmann::json summary = run_methods(s, o, chosen_methods(o.method, s), nullptr);
   if (launcher_rank() != 0) return 0;
   fmt::print("{}", comparison_table(summary));
   fmt::print("results in {}\n", o.out.string());
@@ -381,7 +381,7 @@ int run(const Options& o) {
 int compare(const Options& o) {
   const Scene s = load_scene(o.case_file, o.overrides, o.cache_dir);
   std::vector<ReportSource> records;
-  nlohmann::json summary = run_methods(s, o, chosen_methods("all"), &records);
+  nlohmann::json summary = run_methods(s, o, chosen_methods("all", s), &records);
   summary["differences"] = differences(summary);
   summary["material"] = compare_material_points(s, o);
   write_file_atomically(o.out / "summary.json", summary.dump(2) + "\n");

@@ -55,7 +55,9 @@ int main(int argc, char** argv) {
   analytic->add_option("--out", o.out, "output folder (exact/gauges.csv, summary.json)");
   auto* run = app.add_subcommand("run", "run the scene with one method or all");
   add_case(run);
-  run->add_option("--method", o.method, "lattice | continuum | all")->required();
+  run->add_option("--method", o.method,
+                  "lattice | continuum | coupled | all (coupled: a case with [coupling])")
+      ->required();
   run->add_option("--out", o.out, "output folder")->required();
   run->add_option("--threads", o.threads, "threads for every method")->check(positive_count);
   run->add_flag("--quiet", o.quiet, "no progress line");

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "continuum/continuum_run.hpp"
+#include "coupling/coupled_run.hpp"
 #include "lattice/lattice_run.hpp"
 
 namespace sb::cli {
@@ -18,6 +19,18 @@ const std::map<std::string, MethodEntry>& methods() {
                     [](const Scene& s) { return lattice::validate(s); }};
     t["continuum"] = {[](const Scene& s, const RunContext& c) { return continuum::run(s, c); },
                       true, nullptr, [](const Scene& s) { return continuum::validate(s); }};
+    // The handoff: both methods' laws are read by their own entries' validate in `check`.
+    t["coupled"] = {[](const Scene& s, const RunContext& c) { return coupling::run(s, c); }, false,
+                    nullptr,
+                    [](const Scene& s) {
+                      if (s.coupling) coupling::validate(s);
+                      return std::vector<std::string>{};
+                    },
+                    [](const Scene& s) {
+                      return s.coupling ? std::string()
+                                        : fmt::format("the case {} has no [coupling] table",
+                                                      s.case_file.string());
+                    }};
     return t;
   }();
   return table;
@@ -38,14 +51,17 @@ const MethodEntry& method_entry(const std::string& name) {
   return it->second;
 }
 
-std::vector<std::string> chosen_methods(const std::string& method) {
+std::vector<std::string> chosen_methods(const std::string& method, const Scene& s) {
   std::vector<std::string> chosen;
+  const auto why_not = [&](const MethodEntry& m) {
+    return m.unavailable ? m.unavailable(s) : std::string();
+  };
   if (method == "all") {
     for (const auto& [name, m] : methods())
-      chosen.push_back(name);
-    if (chosen.empty()) throw InputError("--method all: this build has no solver");
+      if (why_not(m).empty()) chosen.push_back(name);
   } else {
-    method_entry(method);
+    const std::string why = why_not(method_entry(method));
+    if (!why.empty()) throw InputError(fmt::format("--method {}: {}", method, why));
     chosen.push_back(method);
   }
   return chosen;

@@ -21,6 +21,8 @@ struct MethodEntry {
   /// InputError naming the key), before any method of a run starts and in `check`; returns the
   /// method's warnings.
   std::function<std::vector<std::string>(const Scene&)> validate;
+  /// Why the scene cannot run this method (empty: it can); nullptr: every scene can.
+  std::function<std::string(const Scene&)> unavailable = nullptr;
 };
 
 const std::map<std::string, MethodEntry>& methods();
@@ -30,7 +32,8 @@ const std::map<std::string, MethodEntry>& methods();
 std::string method_names(bool distributed_only = false);
 /// The entry of `name`; throws InputError naming the methods of this build.
 const MethodEntry& method_entry(const std::string& name);
-/// The methods `--method` names: one, or every one for "all". Throws InputError.
-std::vector<std::string> chosen_methods(const std::string& method);
+/// The methods `--method` names for scene `s`: one, or every one `s` can run for "all". Throws
+/// InputError for a method the build lacks or the scene cannot run.
+std::vector<std::string> chosen_methods(const std::string& method, const Scene& s);
 
 } // namespace sb::cli

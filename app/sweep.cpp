@@ -106,14 +106,15 @@ std::string csv_of(const std::vector<nlohmann::json>& rows) {
 } // namespace
 
 int sweep(const Options& o, std::vector<std::string> vary, int parallel) {
-  if (vary.empty()) vary = load_scene_without_geometry(o.case_file, o.overrides).sweep_axes;
+  const Scene base = load_scene_without_geometry(o.case_file, o.overrides);
+  if (vary.empty()) vary = base.sweep_axes;
   if (vary.empty())
     throw InputError(
         fmt::format("{}: no sweep.vary in the case and no --vary given", o.case_file.string()));
   std::vector<std::pair<std::string, std::vector<std::string>>> axes;
   for (const auto& v : vary)
     axes.push_back(parse_vary(v));
-  const std::vector<std::string> chosen = chosen_methods(o.method);
+  const std::vector<std::string> chosen = chosen_methods(o.method, base);
 
   std::vector<SweepJob> jobs;
   for (const auto& point : grid(axes)) {

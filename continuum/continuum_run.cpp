@@ -47,7 +47,6 @@ std::vector<std::string> validate(const sb::Scene& scene) {
   return sb::resolution_warnings(scene, "continuum.mesh_size", scene.continuum.mesh_size, "cells");
 }
 
-namespace {
 std::unique_ptr<Solver> solver_for(const sb::Scene& scene, const sb::RunContext& ctx) {
   ensure_mpi();
   dealii::MultithreadInfo::set_thread_limit(static_cast<unsigned int>(std::max(ctx.threads, 1)));
@@ -59,7 +58,6 @@ std::unique_ptr<Solver> solver_for(const sb::Scene& scene, const sb::RunContext&
   options.cache_dir = ctx.cache_dir;
   return make_solver(scene, options);
 }
-} // namespace
 
 sb::MethodResult run(const sb::Scene& scene, const sb::Mesh& mesh, const sb::RunContext& ctx) {
   auto solver = solver_for(scene, ctx);

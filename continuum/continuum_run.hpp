@@ -25,6 +25,11 @@ std::vector<std::string> validate(const sb::Scene& scene);
 /// The same on a mesh the caller already has (tests, benchmarks, hand-made meshes).
 sb::MethodResult run(const sb::Scene& scene, const sb::Mesh& mesh, const sb::RunContext& ctx);
 
+class Solver;
+/// The solver a run of `scene` uses (MPI started, the run's threads, output folder, progress and
+/// mesh cache), not set up.
+std::unique_ptr<Solver> solver_for(const sb::Scene& scene, const sb::RunContext& ctx);
+
 /// Initialises MPI (thread level serialized) if nobody has, and finalises it at exit; for
 /// callers that build solvers directly (tests, benchmarks) without an MpiScope.
 void ensure_mpi();

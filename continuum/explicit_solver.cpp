@@ -55,8 +55,10 @@ public:
   }
   void start(const StepOutputs& at_start) override;
   void step(const StepOutputs& at_end) override;
-  double time() const override { return static_cast<double>(n_) * dt_; }
-  double next_time() const override { return static_cast<double>(n_ + 1) * dt_; }
+  double time() const override {
+    return time_at_change_ + static_cast<double>(n_ - step_at_change_) * dt_;
+  }
+  double next_time() const override { return time() + dt_; }
   double dt() const override { return dt_; }
   double stable_dt() const override { return stable_dt_; }
   long steps() const override { return static_cast<long>(n_); }
@@ -72,6 +74,23 @@ public:
   bool writes_files() const override { return rank_ == 0; }
   nlohmann::json summary(double loop_seconds) const override;
   unsigned int closed_pairs() const override { return closed_pairs_; }
+  void set_energy_weight(std::function<double(const dealii::Point<3>&)> weight) override {
+    energy_weight_ = std::move(weight);
+  }
+  void limit_time_step(double dt) override { dt_ = std::min(dt_, dt); }
+  void set_following_time_step(double dt) override {
+    if (!(dt > 0 && dt <= dt_ * (1 + 1e-12)))
+      throw std::logic_error(
+          fmt::format("continuum: following step {} s is not in (0, {}]", dt, dt_));
+    following_dt_ = std::min(dt, dt_);
+  }
+  void change_velocity(const std::function<void(Vector&)>& change) override {
+    change(v_);
+    rollers_.project(v_);
+  }
+  const Vector& lumped_mass() const override { return mass_; }
+  const Vector& displacement() const override { return u_; }
+  const NodeTable& node_table() const override { return nodes_; }
 
   const dealii::DoFHandler<3>& dof_handler() const override { return dof_handler_; }
   const dealii::Mapping<3>& mapping() const override { return mapping_; }
@@ -111,6 +130,7 @@ private:
   std::vector<std::string> body_names_;
   std::vector<dealii::types::boundary_id> roller_ids_;
   int flyer_body_ = -1;
+  std::function<double(const dealii::Point<3>&)> energy_weight_; // a coupling's overlap, or none
   MaterialModel model_;
   InternalForceOperator<degree> op_;
   NodeTable nodes_;
@@ -123,7 +143,12 @@ private:
   double contact_dissipated_ = 0; // -(work of the contact forces), through step n
   double contact_pending_ = 0;    // the part of it that belongs to the interval after t_n
   double setup_seconds_ = 0;
-  unsigned long n_ = 0;            // the step reached: t = n dt
+  unsigned long n_ = 0; // the step reached
+  // t = time_at_change_ + (n - step_at_change_) dt: the step changes only when a coupled run's
+  // lattice lowers it (set_following_time_step), so a plain run's times are n dt exactly.
+  double time_at_change_ = 0;
+  unsigned long step_at_change_ = 0;
+  double following_dt_ = 0;        // the step after the next (0: dt_)
   Vector v_before_;                // v(n-1/2), kept when the step's outputs need it
   long kept_velocity_step_ = -1;   // the step v_before_ belongs to
   long recorded_stress_step_ = -1; // the step the recorded quadrature stresses belong to
@@ -177,7 +202,8 @@ template <int degree> void ExplicitSolver<degree>::compute_lumped_mass() {
     if (!cell->is_locally_owned()) continue;
     fv.reinit(cell);
     cell->get_dof_indices(dofs);
-    const double rho = model_.density(cell->material_id());
+    const double rho =
+        model_.density(cell->material_id()) * model_.cell_weight(cell->active_cell_index());
     for (unsigned int i = 0; i < fe_.dofs_per_cell; ++i) {
       const unsigned int c = fe_.system_to_component_index(i).first;
       double m = 0;
@@ -257,6 +283,20 @@ template <int degree> void ExplicitSolver<degree>::setup(const sb::Mesh& mesh) {
   dof_handler_.reinit(*tria_);
   dof_handler_.distribute_dofs(fe_);
   model_.build(scene_, body_names_, *tria_, degree, InternalForceOperator<degree>::n_q_points);
+  if (energy_weight_) {
+    std::vector<double> w(tria_->n_active_cells(), 1.0);
+    for (const auto& cell : tria_->active_cell_iterators()) {
+      if (cell->is_artificial()) continue;
+      const double x = energy_weight_(cell->center());
+      if (!(x > 0 && x <= 1))
+        throw sb::RunError(fmt::format("continuum: energy weight {} outside (0, 1] at the cell "
+                                       "centred at ({:.4g}, {:.4g}, {:.4g}) mm",
+                                       x, cell->center()[0] * 1e3, cell->center()[1] * 1e3,
+                                       cell->center()[2] * 1e3));
+      w[cell->active_cell_index()] = x;
+    }
+    model_.set_cell_weights(std::move(w));
+  }
   op_.reinit(mapping_, dof_handler_, model_);
   for (Vector* v : {&u_, &v_, &r_, &mass_, &inv_mass_, &scratch_, &v_before_})
     op_.initialize_dof_vector(*v);
@@ -437,7 +477,9 @@ template <int degree> void ExplicitSolver<degree>::force_and_kick(const StepOutp
   fo.dt = dt;
   fo.commit = true;
   fo.record_stress = out.gauges || out.fields;
-  fo.velocity_step = n_ == 0 ? 0.5 * dt : dt;
+  // The kick from v(n-1/2) to v(n+1/2) spans half of each step around t_n (a half step at n = 0).
+  const double following = following_dt_ > 0 ? following_dt_ : dt;
+  fo.velocity_step = n_ == 0 ? 0.5 * dt : 0.5 * (dt + following);
   fo.rate_from_history = n_ > 0; // step 0 stores tr eps(u_0) for it
   const SurfaceContact::Work contact_work = apply(u_, v_, r_, fo);
   const double q_power = dealii::Utilities::MPI::sum(op_.viscous_power(), comm_);
@@ -461,6 +503,8 @@ template <int degree> void ExplicitSolver<degree>::force_and_kick(const StepOutp
 
 template <int degree> void ExplicitSolver<degree>::start(const StepOutputs& at_start) {
   n_ = 0;
+  time_at_change_ = 0;
+  step_at_change_ = 0;
   viscous_work_ = 0;
   contact_dissipated_ = 0;
   contact_pending_ = 0;
@@ -472,6 +516,11 @@ template <int degree> void ExplicitSolver<degree>::step(const StepOutputs& at_en
   u_.add(dt_, v_);
   ++n_;
   force_and_kick(at_end);
+  if (following_dt_ > 0 && following_dt_ != dt_) {
+    time_at_change_ = time();
+    step_at_change_ = n_;
+    dt_ = following_dt_;
+  }
 }
 
 template <int degree> bool ExplicitSolver<degree>::stop_requested() {

@@ -29,6 +29,7 @@
 #include <deal.II/fe/mapping.h>
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -63,6 +64,21 @@ public:
   virtual void initialize_vector(Vector& v) const = 0;
   /// Contact pairs carrying force at the last step.
   virtual unsigned int closed_pairs() const = 0;
+
+  // The continuum's side of a coupled run (coupling/coupled_model.hpp).
+  /// Before setup: each cell's share of the energy, w(cell centre) in (0, 1]
+  /// (MaterialModel::set_cell_weights); setup throws RunError for a weight outside it.
+  virtual void set_energy_weight(std::function<double(const dealii::Point<3>&)> weight) = 0;
+  /// After setup, before start: dt = min(dt, `dt`).
+  virtual void limit_time_step(double dt) = 0;
+  /// The step after the next one (the next step's kick spans half of each), at most dt(): the
+  /// continuum follows the lattice's step, which contact can lower.
+  virtual void set_following_time_step(double dt) = 0;
+  /// Lets `change` alter v_{n+1/2} (the kick of the last step done), then applies the rollers.
+  virtual void change_velocity(const std::function<void(Vector& velocity)>& change) = 0;
+  virtual const Vector& lumped_mass() const = 0;  // weighted, per DoF
+  virtual const Vector& displacement() const = 0; // u_n
+  virtual const NodeTable& node_table() const = 0;
   virtual std::size_t memory_bytes() const = 0; // matrix-free operator data + law states
 };
 

@@ -131,8 +131,9 @@ public:
               const VA jxw = phi.JxW(q);
               for (unsigned int l = 0; l < mf_.n_active_entries_per_cell_batch(b); ++l) {
                 const LawEnergy e = m.law.energy(lane(grad, l), state_of<Law>(m, b, l, q));
-                total.stored += e.stored * jxw[l];
-                total.dissipated += e.dissipated * jxw[l];
+                const double w = jxw[l] * model_->cell_weight(batch_cell_[b * VA::size() + l]);
+                total.stored += e.stored * w;
+                total.dissipated += e.dissipated * w;
               }
             }
           },
@@ -191,6 +192,12 @@ private:
       cell[l] = batch_cell_[b * VA::size() + l];
       length[l] = model_->cell_length(cell[l]);
     }
+    // A coupling's overlap: the cells' share of the energy (MaterialModel::set_cell_weights).
+    const bool weighted = model_->weighted();
+    VA weight = 1.0;
+    if (weighted)
+      for (unsigned int l = 0; l < lanes; ++l)
+        weight[l] = model_->cell_weight(cell[l]);
     std::array<double, 6> mean[VA::size()] = {};
     double volume[VA::size()] = {}, damage[VA::size()] = {};
     typename Law::State scratch{};
@@ -222,7 +229,7 @@ private:
         sigma[0][1][l] = sigma[1][0][l] = s.access_raw_entry(3);
         sigma[0][2][l] = sigma[2][0][l] = s.access_raw_entry(4);
         sigma[1][2][l] = sigma[2][1][l] = s.access_raw_entry(5);
-        q_power += ps.q_power * jxw[l];
+        q_power += ps.q_power * jxw[l] * (weighted ? weight[l] : 1.0);
         if (opt.record_stress) {
           const double w = jxw[l];
           for (unsigned int k = 0; k < 6; ++k)
@@ -231,6 +238,7 @@ private:
           damage[l] += w * m.law.damage(*updated);
         }
       }
+      if (weighted) sigma *= weight;
       phi.submit_gradient(sigma, q);
     }
     phi.integrate_scatter(dealii::EvaluationFlags::gradients, dst);

@@ -83,6 +83,15 @@ public:
   /// Node spacing L used by the viscosity, m.
   double cell_length(unsigned int cell) const { return cell_length_[cell]; }
 
+  /// The continuum's share of a coupling's overlap (coupling/bridging_domain.hpp): each cell's
+  /// stress, energy and mass scaled by a weight in (0, 1] taken at its centre, by active cell
+  /// index. Without weights (the single-method runs) nothing is scaled and nothing is spent.
+  void set_cell_weights(std::vector<double> weights) { cell_weight_ = std::move(weights); }
+  bool weighted() const { return !cell_weight_.empty(); }
+  double cell_weight(unsigned int cell) const {
+    return cell_weight_.empty() ? 1.0 : cell_weight_[cell];
+  }
+
   /// Elastic wave speed of each body (m/s) and density (kg/m^3), for dt and reports.
   double wave_speed(unsigned int body) const;
   double density(unsigned int body) const;
@@ -103,6 +112,7 @@ private:
   ViscositySettings viscosity_;
   std::vector<unsigned int> state_offset_;
   std::vector<double> cell_length_;
+  std::vector<double> cell_weight_;
   std::vector<int> record_slot_;
   std::vector<std::array<double, 6>> recorded_stress_;
   std::vector<double> recorded_damage_;

@@ -21,10 +21,14 @@ struct PointWeights {
   std::vector<double> weights; // the shape functions at the point, summing to 1
 };
 
-/// One entry per point, in order.
+/// One entry per point, in order. `reach`: how far outside a cell a point may lie and still be
+/// given that cell's shape functions (extrapolated), in the cell's reference coordinates; a
+/// curved boundary meshed twice leaves some of one mesh's boundary nodes just outside the other's
+/// cells.
 std::vector<PointWeights> point_weights(const dealii::Mapping<3>& mapping,
                                         const dealii::DoFHandler<3>& dof_handler,
                                         const NodeTable& nodes,
-                                        const std::vector<dealii::Point<3>>& points);
+                                        const std::vector<dealii::Point<3>>& points,
+                                        double reach = 1e-10);
 
 } // namespace sb::continuum

@@ -9,7 +9,7 @@
 namespace sb::lattice {
 
 BondGauges::BondGauges(const Lattice& L, const std::vector<GaugeDefinition>& gauges, double slab,
-                       GaugeKind kind) {
+                       GaugeKind kind, const std::vector<double>& bond_weight) {
   if (kind == GaugeKind::plane) slab = 0;
   if (kind == GaugeKind::virial && !(slab > 0))
     throw InputError("lattice.gauge = \"virial\" needs a slab of positive thickness");
@@ -69,8 +69,10 @@ BondGauges::BondGauges(const Lattice& L, const std::vector<GaugeDefinition>& gau
       const double dot = nb[0] * n[0] + nb[1] * n[1] + nb[2] * n[2];
       const double sign = dot > 0 ? 1.0 : (dot < 0 ? -1.0 : 0.0); // Eq. 9
       if (sign == 0) continue;
+      const double w = bond_weight.empty() ? 1.0 : bond_weight[b];
+      if (!(w > 0)) continue;
       bond_.push_back(static_cast<int>(b));
-      weight_.push_back(sign * fraction);
+      weight_.push_back(sign * fraction / w);
     }
     if (kind == GaugeKind::virial) // V = the particles' own volumes, not A_g h
       area_.back() = cylinder_volume / slab;

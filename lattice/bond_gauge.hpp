@@ -41,9 +41,13 @@ struct GaugeDefinition {
 
 class BondGauges {
 public:
-  /// Throws InputError for a gauge with radius <= 0 or that cuts no bond.
+  /// Throws InputError for a gauge with radius <= 0 or that cuts no bond. `bond_weight`: the
+  /// energy weight of each bond where the lattice shares a coupling's overlap
+  /// (energy_weights.hpp; empty: none). A weighted bond's force is that weight times the
+  /// material's, so the gauge divides it out: it reads the material's stress, which the lattice
+  /// and the continuum share across the overlap; bonds of weight 0 carry nothing and are skipped.
   BondGauges(const Lattice& lattice, const std::vector<GaugeDefinition>& gauges, double slab,
-             GaugeKind kind = GaugeKind::slab);
+             GaugeKind kind = GaugeKind::slab, const std::vector<double>& bond_weight = {});
 
   std::size_t size() const { return names_.size(); }
   const std::vector<std::string>& names() const { return names_; }

@@ -6,12 +6,14 @@
 
 namespace sb::lattice {
 
-void apply_energy_weights(Lattice& L, const std::function<double(const Vec3&)>& weight) {
+std::vector<double> apply_energy_weights(Lattice& L,
+                                         const std::function<double(const Vec3&)>& weight) {
   const auto& X = L.particles.position;
   auto& B = L.bonds;
   const std::size_t n = L.particle_count();
   std::vector<double> sum(n, 0.0);
   std::vector<int> count(n, 0);
+  std::vector<double> bond_weight(L.bond_count());
   for (std::size_t b = 0; b < L.bond_count(); ++b) {
     const std::size_t i = static_cast<std::size_t>(B.i[b]), j = static_cast<std::size_t>(B.j[b]);
     const Vec3 mid{0.5 * (X[3 * i] + X[3 * j]), 0.5 * (X[3 * i + 1] + X[3 * j + 1]),
@@ -20,6 +22,7 @@ void apply_energy_weights(Lattice& L, const std::function<double(const Vec3&)>& 
     if (!(w >= 0.0 && w <= 1.0))
       throw std::invalid_argument("apply_energy_weights: weight " + std::to_string(w) +
                                   " outside [0, 1] at bond " + std::to_string(b));
+    bond_weight[b] = w;
     B.kn[b] *= w;
     B.ks[b] *= w;
     sum[i] += w;
@@ -33,6 +36,7 @@ void apply_energy_weights(Lattice& L, const std::function<double(const Vec3&)>& 
                                   " has no bond of positive weight");
     L.particles.mass[p] *= sum[p] / count[p];
   }
+  return bond_weight;
 }
 
 } // namespace sb::lattice

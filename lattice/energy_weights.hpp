@@ -11,11 +11,14 @@
 #include "workbench/geometry/mesh.hpp"
 
 #include <functional>
+#include <vector>
 
 namespace sb::lattice {
 
-/// w(reference position) in [0, 1]. Throws std::invalid_argument for a weight outside [0, 1] or a
-/// particle all of whose bonds get weight 0 (cut the lattice at the overlap's far end).
-void apply_energy_weights(Lattice& lattice, const std::function<double(const Vec3&)>& weight);
+/// w(reference position) in [0, 1]; returns each bond's weight. Throws std::invalid_argument for a
+/// weight outside [0, 1] or a particle all of whose bonds get weight 0 (cut the lattice at the
+/// overlap's far end).
+std::vector<double> apply_energy_weights(Lattice& lattice,
+                                         const std::function<double(const Vec3&)>& weight);
 
 } // namespace sb::lattice

@@ -1,5 +1,6 @@
 #include "lattice/lattice_model.hpp"
 
+#include "lattice/energy_weights.hpp"
 #include "lattice/lattice_checks.hpp"
 #include "lattice/lattice_summary.hpp"
 #include "workbench/run/progress.hpp"
@@ -9,16 +10,32 @@
 namespace sb::lattice {
 
 LatticeModel::LatticeModel(const Scene& scene, std::filesystem::path cache_dir, int threads,
-                           std::filesystem::path out_dir, bool progress)
+                           std::filesystem::path out_dir, bool progress,
+                           std::optional<LatticeRegion> region)
     : scene_(scene), cache_dir_(std::move(cache_dir)), out_dir_(std::move(out_dir)),
-      threads_(std::max(1, threads)), progress_(progress) {}
+      threads_(std::max(1, threads)), progress_(progress), region_(std::move(region)) {}
 
 void LatticeModel::setup() {
   const auto t0 = Clock::now();
-  SceneModel model = build_scene_model(scene_, cache_dir_, threads_);
+  SceneModel model = build_scene_model(
+      scene_, cache_dir_, threads_, region_ ? std::optional<double>(region_->z_max) : std::nullopt);
+  // The description (the measured elastic constants) is the material's, before any weighting.
   setup_json_ = describe_model(scene_, model, threads_);
+  std::vector<double> bond_weight;
+  if (region_) {
+    bond_weight = apply_energy_weights(model.lattice, region_->weight);
+    auto& B = model.lattice.bonds;
+    const auto& X = model.lattice.particles.position;
+    for (std::size_t b = 0; b < B.size(); ++b)
+      if (X[3 * B.i[b] + 2] >= region_->tied_z && X[3 * B.j[b] + 2] >= region_->tied_z) {
+        const double kappa = model.relaxation_kappa[static_cast<std::size_t>(B.body[b])];
+        B.kn[b] *= kappa;
+        B.ks[b] *= kappa;
+      }
+    model.settings.single_pass_network = false; // the coupling hooks into the step
+  }
   auto groups = make_bond_groups(model.lattice, model.laws, model.parameters);
-  gauges_.emplace(model.lattice, model.gauges, model.gauge_slab, model.gauge_kind);
+  gauges_.emplace(model.lattice, model.gauges, model.gauge_slab, model.gauge_kind, bond_weight);
   gauge_slab_ = model.gauge_slab;
   initial_velocity_ = std::move(model.initial_velocity);
   solver_ = std::make_unique<Solver>(std::move(model.lattice), std::move(groups),

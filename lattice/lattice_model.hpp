@@ -12,16 +12,30 @@
 #include "workbench/run/model.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 
 namespace sb::lattice {
 
+/// The lattice's part of a coupled run: the mesh below z_max, and its share of the overlap's
+/// energy (energy_weights.hpp), w(reference position) in [0, 1]. The particles at z >= tied_z
+/// move with the continuum's interpolated field (the coupling's ties), which leaves them no
+/// non-affine relaxation: the bonds between two of them get the affine calibration (the relaxed
+/// alpha's 1 / kappa_M taken back, lattice.alpha = "relaxed"), or the tied lattice is stiffer than
+/// the material by 1 / kappa_M (9 % for marble).
+struct LatticeRegion {
+  double z_max = 0;
+  double tied_z = 0;
+  std::function<double(const Vec3&)> weight;
+};
+
 class LatticeModel final : public sb::Model {
 public:
   /// `progress`: print the lattice's sizes and time step when set up (stderr).
   LatticeModel(const Scene& scene, std::filesystem::path cache_dir, int threads,
-               std::filesystem::path out_dir = {}, bool progress = false);
+               std::filesystem::path out_dir = {}, bool progress = false,
+               std::optional<LatticeRegion> region = std::nullopt);
 
   std::string name() const override { return "lattice"; }
   void setup() override;
@@ -46,12 +60,14 @@ public:
   /// step once in contact.
   nlohmann::json description() const;
   const Solver& solver() const { return *solver_; }
+  Solver& solver() { return *solver_; } // a coupled run's hook and time step
 
 private:
   const Scene scene_; // a copy: the model may outlive the caller's scene
   std::filesystem::path cache_dir_, out_dir_;
   int threads_;
   bool progress_;
+  std::optional<LatticeRegion> region_;
   nlohmann::json setup_json_; // describe_model(): sizes, bodies, porosity, gauges
   std::vector<double> initial_velocity_;
   double gauge_slab_ = 0;

@@ -3,6 +3,7 @@
 #include "lattice/relaxed_calibration.hpp"
 #include "workbench/base/error.hpp"
 #include "workbench/geometry/geometry.hpp"
+#include "workbench/geometry/mesh_region.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +13,7 @@
 namespace sb::lattice {
 
 SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& cache_dir,
-                             int threads) {
+                             int threads, std::optional<double> z_max) {
   SceneModel m;
   const LatticeSettings& ls = scene.lattice;
   const AlphaMode alpha = ls.alpha_mode; // the case schema checked every setting's range
@@ -23,12 +24,13 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
   m.settings.contact_stiffness_factor = ls.contact_stiffness_factor;
   m.settings.threads = std::max(1, threads);
 
-  const Mesh mesh = generate_mesh(scene.geometry, scene.geometry_parameters, ls.particle_size,
-                                  MeshKind::tetrahedral, cache_dir, ls.realization);
+  Mesh mesh = generate_mesh(scene.geometry, scene.geometry_parameters, ls.particle_size,
+                            MeshKind::tetrahedral, cache_dir, ls.realization);
+  if (z_max) mesh = cells_below(mesh, *z_max);
   std::vector<BodyElastic> elastic;
   // load_scene has matched the geometry's volumes and the case's bodies (case_file.cpp, with the
   // message a user gets); the lattice's mesh of the same .geo has the same volumes.
-  if (mesh.bodies.size() != scene.bodies.size())
+  if (!z_max && mesh.bodies.size() != scene.bodies.size())
     throw std::logic_error("lattice: the mesh's volumes are not the scene's bodies");
   for (const auto& g : mesh.bodies) {
     const int s = scene.body_index(g.name);

@@ -13,6 +13,7 @@
 #include "workbench/input/scene.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,8 +37,10 @@ struct SceneModel {
 };
 
 /// Builds the model. Throws InputError for a body of the mesh the scene does not define (or the
-/// reverse), an unknown law or setting, or a gauge that cuts no bond.
+/// reverse), an unknown law or setting, or a gauge that cuts no bond. `z_max`: the lattice of a
+/// coupled run, only the mesh's cells below that plane (mesh_region.hpp: cells_below); the scene's
+/// bodies without a cell there are left out.
 SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& cache_dir,
-                             int threads);
+                             int threads, std::optional<double> z_max = std::nullopt);
 
 } // namespace sb::lattice

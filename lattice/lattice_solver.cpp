@@ -37,8 +37,9 @@ Solver::Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
   // strain stencil; with the fused pass the per-bond forces only when the gauges ask.
   if (settings_.shear_form == ShearForm::none) lattice_.stencil = StrainStencil{};
   if (!fused_) work_ = BondedWork(lattice_, settings_.shear_form);
-  if (fused_ && settings_.threads == 1 && !(settings_.contact && contact_.enabled()) &&
-      rollers_.size() == 0 && settings_.damping == 0) {
+  if (fused_ && settings_.single_pass_network && settings_.threads == 1 &&
+      !(settings_.contact && contact_.enabled()) && rollers_.size() == 0 &&
+      settings_.damping == 0) {
     network_ = std::make_unique<LinearSpringNetwork>(lattice_);
     lattice_.adjacency = Adjacency{}; // nothing after this point walks the CSR rows
   }
@@ -59,6 +60,19 @@ double Solver::dt_in_flush_contact() const {
 void Solver::update_time_step() {
   bound_ = time_step_bound(bonded_bound_, contact_.stiffness_bound(), lattice_.particles.mass);
   dt_ = std::min(dt_, settings_.dt_safety * bound_.dt_critical);
+}
+
+void Solver::set_velocity_hook(VelocityHook hook) {
+  if (network_)
+    throw std::logic_error("lattice: a velocity hook needs SolverSettings::single_pass_network "
+                           "= false");
+  velocity_hook_ = std::move(hook);
+}
+
+void Solver::limit_time_step(double dt) {
+  if (!(dt > 0))
+    throw InputError(fmt::format("lattice: time step limit {:.4g} ns is not positive", dt * 1e9));
+  dt_ = dt_prev_ = dt_initial_ = std::min(dt_, dt);
 }
 
 BondSweepInput Solver::sweep_input() const {
@@ -133,10 +147,15 @@ void Solver::sync() const {
 
 void Solver::step(bool check) {
   const double dt = dt_, kick = 0.5 * (dt_prev_ + dt_);
-  if (network_)
+  if (network_) {
     network_->step(kick, dt); // kick, drift and the new forces in one pass
-  else
+  } else if (velocity_hook_) {
+    kick_drift(kick, 0.0);
+    velocity_hook_(v_);
+    drift(dt);
+  } else {
     kick_drift(kick, dt);
+  }
   dt_prev_ = dt;
   time_ += dt;
   ++step_;
@@ -177,6 +196,16 @@ void Solver::kick_drift(double kick, double dt) {
       }
   }
   rollers_.project_drift(v, u, dt);
+}
+
+void Solver::drift(double dt) {
+  const long n = static_cast<long>(3 * lattice_.particle_count());
+  double* u = u_.data();
+  const double* v = v_.data();
+#pragma omp parallel for num_threads(settings_.threads) schedule(static)
+  for (long k = 0; k < n; ++k)
+    u[k] += dt * v[k];
+  rollers_.project_drift(v_.data(), u, dt);
 }
 
 std::size_t Solver::state_bytes() const {

@@ -24,6 +24,7 @@
 #include "lattice/stable_time_step.hpp"
 #include "lattice/surface_contact.hpp"
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -37,6 +38,9 @@ struct SolverSettings {
   bool contact = true;
   int threads = 1;
   double velocity_limit = 0.0; // m/s; |v| above it (or non-finite) is an instability
+  /// false keeps the general step even where the single-pass LinearSpringNetwork would do (a
+  /// coupled run's velocity hook needs the kick and the drift apart).
+  bool single_pass_network = true;
 };
 
 /// Energies at the current step, J. `kinetic` uses the leapfrog form 1/2 m v_{n-1/2}.v_{n+1/2},
@@ -62,6 +66,15 @@ public:
   /// One central-difference step. Throws RunError on instability (checked every
   /// check_interval steps and whenever `check` is set).
   void step(bool check = false);
+
+  /// Called in every step between the kick and the drift with v_{n+1/2} (3 per particle), which
+  /// it may change (the coupling's projection onto its ties, coupling/bridging_domain.hpp);
+  /// rollers are applied again after it. Throws std::logic_error on a single-pass network
+  /// (SolverSettings::single_pass_network).
+  using VelocityHook = std::function<void(std::vector<double>& velocity)>;
+  void set_velocity_hook(VelocityHook hook);
+  /// dt = min(dt, `dt`) (call before start()): a coupled run's two sides step together.
+  void limit_time_step(double dt);
 
   double time() const { return time_; }
   long steps() const { return step_; }
@@ -104,6 +117,7 @@ private:
   void compute_forces();
   /// v += kick a (with the damping), u += dt v, rollers' constrained components taken back.
   void kick_drift(double kick, double dt);
+  void drift(double dt); // u += dt v, the rollers as above
   BondSweepInput sweep_input() const;
   void update_time_step();
   /// Copies u, v, f back from the spring network when it holds a newer state.
@@ -125,6 +139,7 @@ private:
   std::vector<double> thread_forces_; // the fused pass's partial forces of threads 1..
   std::vector<double> bonded_bound_;
   TimeStepBound bound_;
+  VelocityHook velocity_hook_;
   double dt_ = 0, dt_prev_ = 0, dt_initial_ = 0, time_ = 0;
   long step_ = 0;
   double first_contact_ = -1;
