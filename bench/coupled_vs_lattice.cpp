@@ -7,13 +7,15 @@
 // ensemble mean of the per-realization differences with its 95 % CI half-width, then every run.
 //
 // usage: coupled_vs_lattice [--case FILE] [--realizations N] [--threads N] [--set key=value ...]
-//        (default N = 3: a realization of the headline is ~1 min for both runs on one thread;
-//        the rate-dependent marble: --set bodies.marble1.lattice_law=hydro_rate
-//        --set bodies.marble2.lattice_law=hydro_rate)
+//        (default N = 3, 2 threads: a realization of the headline is ~1 min for both runs;
+//        the rate-dependent marble, both methods' laws: --set bodies.marble1.lattice_law=hydro_rate
+//        --set bodies.marble2.lattice_law=hydro_rate --set bodies.marble1.continuum_law=rock_rate
+//        --set bodies.marble2.continuum_law=rock_rate)
 #include "coupling/coupled_run.hpp"
 #include "lattice/lattice_run.hpp"
 #include "workbench/analysis/ensemble.hpp"
 #include "workbench/analysis/run_summary.hpp"
+#include "workbench/geometry/geometry.hpp"
 #include "workbench/input/case_file.hpp"
 
 #include <cstdio>
@@ -30,7 +32,7 @@ const char* const kFigures[] = {"arrival_s", "peak_Pa", "plateau_Pa"};
 
 int main(int argc, char** argv) {
   std::vector<std::string> overrides;
-  int threads = 1, realizations = 3;
+  int threads = 2, realizations = 3;
   std::filesystem::path case_file =
       std::filesystem::path(SB_SOURCE_DIR) / "cases/zhao2021/lgg_385_coupled.toml";
   for (int a = 1; a < argc; ++a) {
@@ -56,6 +58,13 @@ int main(int argc, char** argv) {
     auto o = overrides;
     o.push_back("lattice.realization=" + std::to_string(r));
     const sb::Scene scene = sb::load_scene(case_file, o, sb::default_cache_dir());
+    // Both meshes into the cache first: a realization's first meshing (~14 s for the headline's
+    // tetrahedra) is not the methods' cost.
+    sb::generate_mesh(scene.geometry, scene.geometry_parameters, scene.lattice.particle_size,
+                      sb::MeshKind::tetrahedral, sb::default_cache_dir(),
+                      scene.lattice.realization);
+    sb::generate_mesh(scene.geometry, scene.geometry_parameters, scene.continuum.mesh_size,
+                      sb::MeshKind::hexahedral, sb::default_cache_dir());
     sb::RunContext ctx;
     ctx.cache_dir = sb::default_cache_dir();
     ctx.threads = threads;
@@ -70,6 +79,13 @@ int main(int argc, char** argv) {
       gauges = lattice.gauges.names;
       diff.assign(gauges.size(), std::vector<std::vector<double>>(3));
     }
+    std::printf("realization %d figures (lattice / coupled):", r);
+    for (std::size_t g = 0; g < gauges.size(); ++g)
+      for (int f = 0; f < 3; ++f)
+        std::printf(" %s %s %.4g / %.4g;", gauges[g].c_str(), kFigures[f],
+                    fl["gauges"][gauges[g]][kFigures[f]].get<double>(),
+                    fc["gauges"][gauges[g]][kFigures[f]].get<double>());
+    std::printf("\n");
     for (std::size_t g = 0; g < gauges.size(); ++g)
       for (int f = 0; f < 3; ++f)
         diff[g][f].push_back(fc["gauges"][gauges[g]][kFigures[f]].get<double>() /
@@ -88,6 +104,16 @@ int main(int argc, char** argv) {
                   coupled.summary["continuum"]["cells"].get<std::size_t>(), c["ties"].get<int>(),
                   coupled.summary["steps"].get<long>(), lattice.summary["steps"].get<long>());
     }
+    const auto& split = coupled.summary["coupling"];
+    std::printf(
+        "realization %d: coupled setup %.1f s, loop %.1f s (lattice steps %.1f s, "
+        "projection %.1f s, continuum steps %.1f s); lattice alone setup %.1f s, loop "
+        "%.1f s\n",
+        r, coupled.summary["setup_time_s"].get<double>(),
+        coupled.summary["loop_time_s"].get<double>(), split["lattice_step_time_s"].get<double>(),
+        split["projection_time_s"].get<double>(), split["continuum_step_time_s"].get<double>(),
+        lattice.summary["setup_time_s"].get<double>(),
+        lattice.summary["loop_time_s"].get<double>());
   }
   std::printf("coupled / full lattice - 1 over %d realizations: mean +- 95 %% CI half-width\n",
               realizations);

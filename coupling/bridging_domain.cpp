@@ -67,21 +67,25 @@ void BridgingConstraint::correct(std::vector<double>& vL, std::vector<double>& v
   const int n = static_cast<int>(ties_.size());
   if (n == 0) return;
   const std::size_t C = static_cast<std::size_t>(components_);
-  Eigen::VectorXd g(n);
-  for (std::size_t c = 0; c < C; ++c) {
-    for (int t = 0; t < n; ++t) {
-      const Tie& tie = ties_[static_cast<std::size_t>(t)];
+  // Every component at once: one pass over the factor for all right-hand sides.
+  Eigen::MatrixXd g(n, components_);
+  for (int t = 0; t < n; ++t) {
+    const Tie& tie = ties_[static_cast<std::size_t>(t)];
+    for (std::size_t c = 0; c < C; ++c) {
       double v = vL[tie.particle * C + c];
       for (std::size_t k = 0; k < tie.nodes.size(); ++k)
         v -= tie.weights[k] * vC[tie.nodes[k] * C + c];
-      g[t] = v;
+      g(t, static_cast<int>(c)) = v;
     }
-    const Eigen::VectorXd mu = solver_.solve(g);
-    for (int t = 0; t < n; ++t) {
-      const Tie& tie = ties_[static_cast<std::size_t>(t)];
-      vL[tie.particle * C + c] -= inv_mass_lattice_[tie.particle] * mu[t];
+  }
+  const Eigen::MatrixXd mu = solver_.solve(g);
+  for (int t = 0; t < n; ++t) {
+    const Tie& tie = ties_[static_cast<std::size_t>(t)];
+    for (std::size_t c = 0; c < C; ++c) {
+      const double m = mu(t, static_cast<int>(c));
+      vL[tie.particle * C + c] -= inv_mass_lattice_[tie.particle] * m;
       for (std::size_t k = 0; k < tie.nodes.size(); ++k)
-        vC[tie.nodes[k] * C + c] += inv_mass_continuum_[tie.nodes[k]] * tie.weights[k] * mu[t];
+        vC[tie.nodes[k] * C + c] += inv_mass_continuum_[tie.nodes[k]] * tie.weights[k] * m;
     }
   }
 }

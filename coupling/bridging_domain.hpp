@@ -22,6 +22,7 @@
 // arrays of `components` values per point (1 for a bar, 3 for a body).
 #pragma once
 
+#include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 

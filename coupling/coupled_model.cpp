@@ -7,6 +7,7 @@
 #include "workbench/base/error.hpp"
 #include "workbench/geometry/geometry.hpp"
 #include "workbench/geometry/mesh_region.hpp"
+#include "workbench/output/vtk_output.hpp"
 #include "workbench/run/progress.hpp"
 
 #include <algorithm>
@@ -128,8 +129,12 @@ void CoupledModel::build_ties() {
       const auto [it, added] = slot_of_node.emplace(node, tied_node_dofs_.size());
       if (added) {
         const auto& dofs = nodes[static_cast<std::size_t>(node)].dofs;
-        tied_node_dofs_.push_back({dofs[0], dofs[1], dofs[2]});
-        continuum_mass.push_back(continuum_->lumped_mass()(dofs[0]));
+        // Local positions in the continuum's vectors (all of them share one partitioner).
+        const auto& part = *continuum_->displacement().get_partitioner();
+        tied_node_dofs_.push_back({part.global_to_local(dofs[0]), part.global_to_local(dofs[1]),
+                                   part.global_to_local(dofs[2])});
+        continuum_mass.push_back(
+            continuum_->lumped_mass().local_element(tied_node_dofs_.back()[0]));
       }
       t.nodes.push_back(it->second);
       t.weights.push_back(found[i].weights[k]);
@@ -155,11 +160,11 @@ void CoupledModel::project(std::vector<double>& v) {
   continuum_->change_velocity([&](continuum::Solver::Vector& vc) {
     for (std::size_t s = 0; s < tied_node_dofs_.size(); ++s)
       for (int a = 0; a < 3; ++a)
-        continuum_values_[3 * s + a] = vc(tied_node_dofs_[s][a]);
+        continuum_values_[3 * s + a] = vc.local_element(tied_node_dofs_[s][a]);
     constraint_->correct(lattice_values_, continuum_values_);
     for (std::size_t s = 0; s < tied_node_dofs_.size(); ++s)
       for (int a = 0; a < 3; ++a)
-        vc(tied_node_dofs_[s][a]) = continuum_values_[3 * s + a];
+        vc.local_element(tied_node_dofs_[s][a]) = continuum_values_[3 * s + a];
   });
   for (std::size_t t = 0; t < tied_particles_.size(); ++t)
     for (int a = 0; a < 3; ++a)
@@ -175,7 +180,7 @@ double CoupledModel::tie_mismatch() const {
       lattice_values_[3 * t + a] = u[3 * tied_particles_[t] + a];
   for (std::size_t s = 0; s < tied_node_dofs_.size(); ++s)
     for (int a = 0; a < 3; ++a)
-      continuum_values_[3 * s + a] = uc(tied_node_dofs_[s][a]);
+      continuum_values_[3 * s + a] = uc.local_element(tied_node_dofs_[s][a]);
   return constraint_->mismatch(lattice_values_, continuum_values_);
 }
 
@@ -186,11 +191,15 @@ void CoupledModel::start(const StepOutputs& at_start) {
 }
 
 void CoupledModel::step(const StepOutputs& at_end) {
+  const auto t0 = Clock::now();
   lattice_->step(at_end); // the projection runs inside, between its kick and its drift
+  const auto t1 = Clock::now();
   // The lattice's forces at t(n+1) have chosen its next step; the continuum's kick at t(n+1)
   // spans half of the step just taken and half of that one.
   continuum_->set_following_time_step(lattice_->dt());
   continuum_->step(at_end);
+  lattice_seconds_ += std::chrono::duration<double>(t1 - t0).count();
+  continuum_seconds_ += seconds_since(t1);
 }
 
 double CoupledModel::time() const {
@@ -233,8 +242,15 @@ sb::EnergyBalance CoupledModel::energy() const {
 }
 
 void CoupledModel::write_fields(unsigned int index) {
+  if (out_dir_.empty()) return;
   lattice_->write_fields(index);
   continuum_->write_fields(index);
+  // Both regions as the parts of one series (their own .pvd files list each alone): the
+  // overlap is where the particles and the cells coincide.
+  snapshots_.push_back({time(),
+                        {fmt::format("fields/lattice_{:04d}.vtu", fields_written_),
+                         fmt::format("fields/continuum_{:04d}.pvtu", fields_written_)}});
+  write_pvd(out_dir_ / "coupled.pvd", snapshots_);
   ++fields_written_;
 }
 
@@ -250,6 +266,8 @@ nlohmann::json CoupledModel::summary(double loop_seconds) const {
                    {"untied_overlap_particles", untied_overlap_particles_},
                    {"tie_mismatch_m", tie_mismatch()},
                    {"projection_time_s", projection_seconds_},
+                   {"lattice_step_time_s", lattice_seconds_ - projection_seconds_},
+                   {"continuum_step_time_s", continuum_seconds_},
                    {"gauge_sides", nlohmann::json::object()}};
   for (std::size_t g = 0; g < gauge_names_.size(); ++g)
     s["coupling"]["gauge_sides"][gauge_names_[g]] = gauge_side_[g] == 0 ? "lattice" : "continuum";

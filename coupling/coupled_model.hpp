@@ -27,6 +27,8 @@
 #include <array>
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace sb::lattice {
@@ -81,8 +83,8 @@ private:
   std::unique_ptr<lattice::LatticeModel> lattice_;
   std::unique_ptr<continuum::Solver> continuum_;
   std::unique_ptr<BridgingConstraint> constraint_;
-  std::vector<std::size_t> tied_particles_;                // lattice particle of each tie
-  std::vector<std::array<std::size_t, 3>> tied_node_dofs_; // continuum DoFs of each tied node
+  std::vector<std::size_t> tied_particles_;                 // lattice particle of each tie
+  std::vector<std::array<unsigned int, 3>> tied_node_dofs_; // local x, y, z DoFs of each tied node
   mutable std::vector<double> lattice_values_, continuum_values_; // the ties' velocities
   std::size_t untied_overlap_particles_ = 0;
   std::vector<std::string> gauge_names_;
@@ -91,7 +93,9 @@ private:
   std::vector<double> side_values_;
   std::vector<std::string> warnings_;
   double setup_seconds_ = 0, dt_ = 0, projection_seconds_ = 0;
+  double lattice_seconds_ = 0, continuum_seconds_ = 0; // in step(), the projection in the first
   unsigned int fields_written_ = 0;
+  std::vector<std::pair<double, std::vector<std::string>>> snapshots_; // coupled.pvd's parts
 };
 
 } // namespace sb::coupling

@@ -57,6 +57,8 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
        "key 'coupling.lattice_region.z_max': the interface plane z = 90 mm leaves one region "
        "empty"},
       {"check " + bar + " --set coupling.overlap=0", "coupling.overlap"},
+      {"run " + bar + " --method coupled --out /tmp/sb_never",
+       "--method coupled: the case " + bar + " has no [coupling] table"},
   };
   for (const auto& b : bad) {
     const Result r = shockbench(b.args);

@@ -13,6 +13,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 namespace sb::coupling {
 namespace {
@@ -76,6 +78,37 @@ TEST(CoupledModel, ConfinedBarCarriesTheWaveThroughTheOverlap) {
     const double plateau = plateau_stress(r.result.gauges.time, column);
     EXPECT_NEAR(plateau / g.plateau_stress, 1.0, 0.06) << g.name;
   }
+}
+
+// The snapshots: both regions as parts 0 and 1 of one series in coupled.pvd, every file it
+// names written.
+TEST(CoupledModel, SnapshotsShowBothRegionsAsOneSeries) {
+  const Scene s = coupled_bar({"output.snapshot_interval=\"2 us\""});
+  const auto out = std::filesystem::path(SB_BINARY_DIR) / "test-coupled-snapshots";
+  std::filesystem::remove_all(out);
+  CoupledModel model(s, cache, 1, out);
+  model.setup();
+  RunContext quiet;
+  quiet.progress = false;
+  run_model(model, run_settings(s, quiet));
+  std::ifstream pvd(out / "coupled.pvd");
+  ASSERT_TRUE(pvd) << "no coupled.pvd";
+  const std::string text((std::istreambuf_iterator<char>(pvd)), std::istreambuf_iterator<char>());
+  std::size_t parts[2] = {0, 0};
+  for (std::size_t at = text.find("<DataSet"); at != std::string::npos;
+       at = text.find("<DataSet", at + 1)) {
+    const std::size_t end = text.find("/>", at);
+    const std::string entry = text.substr(at, end - at);
+    const bool lattice = entry.find("part=\"0\"") != std::string::npos;
+    ++parts[lattice ? 0 : 1];
+    const std::size_t f = entry.find("file=\"") + 6;
+    const std::string file = entry.substr(f, entry.find('"', f) - f);
+    EXPECT_TRUE(std::filesystem::exists(out / file)) << file;
+    EXPECT_NE(file.find(lattice ? "lattice_" : "continuum_"), std::string::npos) << entry;
+  }
+  // 0, 2, 4 and 6 us: four snapshots of each region.
+  EXPECT_EQ(parts[0], 4u);
+  EXPECT_EQ(parts[1], 4u);
 }
 
 // Without a [coupling] table there is nothing to cut: the model says so, naming the case.

@@ -107,6 +107,14 @@ void write_points_vtu(const std::filesystem::path& file, const std::vector<Vec3>
 
 void write_pvd(const std::filesystem::path& file,
                const std::vector<std::pair<double, std::string>>& snapshots) {
+  std::vector<std::pair<double, std::vector<std::string>>> parts;
+  for (const auto& [t, name] : snapshots)
+    parts.push_back({t, {name}});
+  write_pvd(file, parts);
+}
+
+void write_pvd(const std::filesystem::path& file,
+               const std::vector<std::pair<double, std::vector<std::string>>>& snapshots) {
   const auto tmp = temporary_next_to(file);
   {
     std::ofstream out(tmp);
@@ -114,24 +122,26 @@ void write_pvd(const std::filesystem::path& file,
         << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
         << "  <Collection>\n";
     char time[32];
-    for (const auto& [t, name] : snapshots) {
-      std::snprintf(time, sizeof time, "%.17g", t);
-      std::string escaped; // file names are plain, but keep the XML valid whatever they hold
-      for (char c : name) {
-        if (c == '&')
-          escaped += "&amp;";
-        else if (c == '"')
-          escaped += "&quot;";
-        else if (c == '<')
-          escaped += "&lt;";
-        else if (c == '>')
-          escaped += "&gt;";
-        else
-          escaped += c;
+    for (const auto& [t, names] : snapshots)
+      for (std::size_t part = 0; part < names.size(); ++part) {
+        const std::string& name = names[part];
+        std::snprintf(time, sizeof time, "%.17g", t);
+        std::string escaped; // file names are plain, but keep the XML valid whatever they hold
+        for (char c : name) {
+          if (c == '&')
+            escaped += "&amp;";
+          else if (c == '"')
+            escaped += "&quot;";
+          else if (c == '<')
+            escaped += "&lt;";
+          else if (c == '>')
+            escaped += "&gt;";
+          else
+            escaped += c;
+        }
+        out << "    <DataSet timestep=\"" << time << "\" group=\"\" part=\"" << part << "\" file=\""
+            << escaped << "\"/>\n";
       }
-      out << "    <DataSet timestep=\"" << time << "\" group=\"\" part=\"0\" file=\"" << escaped
-          << "\"/>\n";
-    }
     out << "  </Collection>\n</VTKFile>\n";
     out.flush();
     if (!out) {

@@ -37,5 +37,9 @@ void write_points_vtu(const std::filesystem::path& file, const std::vector<Vec3>
 /// file names relative to the .pvd's folder.
 void write_pvd(const std::filesystem::path& file,
                const std::vector<std::pair<double, std::string>>& snapshots);
+/// The same with several files per time, as parts 0, 1, ... of one dataset (a coupled run's
+/// lattice and continuum, shown together).
+void write_pvd(const std::filesystem::path& file,
+               const std::vector<std::pair<double, std::vector<std::string>>>& snapshots);
 
 } // namespace sb
