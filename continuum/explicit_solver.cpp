@@ -58,7 +58,9 @@ public:
   double time() const override {
     return time_at_change_ + static_cast<double>(n_ - step_at_change_) * dt_;
   }
-  double next_time() const override { return time() + dt_; }
+  double next_time() const override {
+    return time_at_change_ + static_cast<double>(n_ + 1 - step_at_change_) * dt_;
+  }
   double dt() const override { return dt_; }
   double stable_dt() const override { return stable_dt_; }
   long steps() const override { return static_cast<long>(n_); }
