@@ -72,9 +72,9 @@ void CoupledModel::setup() {
 
   // One step for both, the smaller of the two; the continuum follows when contact lowers the
   // lattice's.
-  dt_ = std::min(lattice_->dt(), continuum_->dt());
-  lattice_->solver().limit_time_step(dt_);
-  continuum_->limit_time_step(dt_);
+  const double dt = std::min(lattice_->dt(), continuum_->dt());
+  lattice_->solver().limit_time_step(dt);
+  continuum_->limit_time_step(dt);
   build_ties();
   lattice_->solver().set_velocity_hook([this](std::vector<double>& v) { project(v); });
 
@@ -92,7 +92,7 @@ void CoupledModel::setup() {
                "coupled: {} ties to {} continuum nodes across z = {:.4g} .. {:.4g} mm; dt = "
                "{:.4g} ns for both sides (the lattice's, lowered in contact)\n",
                constraint_->size(), tied_node_dofs_.size(), w.z_begin * 1e3, w.z_end * 1e3,
-               dt_ * 1e9);
+               lattice_->dt() * 1e9);
 }
 
 void CoupledModel::build_ties() {
@@ -222,7 +222,7 @@ double CoupledModel::max_speed() const {
 }
 
 void CoupledModel::sample(std::vector<double>& values) {
-  std::vector<double> side[2];
+  auto& side = side_values_;
   lattice_->sample(side[0]); // each checks its own side's stability first
   continuum_->sample(side[1]);
   values.resize(gauge_names_.size());

@@ -88,11 +88,11 @@ private:
   mutable std::vector<double> lattice_values_, continuum_values_; // the ties' velocities
   std::size_t untied_overlap_particles_ = 0;
   std::vector<std::string> gauge_names_;
-  std::vector<int> gauge_side_;  // per gauge: 0 lattice, 1 continuum
-  std::vector<int> gauge_index_; // its index in that side's gauges
-  std::vector<double> side_values_;
+  std::vector<int> gauge_side_;        // per gauge: 0 lattice, 1 continuum
+  std::vector<int> gauge_index_;       // its index in that side's gauges
+  std::vector<double> side_values_[2]; // the last sample of each side's gauges
   std::vector<std::string> warnings_;
-  double setup_seconds_ = 0, dt_ = 0, projection_seconds_ = 0;
+  double setup_seconds_ = 0, projection_seconds_ = 0;
   double lattice_seconds_ = 0, continuum_seconds_ = 0; // in step(), the projection in the first
   unsigned int fields_written_ = 0;
   std::vector<std::pair<double, std::vector<std::string>>> snapshots_; // coupled.pvd's parts
