@@ -141,7 +141,8 @@ private:
   bool has_contact_ = false;
   GaugeSet gauges_;
   Vector u_, v_, r_, mass_, inv_mass_, scratch_;
-  double dt_ = 0, dt_cell_ = 0, stable_dt_ = 0, h_min_ = 0, c_max_ = 0, viscous_work_ = 0;
+  double dt_ = 0, dt_cell_ = 0, stable_dt_ = 0, stiffening_ = 1, h_min_ = 0, c_max_ = 0,
+         viscous_work_ = 0;
   double contact_dissipated_ = 0; // -(work of the contact forces), through step n
   double contact_pending_ = 0;    // the part of it that belongs to the interval after t_n
   double setup_seconds_ = 0;
@@ -320,7 +321,10 @@ template <int degree> void ExplicitSolver<degree>::setup(const sb::Mesh& mesh) {
   // step (the lumped Q2 mass puts little mass on the vertices), and 2/omega_max decides.
   const double omega = estimate_omega_max();
   stable_dt_ = omega > 0 ? 2.0 / omega : std::numeric_limits<double>::infinity();
-  dt_ = scene_.continuum.cfl * std::min(dt_cell_, stable_dt_);
+  // Both estimates are taken at the reference state; a law that stiffens under compression (the
+  // Hugoniot stiffening) reports how much, and the step shrinks by the square root of it.
+  stiffening_ = model_.tangent_ratio();
+  dt_ = scene_.continuum.cfl * std::min(dt_cell_, stable_dt_) / std::sqrt(stiffening_);
   // Lanczos approaches omega_max from below: 5 % of margin for what it has not found yet.
   if (dt_ > kLanczosMargin * stable_dt_)
     throw sb::InputError(fmt::format(
@@ -338,10 +342,11 @@ template <int degree> void ExplicitSolver<degree>::setup(const sb::Mesh& mesh) {
     std::fprintf(
         stderr,
         "continuum: %u cells, %llu DoFs, degree %d; dt = %.4g s = cfl %.3g x min(h/c "
-        "= %.4g s, 2/omega_max = %.4g s); %zu contact constraints (up to %zu target nodes "
+        "= %.4g s, 2/omega_max = %.4g s) / sqrt(stiffening %.3g); %zu contact constraints (up to "
+        "%zu target nodes "
         "each, %zu flyer nodes free), %zu roller nodes; %u thread(s), %u rank(s)\n",
         tria_->n_global_active_cells(), static_cast<unsigned long long>(dof_handler_.n_dofs()),
-        degree, dt_, scene_.continuum.cfl, dt_cell_, stable_dt_,
+        degree, dt_, scene_.continuum.cfl, dt_cell_, stable_dt_, stiffening_,
         has_contact_ ? contact_.n_pairs() : 0, has_contact_ ? contact_.max_target_nodes() : 0,
         has_contact_ ? contact_.n_free_flyer_nodes() : 0, rollers_.n_nodes(),
         dealii::MultithreadInfo::n_threads(), dealii::Utilities::MPI::n_mpi_processes(comm_));
@@ -552,6 +557,7 @@ template <int degree> nlohmann::json ExplicitSolver<degree>::summary(double) con
   s["degree"] = degree;
   s["mesh_size_m"] = scene_.continuum.mesh_size;
   s["cfl"] = scene_.continuum.cfl;
+  s["stiffening_ratio"] = stiffening_; // dt shrinks by its square root (Hugoniot stiffening)
   s["mpi_ranks"] = dealii::Utilities::MPI::n_mpi_processes(comm_);
   s["threads"] = opt_.threads;
   s["contact_pairs"] = has_contact_ ? contact_.n_pairs() : 0;

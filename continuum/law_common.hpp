@@ -10,6 +10,7 @@
 //   static constexpr bool has_state;
 //   static Law from_body(const sb::Body&, const LawContext&);  // card -> parameters, InputError
 //   double density() const; double wave_speed() const;        // rho0, elastic c_L (for dt, q)
+//   double tangent_ratio() const;  // largest tangent modulus over the elastic (dt: / sqrt of it)
 //   Sym2 stress(const Tensor2& grad_u, const State& old, State& updated, const PointStep&) const;
 //   LawEnergy energy(const Tensor2& grad_u, const State&) const; // stored and dissipated, J/m^3
 //   double damage(const State&) const;                          // 0..1, for output
@@ -150,6 +151,7 @@ struct IsotropicElastic {
   }
   double density() const { return rho0; }
   double wave_speed() const { return c_L; }
+  double tangent_ratio() const { return 1.0; }
 };
 
 } // namespace sb::continuum

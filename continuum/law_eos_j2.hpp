@@ -19,6 +19,7 @@
 #include "continuum/law_common.hpp"
 #include "workbench/base/error.hpp"
 #include "workbench/input/scene.hpp"
+#include "workbench/physics/hugoniot.hpp"
 
 #include <cmath>
 #include <limits>
@@ -27,8 +28,7 @@ namespace sb::continuum {
 
 /// Pressure on the linear Us-up Hugoniot at compression eta = 1 - rho0/rho.
 inline double hugoniot_pressure(double rho0, double C0, double s, double eta) {
-  const double d = 1.0 - s * eta;
-  return rho0 * C0 * C0 * eta / (d * d);
+  return sb::LinearHugoniot{rho0, C0, s}.stress_at_compression(eta);
 }
 
 struct EosJ2Law {
@@ -74,6 +74,7 @@ struct EosJ2Law {
   double density() const { return rho0; }
   /// Elastic longitudinal speed at the reference state: (rho0 C0^2 + 4/3 G) / rho0.
   double wave_speed() const { return c_L; }
+  double tangent_ratio() const { return 1.0; } // the shock viscosity carries the compression
 
   Sym2 stress(const Tensor2& grad_u, const State& old, State& updated,
               const PointStep& step) const {

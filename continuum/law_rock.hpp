@@ -24,6 +24,10 @@
 // l is the lattice's mean bond length at the scene's particle size (LawContext), so the same card
 // yields at the same strain in both methods; `shockbench material` measures how far the two
 // curves are apart (a lattice has a spread of bond lengths and orientations, the bundle none).
+// With lattice.hugoniot_stress every direction carries the lattice's Hugoniot stiffening G(c) as
+// well (workbench/physics/hugoniot_stiffening.hpp, the same calibration on the same card keys):
+// f -= G(-eps_n) in compression, elastic, its energy A w_k int G stored; the stable step sees its
+// tangent (tangent_ratio()).
 // Dissipation is counted at each update from the closed forms at fixed strain: a damage step
 // dD releases 1/2 l dD eps_n^2, a plastic step the drop of 1/2 (1 - l)(eps_n + P*)^2, a break
 // the energy the direction held beyond its contact, times A w_k.
@@ -32,6 +36,7 @@
 #include "continuum/law_common.hpp"
 #include "continuum/spring_bundle.hpp"
 #include "workbench/base/error.hpp"
+#include "workbench/input/dlsm_card_keys.hpp"
 #include "workbench/input/scene.hpp"
 #include "workbench/physics/hydro_compressive.hpp"
 
@@ -40,6 +45,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 
 namespace sb::continuum {
 
@@ -80,7 +86,9 @@ template <bool rate_dependent> struct RockLawT : IsotropicElastic {
   double lambda_dp = 1;
   double eps_t = std::numeric_limits<double>::infinity();
   double eps_s = std::numeric_limits<double>::infinity();
-  double alpha = 0, rate_ref = 0; // rate_ref = v_ref / l, 1/s
+  double alpha = 0, rate_ref = 0;                           // rate_ref = v_ref / l, 1/s
+  std::shared_ptr<const sb::HugoniotStiffening> stiffening; // lattice.hugoniot_stress, or none
+  double stiffening_onset = std::numeric_limits<double>::infinity(); // no G below this strain
 
   static RockLawT from_body(const sb::Body& body, const LawContext& ctx) {
     const auto& m = body.material;
@@ -116,7 +124,27 @@ template <bool rate_dependent> struct RockLawT : IsotropicElastic {
       law.alpha = *alpha;
       law.rate_ref = *v_ref / l;
     }
+    if (const auto top = raw("hugoniot_stress")) {
+      const auto& c = law.curve;
+      law.stiffening =
+          sb::hugoniot_stiffening(body, *top, {c.eps_c1, c.eps_c2, c.beta_c1, c.beta_c2},
+                                  where.substr(0, where.size() - 1));
+      law.stiffening_onset = law.stiffening->onset();
+    }
     return law;
+  }
+
+  /// The stable step's factor: the stiffened springs' largest uniaxial tangent over the elastic.
+  double tangent_ratio() const { return stiffening ? stiffening->tangent_ratio() : 1.0; }
+
+  /// Energy density of the stiffening in the directions' compressions e (J/m^3).
+  double stiffening_energy(const std::array<double, kBundleDirections>& e) const {
+    if (!stiffening) return 0.0;
+    const auto& w = SpringBundle::weights();
+    double sum = 0;
+    for (int k = 0; k < kBundleDirections; ++k)
+      if (e[k] < 0) sum += w[k] * stiffening->energy(-e[k]);
+    return bundle.A * sum;
   }
 
   /// Eq. 21-22 factor of direction k at compression c; runs its clock.
@@ -149,7 +177,8 @@ template <bool rate_dependent> struct RockLawT : IsotropicElastic {
     // strained less than every threshold is Hooke's law exactly, without the 21 projections.
     const double norm = eps.norm();
     const bool intact = !st.yielded && st.broken == 0;
-    if (intact && norm < 0.99 * curve.eps_c1 && norm < eps_t && norm < eps_s) {
+    if (intact && norm < 0.99 * curve.eps_c1 && norm < eps_t && norm < eps_s &&
+        !(norm > stiffening_onset)) {
       st.rate_start = unloaded_clock();
       return hooke(lame, eps);
     }
@@ -159,7 +188,7 @@ template <bool rate_dependent> struct RockLawT : IsotropicElastic {
     if (intact) {
       bool elastic = !(norm >= eps_s); // no shear break possible (see below)
       for (int k = 0; k < kBundleDirections && elastic; ++k)
-        elastic = -e[k] < 0.99 * curve.eps_c1 && e[k] < eps_t;
+        elastic = -e[k] < 0.99 * curve.eps_c1 && e[k] < eps_t && !(-e[k] > stiffening_onset);
       if (elastic) {
         st.rate_start = unloaded_clock();
         return hooke(lame, eps);
@@ -193,6 +222,7 @@ template <bool rate_dependent> struct RockLawT : IsotropicElastic {
         if (f[k] > 0) st.dissipated += bundle.A * w[k] * direction_energy(e[k], D, P);
       }
       if (st.broken & bit) f[k] = std::min(f[k], 0.0);
+      if (e[k] < 0 && stiffening) f[k] -= stiffening->force(-e[k]);
     }
     const bool shear = !(bundle.B < 0 && st.yielded);
     // Shear breaks: no direction's |s| exceeds |eps| (Frobenius), so below eps_s none can break and
@@ -226,9 +256,12 @@ template <bool rate_dependent> struct RockLawT : IsotropicElastic {
 
   LawEnergy energy(const Tensor2& grad_u, const State& st) const {
     const Sym2 eps = small_strain(grad_u);
-    if (!st.yielded && st.broken == 0) return {elastic_energy(lame, eps), st.dissipated};
+    if (!st.yielded && st.broken == 0 && !(eps.norm() > stiffening_onset))
+      return {elastic_energy(lame, eps), st.dissipated};
     std::array<double, kBundleDirections> e;
     SpringBundle::normal_strains(eps, e);
+    if (!st.yielded && st.broken == 0)
+      return {elastic_energy(lame, eps) + stiffening_energy(e), st.dissipated};
     const auto& w = SpringBundle::weights();
     double stored = 0;
     for (int k = 0; k < kBundleDirections; ++k) {
@@ -247,7 +280,7 @@ template <bool rate_dependent> struct RockLawT : IsotropicElastic {
           if (!(st.broken >> k & 1u)) stored += 0.5 * bundle.B * w[k] * squared_norm(sv[k]);
       }
     }
-    return {stored, st.dissipated};
+    return {stored + stiffening_energy(e), st.dissipated};
   }
 
   /// Mean damage over the directions (weights w_k), 0..1.

@@ -2,6 +2,7 @@
 
 #include "workbench/base/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -62,6 +63,12 @@ void MaterialModel::build(const sb::Scene& scene, const std::vector<std::string>
 
 double MaterialModel::wave_speed(unsigned int body) const {
   return std::visit([](const auto& m) { return m.law.wave_speed(); }, bodies_.at(body));
+}
+double MaterialModel::tangent_ratio() const {
+  double r = 1.0;
+  for (const auto& b : bodies_)
+    r = std::max(r, std::visit([](const auto& m) { return m.law.tangent_ratio(); }, b));
+  return r;
 }
 double MaterialModel::density(unsigned int body) const {
   return std::visit([](const auto& m) { return m.law.density(); }, bodies_.at(body));

@@ -94,6 +94,8 @@ public:
 
   /// Elastic wave speed of each body (m/s) and density (kg/m^3), for dt and reports.
   double wave_speed(unsigned int body) const;
+  /// Largest tangent_ratio() of the bodies' laws (the stable step shrinks by its square root).
+  double tangent_ratio() const;
   double density(unsigned int body) const;
   std::string law_name(unsigned int body) const;
   /// Memory held by the quadrature-point states of every body, bytes.

@@ -12,6 +12,7 @@
 #pragma once
 
 #include "continuum/law_common.hpp"
+#include "workbench/physics/hugoniot_stiffening.hpp"
 
 #include <array>
 
@@ -28,7 +29,8 @@ struct SpringBundle {
   double A = 0, B = 0; // Pa
 
   static SpringBundle from(const Lame& l) {
-    return {9.0 * l.lambda + 6.0 * l.mu, 6.0 * (l.mu - l.lambda)};
+    const auto c = sb::BundleConstants::from_lame(l.lambda, l.mu);
+    return {c.A, c.B};
   }
   /// Unit directions and weights (summing to 1) of the rule.
   static const std::array<std::array<double, 3>, kBundleDirections>& directions();

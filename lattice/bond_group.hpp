@@ -80,6 +80,7 @@ inline BondDeformation bond_deformation(const BondSweepInput& in, std::size_t b,
   d.shear_norm = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
   d.kn = B.kn[b];
   d.ks = B.ks[b];
+  d.length = B.length(b);
   d.time = in.time;
   d.dt = in.dt;
   return d;
@@ -107,6 +108,7 @@ inline BondDeformation normal_only_deformation(const BondSweepInput& in, std::si
   d.delta = normal_deformation(in.u, B.i[b], B.j[b], B.normal(b));
   d.kn = B.kn[b];
   d.ks = 0.0;
+  d.length = B.length(b);
   d.time = in.time;
   d.dt = in.dt;
   return d;

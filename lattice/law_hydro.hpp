@@ -16,6 +16,12 @@
 // Dissipated energy per update = trapezoidal work of f_n over the step minus the change of the
 // recoverable energy 1/2 lambda (1-D*) k delta^2 + 1/2 (1-lambda) k (delta + u_p*)^2.
 //
+// With lattice.hugoniot_stress on the card (off in the paper's cards) an elastic compressive
+// force k l G(c / l) joins the spring (workbench/physics/hugoniot_stiffening.hpp; l the bond's
+// length): calibrated on the card's [eos] Hugoniot so that the lattice in uniaxial strain carries
+// max(its tri-linear curve, the Hugoniot), unchanged by damage or breaks (it pushes, like a
+// contact), its energy stored.
+//
 // Negative shear springs (k_s < 0, nu > 0.25: copper, PMMA) are only admissible while the normal
 // springs around them back them (together they make the stiffness positive definite). Once a
 // bond has yielded, or one of its particles has a yielded bond of the same law (near_yield, from
@@ -71,13 +77,23 @@ inline double hydro_recoverable_energy(double delta, double kn, double lambda, d
          0.5 * (1.0 - lambda) * kn * (delta + P) * (delta + P);
 }
 
+/// The Hugoniot stiffening's force (N, compression < 0) and energy (J) on a bond of length l.
+inline double stiffening_force(const LawParameters& p, double delta, double kn, double l) {
+  return p.stiffening && delta < 0 ? -kn * l * p.stiffening->force(-delta / l) : 0.0;
+}
+inline double stiffening_energy(const LawParameters& p, double delta, double kn, double l) {
+  return p.stiffening && delta < 0 ? kn * l * l * p.stiffening->energy(-delta / l) : 0.0;
+}
+
 /// Recoverable energy of a hydro bond: the spring's (Eq. 19) when intact; once broken only its
-/// compressive part remains (a zero-strength contact that keeps the crushed spring's history).
+/// compressive part remains (a zero-strength contact that keeps the crushed spring's history);
+/// the stiffening's in both.
 inline double hydro_bond_energy(const LawParameters& p, const HydroHistory& h, double delta,
-                                double kn) {
+                                double kn, double l) {
+  const double stiff = stiffening_energy(p, delta, kn, l);
   const double rec = hydro_recoverable_energy(delta, kn, p.lambda_dp, h.damage, h.plastic);
-  if (!h.broken) return rec;
-  return hydro_force(delta, kn, p.lambda_dp, h.damage, h.plastic) < 0 ? rec : 0.0;
+  if (!h.broken) return rec + stiff;
+  return (hydro_force(delta, kn, p.lambda_dp, h.damage, h.plastic) < 0 ? rec : 0.0) + stiff;
 }
 
 /// One update of a hydro-compressive bond with yield deformations uc1, uc2 (static or dynamic).
@@ -88,7 +104,7 @@ inline SpringResponse hydro_update(const LawParameters& p, double uc1, double uc
                                    const BondDeformation& d) {
   SpringResponse r;
   const double lam = p.lambda_dp;
-  const double stored_before = hydro_bond_energy(p, h, h.delta_prev, d.kn);
+  const double stored_before = hydro_bond_energy(p, h, h.delta_prev, d.kn, d.length);
   const bool shear_off_before = negative_shear_off(h, d);
   if (!h.broken && (d.delta >= p.un_star || d.shear_norm >= p.us_star)) {
     // Break: the shear spring's energy goes (the normal part through the work balance below).
@@ -108,9 +124,10 @@ inline SpringResponse hydro_update(const LawParameters& p, double uc1, double uc
   } else if (negative_shear_off(h, d)) { // with the history of this update
     r.shear_factor = 0.0;
   }
+  r.fn += stiffening_force(p, d.delta, d.kn, d.length);
   // Normal spring: trapezoidal work over the update minus the change of recoverable energy.
   const double work = 0.5 * (h.fn_prev + r.fn) * (d.delta - h.delta_prev);
-  r.dissipated += work - (hydro_bond_energy(p, h, d.delta, d.kn) - stored_before);
+  r.dissipated += work - (hydro_bond_energy(p, h, d.delta, d.kn, d.length) - stored_before);
   h.delta_prev = d.delta;
   h.fn_prev = r.fn;
   return r;
@@ -120,7 +137,8 @@ inline double hydro_stored_energy(const LawParameters& p, const HydroHistory& h,
                                   const BondDeformation& d) {
   // A negative shear spring switched off near yielding holds no energy.
   const double shear = h.broken || negative_shear_off(h, d) ? 0.0 : 1.0;
-  return hydro_bond_energy(p, h, d.delta, d.kn) + 0.5 * shear * d.ks * d.shear_norm * d.shear_norm;
+  return hydro_bond_energy(p, h, d.delta, d.kn, d.length) +
+         0.5 * shear * d.ks * d.shear_norm * d.shear_norm;
 }
 
 struct HydroLaw {
@@ -157,11 +175,17 @@ struct HydroLaw {
       throw InputError(fmt::format("bodies.{}: beta_c1 = {}, beta_c2 = {}: the hydro law needs "
                                    "beta <= 1 (a yield cannot stiffen the spring)",
                                    body.name, p.beta_c1, p.beta_c2));
+    if (const auto top = c.law_constant("lattice.hugoniot_stress"))
+      p.stiffening =
+          hugoniot_stiffening(body, *top, {p.uc1 / d, p.uc2 / d, p.beta_c1, p.beta_c2},
+                              fmt::format("bodies.{}: lattice law '{}'", body.name, law));
     return p;
   }
-  /// Stable-step contribution: the largest tangent stiffness of the spring over k_n.
+  /// Stable-step contribution: the largest tangent stiffness of the spring over k_n (with the
+  /// stiffening, the uniaxial tangent modulus over the elastic one at lattice.hugoniot_stress).
   static double tangent_ratio(const LawParameters& p) {
-    return std::max({1.0, std::abs(p.beta_c1), std::abs(p.beta_c2)});
+    return std::max({1.0, std::abs(p.beta_c1), std::abs(p.beta_c2),
+                     p.stiffening ? p.stiffening->tangent_ratio() : 0.0});
   }
 
   static SpringResponse respond(const LawParameters& p, State& st, const BondDeformation& d) {

@@ -7,7 +7,10 @@
 #include "workbench/input/parameters.hpp"
 #include "workbench/input/scene.hpp"
 
+#include "workbench/physics/hugoniot_stiffening.hpp"
+
 #include <limits>
+#include <memory>
 #include <string>
 
 namespace sb::lattice {
@@ -23,6 +26,8 @@ struct LawParameters {
   double lambda_dp = 1.0;  // Eq. 19: 1 pure damage, 0 pure plastic
   double v_ref = never;    // Eq. 21-22: reference deformation rate, m/s
   double rate_alpha = 0.0; // Eq. 21-22: rate coefficient alpha
+  // Hugoniot stiffening of the hydro springs (lattice.hugoniot_stress; none: the seed's law).
+  std::shared_ptr<const HugoniotStiffening> stiffening;
 };
 
 /// Where a law's card parameter comes from, for its messages: "bodies.B (card F): lattice law

@@ -88,24 +88,26 @@ std::vector<MaterialSample> drive_material_block(MaterialBlock& block, StrainPat
       fluctuation[i] = (fluctuation[i] - affine[i]) / kProbe;
   }
 
-  // Relaxation scale per particle: a bound of its stiffness row (springs at both ends).
-  std::vector<double> stiffness(n, 0.0);
-  double kn_sum = 0;
-  for (std::size_t b = 0; b < nb; ++b) {
-    const double k = std::abs(L.bonds.kn[b]) + 3.0 * std::abs(L.bonds.ks[b]);
-    stiffness[L.bonds.i[b]] += 2.0 * k;
-    stiffness[L.bonds.j[b]] += 2.0 * k;
-    kn_sum += L.bonds.kn[b];
-  }
-  const double bond_force_scale = kn_sum / nb * L.mean_bond_length();
-  double peak = 0;
-  for (double e : schedule.strain)
-    peak = std::max(peak, e);
-
   auto groups = make_bond_groups(L, {block.law}, {block.parameters});
   std::vector<BondGroup*> group_ptrs;
   for (auto& g : groups)
     group_ptrs.push_back(g.get());
+
+  // Relaxation scale per particle: a bound of its stiffness row (springs at both ends, the
+  // normal ones at the law's largest tangent: the Hugoniot stiffening's is several times k_n).
+  std::vector<double> stiffness(n, 0.0);
+  double kn_sum = 0;
+  for (const BondGroup* g : group_ptrs)
+    for (std::size_t b = g->begin(); b < g->end(); ++b) {
+      const double k = g->tangent_ratio() * std::abs(L.bonds.kn[b]) + 3.0 * std::abs(L.bonds.ks[b]);
+      stiffness[L.bonds.i[b]] += 2.0 * k;
+      stiffness[L.bonds.j[b]] += 2.0 * k;
+      kn_sum += L.bonds.kn[b];
+    }
+  const double bond_force_scale = kn_sum / nb * L.mean_bond_length();
+  double peak = 0;
+  for (double e : schedule.strain)
+    peak = std::max(peak, e);
   BondedWork work(L, block.shear_form);
   std::vector<double> u(3 * n), force(3 * n), velocity(3 * n, 0.0), correction(3 * n, 0.0);
   std::vector<unsigned char> is_interior(n, 0);

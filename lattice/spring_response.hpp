@@ -14,6 +14,7 @@ struct BondDeformation {
   double delta = 0;        // normal deformation (u_j - u_i).n, m; > 0 in tension
   double shear_norm = 0;   // |s|, m
   double kn = 0, ks = 0;   // spring stiffness, N/m
+  double length = 0;       // reference length, m
   double time = 0;         // s (rate laws)
   double dt = 0;           // s since the previous update of this bond (rate laws)
   bool near_yield = false; // an end particle has a yielded bond of this law (previous update)

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 namespace fs = std::filesystem;
@@ -125,4 +127,34 @@ TEST(MaterialCommand, HydroAndRockCurvesOfOneCardAgreeOnUniaxialStrainAndShear) 
     EXPECT_GT(j["curves"][0]["final_damage"].get<double>(), 0.0) << path;
     EXPECT_GT(j["curves"][1]["final_damage"].get<double>(), 0.0) << path;
   }
+}
+
+// The Hugoniot stiffening (lattice.hugoniot_stress) in both methods from one card key: marble to
+// 12 % uniaxial strain, beyond the onset (7.0 %), where both curves should follow the card's
+// Hugoniot, sigma_H(0.12) = 2680 kg/m^3 (2620 m/s)^2 0.12 / (1 - 3.319 x 0.12)^2 = 6.097 GPa
+// (hand computed). Measured: continuum -2.0 % (the 21 directions of the bundle against the
+// orientation average the calibration inverts: 3 %, the issue's bound for a pair), lattice +1.6 %
+// / +3.7 % (blocks r1, r2; most increments beyond the onset stop short of equilibrium, the
+// stiffening's step in force there keeps particles from settling): 5 %, the bound the other
+// pair tests use for a lattice block.
+TEST(MaterialCommand, HugoniotStiffeningMakesBothMethodsFollowTheCardsHugoniot) {
+  const fs::path out = fresh_dir("hugoniot");
+  const Result r = shockbench("material " + headline +
+                              " --body marble1 --set bodies.marble1.lattice.hugoniot_stress=\"12 "
+                              "GPa\" --strain 0.12 --steps 24 --realizations 2 --threads 2 --out " +
+                              out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = read_json(out / "material.json");
+  const double sH = 2680.0 * 2620.0 * 2620.0 * 0.12 / std::pow(1.0 - 3.319 * 0.12, 2);
+  EXPECT_NEAR(sH, 6.097e9, 1e6);
+  EXPECT_NEAR(j["curves"][0]["peak_path_stress_pa"].get<double>() / sH, 1.0, 0.03) << r.out;
+  ASSERT_EQ(j["curves"].size(), 3u);
+  for (std::size_t b = 1; b < j["curves"].size(); ++b)
+    EXPECT_NEAR(j["curves"][b]["peak_path_stress_pa"].get<double>() / sH, 1.0, 0.05) << r.out;
+  // Without the key the seed's springs carry less than half of it (2.7 GPa, the plateau).
+  const Result plain = shockbench("material " + headline +
+                                  " --body marble1 --strain 0.12 --steps 24 --out " + out.string());
+  ASSERT_EQ(plain.code, 0) << plain.out;
+  EXPECT_LT(read_json(out / "material.json")["curves"][0]["peak_path_stress_pa"].get<double>(),
+            0.5 * sH);
 }

@@ -156,6 +156,42 @@ TEST(HydroRateLaw, YieldMovesWithTheAverageRateAsEq21Predicts) {
   EXPECT_EQ(rate_factor(slow, v_ref, alpha), 1.0);
 }
 
+// The Hugoniot stiffening is elastic: a bond of length l = 1 mm loaded to 12 % compression and back
+// carries f = Eq. 19 - k l G(c / l) (G from workbench/physics/hugoniot_stiffening.hpp), stores
+// k l^2 int G on top of the spring's energy, and dissipates exactly what the seed's spring alone
+// dissipates over the same cycle (the work balance of hydro_update counts the stiffening's work
+// against its stored energy).
+TEST(HydroLaw, HugoniotStiffeningIsElasticAndDissipatesNothing) {
+  const double l = 1e-3;
+  LawParameters plain;
+  plain.uc1 = 0.03e-3;
+  plain.uc2 = 0.1e-3;
+  plain.beta_c1 = 0.1;
+  plain.lambda_dp = 0.5;
+  LawParameters stiff = plain;
+  stiff.stiffening = std::make_shared<const HugoniotStiffening>(
+      LinearHugoniot{2680.0, 2620.0, 3.319}, BundleConstants::from_young(40e9, 0.2),
+      TriLinearStrains{0.03, 0.1, 0.1, 0.0}, 12e9, "test");
+  HydroLaw::State a, b;
+  double dissipated_plain = 0, dissipated_stiff = 0;
+  const int n = 4000;
+  for (int i = 0; i <= 2 * n; ++i) {
+    const double c = 0.12e-3 * (i <= n ? double(i) / n : double(2 * n - i) / n);
+    BondDeformation d = at(-c);
+    d.length = l;
+    const SpringResponse rp = HydroLaw::respond(plain, a, d), rs = HydroLaw::respond(stiff, b, d);
+    dissipated_plain += rp.dissipated;
+    dissipated_stiff += rs.dissipated;
+    EXPECT_NEAR(rs.fn - rp.fn, -k * l * stiff.stiffening->force(c / l), 1e-9 * k * l);
+    if (i == n)
+      EXPECT_NEAR(HydroLaw::stored_energy(stiff, b, d) - HydroLaw::stored_energy(plain, a, d),
+                  k * l * l * stiff.stiffening->energy(0.12), 1e-12);
+  }
+  EXPECT_GT(stiff.stiffening->force(0.12), 0.1); // the stiffening did act (G(0.12) ~ 0.18)
+  EXPECT_NEAR(dissipated_stiff, dissipated_plain, 1e-9 * dissipated_plain);
+  EXPECT_GT(HydroLaw::tangent_ratio(stiff), 5.0); // sigma_H'(12 GPa) / M = 5.43
+}
+
 TEST(ElasticLaw, IsLinear) {
   ElasticLaw::State st;
   EXPECT_NEAR(ElasticLaw::respond({}, st, at(-3e-6)).fn, -3e-6 * k, tight);

@@ -1,6 +1,8 @@
 #include "workbench/input/dlsm_card_keys.hpp"
 
+#include "workbench/base/error.hpp"
 #include "workbench/input/parameters.hpp"
+#include "workbench/input/scene.hpp"
 
 #include <string>
 
@@ -35,6 +37,11 @@ void declare_hydro_keys(Schema& s) {
   between(s.declare("lattice.lambda_dp", T::number, dim::none,
                     "damage (1) - plastic (0) coupling (Eq. 19)"),
           0.0, 1.0);
+  positive(
+      s.declare("lattice.hugoniot_stress", T::number, dim::stress,
+                "follow the card's [eos] Hugoniot in uniaxial strain up to this stress: a "
+                "Hugoniot-calibrated compression stiffening of the hydro springs (lattice) and "
+                "of the rock bundle's springs (continuum); absent: the seed's tri-linear law"));
 }
 
 void declare_rate_keys(Schema& s) {
@@ -43,6 +50,18 @@ void declare_rate_keys(Schema& s) {
   positive(
       s.declare("lattice.v_ref", T::number, dim::velocity, "reference deformation rate (Eq. 21)"));
   s.declare("lattice.alpha", T::number, dim::none, "rate coefficient (Eq. 21-22)").min = 0;
+}
+
+std::shared_ptr<const HugoniotStiffening> hugoniot_stiffening(const Body& body, double max_stress,
+                                                              TriLinearStrains tri,
+                                                              const std::string& where) {
+  const MaterialCard& m = body.material;
+  if (!m.eos)
+    throw InputError(where + ": lattice.hugoniot_stress needs an [eos] table (C0, s) in the card " +
+                     m.file.string());
+  return std::make_shared<const HugoniotStiffening>(
+      LinearHugoniot{m.density, m.eos->C0, m.eos->s},
+      BundleConstants::from_young(body.elastic.E, body.elastic.nu), tri, max_stress, where.c_str());
 }
 
 } // namespace sb

@@ -1,6 +1,7 @@
 #include "workbench/reference/elastic_plastic_match.hpp"
 
 #include "workbench/base/error.hpp"
+#include "workbench/physics/hugoniot.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
@@ -60,8 +61,7 @@ double ElasticPlasticMaterial::eta_yield() const {
 }
 
 double ElasticPlasticMaterial::hugoniot_pressure(double eta) const {
-  const double d = 1.0 - s * eta;
-  return rho0 * C0 * C0 * eta / (d * d);
+  return LinearHugoniot{rho0, C0, s}.stress_at_compression(eta);
 }
 
 double ElasticPlasticMaterial::stress(double eta) const {
@@ -71,8 +71,7 @@ double ElasticPlasticMaterial::stress(double eta) const {
 }
 
 double ElasticPlasticMaterial::release_speed(double eta) const {
-  const double d = 1.0 - s * eta;
-  const double dP = rho0 * C0 * C0 * (1.0 + s * eta) / (d * d * d);
+  const double dP = LinearHugoniot{rho0, C0, s}.slope_at_compression(eta);
   return std::sqrt((dP + 4.0 / 3.0 * shear_modulus) / rho0);
 }
 

@@ -10,6 +10,8 @@
 // contact face (equal stress, equal particle velocity).
 #pragma once
 
+#include "workbench/physics/hugoniot.hpp"
+
 namespace sb {
 
 /// Acoustic (uniaxial-strain) impedance Z = rho c_L, Pa s/m. Throws InputError unless both > 0.
@@ -31,15 +33,6 @@ struct ElasticImpact {
       0; // contact-face velocity, lab frame: v z_flyer / (z_flyer + z_target)
 };
 ElasticImpact elastic_impact(double z_flyer, double z_target, double v);
-
-/// Linear Us-up Hugoniot of a material initially at rest and unstressed.
-struct LinearHugoniot {
-  double rho0 = 0; // kg/m^3
-  double C0 = 0;   // bulk sound speed intercept, m/s
-  double s = 0;    // slope, -
-  double shock_speed(double up) const { return C0 + s * up; }
-  double stress(double up) const { return rho0 * (C0 + s * up) * up; }
-};
 
 /// An elastic material as a Hugoniot: Us = c_L, s = 0 (the shock match then reduces to the
 /// elastic one exactly).

@@ -1,0 +1,97 @@
+// The Hugoniot stiffening (workbench/physics/hugoniot_stiffening.hpp) against independent
+// references: the orientation average of the stiffened springs, taken here by brute-force
+// quadrature over mu = n_z, against the card's Hugoniot sigma_H = rho0 C0^2 eta / (1 - s eta)^2
+// (closed form), the stored energy against the integral of the force, and the error lines.
+#include "workbench/base/error.hpp"
+#include "workbench/physics/hugoniot_stiffening.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace sb {
+namespace {
+
+// The marble of cases/materials/marble.toml at d = 1 mm: Us = 2.62 + 3.319 up km/s, E = 40 GPa,
+// nu = 0.2; u_c1 = 0.03 mm, u_c2 = 0.1 mm, beta 0.1 / 0.
+const LinearHugoniot kMarble{2680.0, 2620.0, 3.319};
+const TriLinearStrains kTri{0.03, 0.10, 0.1, 0.0};
+
+double tri(double e) {
+  const TriLinearStrains& t = kTri;
+  if (e <= t.c1) return e;
+  if (e <= t.c2) return t.c1 + t.b1 * (e - t.c1);
+  return t.c1 + t.b1 * (t.c2 - t.c1) + t.b2 * (e - t.c2);
+}
+
+/// A <n_z^2 F(eta n_z^2)> + 2 B / 15 eta by the midpoint rule in mu (2e5 points: the kinks of F
+/// cost O(1/N^2) each, far below the tolerances below).
+double quadrature_stress(const HugoniotStiffening& h, BundleConstants b, double eta, bool stiff) {
+  const int n = 200000;
+  double sum = 0;
+  for (int i = 0; i < n; ++i) {
+    const double mu = (i + 0.5) / n, e = eta * mu * mu;
+    sum += mu * mu * (tri(e) + (stiff ? h.force(e) : 0.0));
+  }
+  return b.A * sum / n + 2.0 * b.B / 15.0 * eta;
+}
+
+TEST(HugoniotStiffening, IsotropicSpringsFollowTheHugoniotBeyondTheOnset) {
+  const auto b = BundleConstants::from_young(40e9, 0.2);
+  EXPECT_NEAR(b.A, 200e9, 1e-3); // A = 9 lambda + 6 mu with lambda = 11.11, mu = 16.67 GPa
+  EXPECT_NEAR(b.B, 33.333e9, 1e7);
+  const HugoniotStiffening h(kMarble, b, kTri, 12e9, "test");
+  EXPECT_NEAR(h.end(), kMarble.compression_at_stress(12e9), 1e-15);
+  EXPECT_NEAR(kMarble.stress_at_compression(h.end()), 12e9, 1.0);
+  // Below the onset the springs alone (closed form against quadrature) lie above the Hugoniot.
+  for (double eta : {0.01, 0.03, 0.05, 0.065}) {
+    EXPECT_NEAR(h.springs_uniaxial_stress(eta), quadrature_stress(h, b, eta, false), 1e-6 * 1e9);
+    EXPECT_GT(h.springs_uniaxial_stress(eta), kMarble.stress_at_compression(eta));
+    EXPECT_EQ(h.force(eta), 0.0);
+  }
+  // Beyond it the stiffened springs carry sigma_H. 5e-4: the midpoint rule's O(1 / N) error at
+  // G's step at the onset (2.9e-4 at eta = 0.075, just past it) and the table's interpolation;
+  // a calibration error would show at the percent level.
+  for (double eta : {0.075, 0.083, 0.1, 0.12, 0.15}) {
+    const double sH = kMarble.stress_at_compression(eta);
+    EXPECT_NEAR(quadrature_stress(h, b, eta, true) / sH, 1.0, 5e-4) << "eta " << eta;
+    EXPECT_NEAR(h.stiffened_uniaxial_stress(eta) / sH, 1.0, 1e-12);
+  }
+  // The stable step's factor: sigma_H'(end) / M, M = lambda + 2 mu = 44.44 GPa.
+  EXPECT_NEAR(h.tangent_ratio(), kMarble.slope_at_compression(h.end()) / 44.444e9, 1e-3);
+}
+
+TEST(HugoniotStiffening, StoredEnergyIsTheIntegralOfTheForce) {
+  const HugoniotStiffening h(kMarble, BundleConstants::from_young(40e9, 0.2), kTri, 12e9, "test");
+  // Simpson on a fine grid of the (piecewise linear) force, past the end too (linear there).
+  for (double e : {0.08, 0.12, 0.16, 0.2}) {
+    const int n = 20000;
+    const double a = h.onset(), w = (e - a) / n;
+    double sum = h.force(a) + h.force(e);
+    for (int i = 1; i < n; ++i)
+      sum += (i % 2 ? 4.0 : 2.0) * h.force(a + i * w);
+    EXPECT_NEAR(h.energy(e), sum * w / 3.0, 1e-7 * h.energy(e)) << "e " << e;
+  }
+  // Past the end the force goes on at its last tangent: continuous, still rising.
+  EXPECT_NEAR(h.force(h.end() * (1 + 1e-12)), h.force(h.end() * (1 - 1e-12)), 1e-6);
+  EXPECT_GT(h.force(1.2 * h.end()), h.force(h.end()));
+}
+
+TEST(HugoniotStiffening, SaysWhyItCannotFollowTheHugoniot) {
+  const auto b = BundleConstants::from_young(40e9, 0.2);
+  try {
+    HugoniotStiffening(kMarble, b, kTri, 1e9, "bodies.m: lattice law 'hydro'");
+    FAIL() << "1 GPa lies below the springs' own curve";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bodies.m: lattice law 'hydro': lattice.hugoniot_stress "
+                                         "= 1 GPa: the card's Hugoniot stays below"),
+              std::string::npos)
+        << e.what();
+  }
+  // sigma_H(0.9 / s) = 499 GPa: beyond the Hugoniot's range.
+  EXPECT_THROW(HugoniotStiffening(kMarble, b, kTri, 1000e9, "x"), InputError);
+  EXPECT_THROW(HugoniotStiffening(kMarble, b, {0.03, 0.1, -0.1, 0.0}, 12e9, "x"), InputError);
+}
+
+} // namespace
+} // namespace sb

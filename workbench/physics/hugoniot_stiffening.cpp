@@ -1,0 +1,114 @@
+#include "workbench/physics/hugoniot_stiffening.hpp"
+
+#include "workbench/base/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace sb {
+namespace {
+
+constexpr std::size_t kIntervals = 2048; // table of G over [onset, end]: linear interpolation
+
+double pow5(double x) {
+  const double x2 = x * x;
+  return x2 * x2 * x;
+}
+
+/// Bounds m1 = sqrt(c1 / eta), m2 = sqrt(c2 / eta) (clamped to 1) of the envelope's three pieces
+/// in mu = n_z: a spring along mu is compressed by eta mu^2.
+struct PieceBounds {
+  double m1, m2;
+  PieceBounds(const TriLinearStrains& t, double eta)
+      : m1(std::min(1.0, std::sqrt(t.c1 / eta))), m2(std::min(1.0, std::sqrt(t.c2 / eta))) {}
+};
+
+} // namespace
+
+HugoniotStiffening::HugoniotStiffening(const LinearHugoniot& hugoniot, BundleConstants bundle,
+                                       TriLinearStrains tri, double max_stress, const char* where)
+    : hugoniot_(hugoniot), bundle_(bundle), tri_(tri) {
+  if (!(hugoniot.rho0 > 0) || !(hugoniot.C0 > 0) || !(hugoniot.s >= 0) || !(bundle.A > 0))
+    throw InputError(fmt::format("{}: the Hugoniot stiffening needs density > 0, eos.C0 > 0, "
+                                 "eos.s >= 0 and a valid elastic set",
+                                 where));
+  if (!(tri.c1 > 0) || !(tri.c2 > tri.c1) || tri.b1 < 0 || tri.b2 < 0)
+    throw InputError(fmt::format("{}: the Hugoniot stiffening needs 0 < uc1 < uc2 and beta_c1, "
+                                 "beta_c2 >= 0 (got beta {}, {})",
+                                 where, tri.b1, tri.b2));
+  end_ = hugoniot.compression_at_stress(max_stress);
+  if (!(max_stress > 0) || !(hugoniot.s * end_ < 0.9))
+    throw InputError(fmt::format("{}: lattice.hugoniot_stress = {:.4g} GPa: expected a stress "
+                                 "> 0 within the Hugoniot's range (s eta < 0.9)",
+                                 where, max_stress * 1e-9));
+  // eta_x: the first compression where the Hugoniot rises above the springs' own curve.
+  const int scan = 4000;
+  double lo = 0, hi = -1;
+  for (int i = 1; i <= scan && hi < 0; ++i) {
+    const double eta = end_ * i / scan;
+    if (excess(eta) > 0)
+      hi = eta;
+    else
+      lo = eta;
+  }
+  if (hi < 0)
+    throw InputError(fmt::format("{}: lattice.hugoniot_stress = {:.4g} GPa: the card's Hugoniot "
+                                 "stays below the hydro springs' own uniaxial curve up to that "
+                                 "stress ({:.4g} GPa there): nothing to stiffen",
+                                 where, max_stress * 1e-9, springs_uniaxial_stress(end_) * 1e-9));
+  if (lo > 0)
+    for (int it = 0; it < 60; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (excess(mid) > 0 ? hi : lo) = mid;
+    }
+  onset_ = lo > 0 ? hi : 0.0;
+  n_ = kIntervals;
+  step_ = (end_ - onset_) / double(n_);
+  g_.resize(n_ + 1);
+  phi_.assign(n_ + 1, 0.0);
+  for (std::size_t i = 0; i <= n_; ++i)
+    g_[i] = std::max(0.0, closed_form_force(onset_ + double(i) * step_));
+  for (std::size_t i = 0; i < n_; ++i)
+    phi_[i + 1] = phi_[i] + 0.5 * step_ * (g_[i] + g_[i + 1]);
+  end_slope_ = (g_[n_] - g_[n_ - 1]) / step_;
+  // The uniaxial tangent modulus over the elastic one, largest at the end (sigma_H convex).
+  const double elastic = springs_uniaxial_stress(1e-9 * end_) / (1e-9 * end_);
+  tangent_ratio_ = std::max(1.0, hugoniot.slope_at_compression(end_) / elastic);
+}
+
+double HugoniotStiffening::springs_uniaxial_stress(double eta) const {
+  if (!(eta > 0)) return 0.0;
+  // <n_z^2 F(eta n_z^2)> of the tri-linear F over its three pieces (closed form in mu).
+  const PieceBounds m(tri_, eta);
+  const double c2_force = tri_.c1 + tri_.b1 * (tri_.c2 - tri_.c1);
+  const auto p3 = [](double a, double b) { return (b * b * b - a * a * a) / 3.0; };
+  const auto p5 = [](double a, double b) { return (pow5(b) - pow5(a)) / 5.0; };
+  const double avg = eta * p5(0.0, m.m1) + tri_.c1 * (1.0 - tri_.b1) * p3(m.m1, m.m2) +
+                     tri_.b1 * eta * p5(m.m1, m.m2) +
+                     (c2_force - tri_.b2 * tri_.c2) * p3(m.m2, 1.0) + tri_.b2 * eta * p5(m.m2, 1.0);
+  return bundle_.A * avg + 2.0 * bundle_.B / 15.0 * eta;
+}
+
+double HugoniotStiffening::excess(double eta) const {
+  return hugoniot_.stress_at_compression(eta) - springs_uniaxial_stress(eta);
+}
+
+double HugoniotStiffening::excess_slope(double eta) const {
+  // d/d eta of <n_z^2 F(eta n_z^2)> = <n_z^4 F'(eta n_z^2)> (F continuous: no boundary terms).
+  const PieceBounds m(tri_, eta);
+  const double slope =
+      (pow5(m.m1) + tri_.b1 * (pow5(m.m2) - pow5(m.m1)) + tri_.b2 * (1.0 - pow5(m.m2))) / 5.0;
+  return hugoniot_.slope_at_compression(eta) - bundle_.A * slope - 2.0 * bundle_.B / 15.0;
+}
+
+double HugoniotStiffening::closed_form_force(double e) const {
+  if (!(e > onset_)) return 0.0;
+  return (3.0 * excess(e) + 2.0 * e * excess_slope(e)) / bundle_.A;
+}
+
+double HugoniotStiffening::stiffened_uniaxial_stress(double eta) const {
+  return springs_uniaxial_stress(eta) + (eta > onset_ ? std::max(0.0, excess(eta)) : 0.0);
+}
+
+} // namespace sb
