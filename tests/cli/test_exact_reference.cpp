@@ -132,11 +132,10 @@ TEST(MaterialCommand, HydroAndRockCurvesOfOneCardAgreeOnUniaxialStrainAndShear) 
 // The Hugoniot stiffening (lattice.hugoniot_stress) in both methods from one card key: marble to
 // 12 % uniaxial strain, beyond the onset (7.0 %), where both curves should follow the card's
 // Hugoniot, sigma_H(0.12) = 2680 kg/m^3 (2620 m/s)^2 0.12 / (1 - 3.319 x 0.12)^2 = 6.097 GPa
-// (hand computed). Measured: continuum -2.0 % (the 21 directions of the bundle against the
-// orientation average the calibration inverts: 3 %, the bound for a pair), lattice +1.6 %
-// / +3.7 % (blocks r1, r2; most increments beyond the onset stop short of equilibrium, the
-// stiffening's step in force there keeps particles from settling): 5 %, the bound the other
-// pair tests use for a lattice block.
+// (hand computed). Measured: continuum -0.6 % (the 21 directions of the bundle against the
+// orientation average the calibration inverts: 3 %, the bound for a pair), lattice +1.7 %
+// / +3.8 % (blocks r1, r2; the block's own elastic error is +3 % on M at d = 1 mm): 5 %, the bound
+// the other pair tests use for a lattice block. The blocks must reach equilibrium (no warning).
 TEST(MaterialCommand, HugoniotStiffeningMakesBothMethodsFollowTheCardsHugoniot) {
   const fs::path out = fresh_dir("hugoniot");
   const Result r = shockbench("material " + headline +
@@ -149,6 +148,7 @@ TEST(MaterialCommand, HugoniotStiffeningMakesBothMethodsFollowTheCardsHugoniot) 
   EXPECT_NEAR(sH, 6.097e9, 1e6);
   EXPECT_NEAR(j["curves"][0]["peak_path_stress_pa"].get<double>() / sH, 1.0, 0.03) << r.out;
   ASSERT_EQ(j["curves"].size(), 3u);
+  EXPECT_TRUE(j["warnings"].empty()) << j["warnings"].dump();
   for (std::size_t b = 1; b < j["curves"].size(); ++b)
     EXPECT_NEAR(j["curves"][b]["peak_path_stress_pa"].get<double>() / sH, 1.0, 0.05) << r.out;
   // Without the key the seed's springs carry less than half of it (2.7 GPa, the plateau).

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 namespace sb {
 namespace {
@@ -44,17 +46,20 @@ TEST(HugoniotStiffening, IsotropicSpringsFollowTheHugoniotBeyondTheOnset) {
   EXPECT_NEAR(h.end(), kMarble.compression_at_stress(12e9), 1e-15);
   EXPECT_NEAR(kMarble.stress_at_compression(h.end()), 12e9, 1.0);
   // Below the onset the springs alone (closed form against quadrature) lie above the Hugoniot.
-  for (double eta : {0.01, 0.03, 0.05, 0.065}) {
+  for (double eta : {0.01, 0.03, 0.05, 0.065}) { // the ramp starts at 0.95 eta_x = 0.0666
     EXPECT_NEAR(h.springs_uniaxial_stress(eta), quadrature_stress(h, b, eta, false), 1e-6 * 1e9);
     EXPECT_GT(h.springs_uniaxial_stress(eta), kMarble.stress_at_compression(eta));
     EXPECT_EQ(h.force(eta), 0.0);
   }
-  // Beyond it the stiffened springs carry sigma_H. 5e-4: the midpoint rule's O(1 / N) error at
-  // G's step at the onset (2.9e-4 at eta = 0.075, just past it) and the table's interpolation;
-  // a calibration error would show at the percent level.
-  for (double eta : {0.075, 0.083, 0.1, 0.12, 0.15}) {
+  // Beyond it the stiffened springs carry sigma_H. The ramp that replaces G's step at eta_x
+  // (7.0 %) adds O(w^2 G') there: +0.52 % at eta = 0.075, +0.38 % at 0.083, +0.20 % at 0.1,
+  // +0.04 % at 0.15 (measured); the bounds follow that decay with some room. A calibration error
+  // would show at the percent level everywhere.
+  for (const auto [eta, tol] : std::vector<std::pair<double, double>>{
+           {0.075, 7e-3}, {0.083, 5e-3}, {0.1, 3e-3}, {0.12, 2e-3}, {0.15, 1e-3}}) {
     const double sH = kMarble.stress_at_compression(eta);
-    EXPECT_NEAR(quadrature_stress(h, b, eta, true) / sH, 1.0, 5e-4) << "eta " << eta;
+    EXPECT_GT(quadrature_stress(h, b, eta, true) / sH, 1.0) << "eta " << eta;
+    EXPECT_NEAR(quadrature_stress(h, b, eta, true) / sH, 1.0, tol) << "eta " << eta;
     EXPECT_NEAR(h.stiffened_uniaxial_stress(eta) / sH, 1.0, 1e-12);
   }
   // The stable step's factor: sigma_H'(end) / M, M = lambda + 2 mu = 44.44 GPa.

@@ -10,6 +10,7 @@ namespace sb {
 namespace {
 
 constexpr std::size_t kIntervals = 2048; // table of G over [onset, end]: linear interpolation
+constexpr double kRampWidth = 0.1;       // G's ramp at eta_x spans 10 % of eta_x
 
 double pow5(double x) {
   const double x2 = x * x;
@@ -62,13 +63,20 @@ HugoniotStiffening::HugoniotStiffening(const LinearHugoniot& hugoniot, BundleCon
       const double mid = 0.5 * (lo + hi);
       (excess(mid) > 0 ? hi : lo) = mid;
     }
-  onset_ = lo > 0 ? hi : 0.0;
+  // G steps up at eta_x (by 2 eta_x X'(eta_x) / A); a linear ramp centred there, of width w,
+  // moves the force it misses just above eta_x to just below it, so T (which integrates G) is
+  // exact again beyond the ramp to O(w^2 G'), and no particle has to settle on a step.
+  const double crossing = lo > 0 ? hi : 0.0, w = kRampWidth * crossing;
+  onset_ = crossing - 0.5 * w;
   n_ = kIntervals;
   step_ = (end_ - onset_) / double(n_);
   g_.resize(n_ + 1);
   phi_.assign(n_ + 1, 0.0);
-  for (std::size_t i = 0; i <= n_; ++i)
-    g_[i] = std::max(0.0, closed_form_force(onset_ + double(i) * step_));
+  const double ramp_end = crossing + 0.5 * w, ramp_top = closed_form_force(ramp_end);
+  for (std::size_t i = 0; i <= n_; ++i) {
+    const double e = onset_ + double(i) * step_;
+    g_[i] = e < ramp_end ? ramp_top * (e - onset_) / w : std::max(0.0, closed_form_force(e));
+  }
   for (std::size_t i = 0; i < n_; ++i)
     phi_[i + 1] = phi_[i] + 0.5 * step_ * (g_[i] + g_[i + 1]);
   end_slope_ = (g_[n_] - g_[n_ - 1]) / step_;
@@ -103,7 +111,6 @@ double HugoniotStiffening::excess_slope(double eta) const {
 }
 
 double HugoniotStiffening::closed_form_force(double e) const {
-  if (!(e > onset_)) return 0.0;
   return (3.0 * excess(e) + 2.0 * e * excess_slope(e)) / bundle_.A;
 }
 

@@ -12,11 +12,13 @@
 // 2 eta^(3/2) T = int_0^eta y^(1/2) F(y) dy):  F(e) = 3 T(e) + 2 e T'(e).
 // So with sigma_b(eta) the uniaxial stress of the tri-linear springs and shear springs alone
 // (closed form below) and T = X / A beyond eta_x, X = sigma_H - sigma_b the excess, eta_x where
-// it turns positive, the springs carry max(sigma_b, sigma_H) on first loading. G starts with a
-// step at eta_x (2 eta_x X'(eta_x) / A: the stress itself only kinks there); a smoothed start
-// would leave a lasting deficit behind it (T integrates G). G is calibrated on the static
-// envelope; above max_stress (the Hugoniot's measured range) it goes on at its last tangent. The
-// stable time step sees the uniaxial tangent modulus over the elastic one at max_stress
+// it turns positive, the springs carry max(sigma_b, sigma_H) on first loading. The exact G steps
+// up at eta_x (by 2 eta_x X'(eta_x) / A; the stress only kinks there), which no particle can
+// settle on; G ramps linearly instead over [0.95, 1.05] eta_x, centred so that the force missed
+// above eta_x is the force added below it and T is exact again beyond the ramp (to O(w^2 G'); a
+// ramp starting at eta_x would leave a lasting deficit, as T integrates G). G is calibrated on the
+// static envelope; above max_stress (the Hugoniot's measured range) it goes on at its last tangent.
+// The stable time step sees the uniaxial tangent modulus over the elastic one at max_stress
 // (tangent_ratio(); sigma_H is convex, so that is the largest).
 // The tri-linear part keeps its damage and plasticity; G is elastic: loading and unloading follow
 // G(e), its energy int_0^e G is stored, and nothing it does is dissipated.
@@ -76,7 +78,7 @@ public:
   }
   /// Largest uniaxial tangent modulus of the stiffened springs over the elastic one, >= 1.
   double tangent_ratio() const { return tangent_ratio_; }
-  double onset() const { return onset_; } // eta_x
+  double onset() const { return onset_; } // where G starts: the ramp's foot, 0.95 eta_x
   double end() const { return end_; }     // compression of max_stress on the Hugoniot
 
   /// Uniaxial-strain stress of the isotropic bundle without G: sigma_b above (Pa, compression > 0).
