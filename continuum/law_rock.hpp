@@ -24,10 +24,15 @@
 // l is the lattice's mean bond length at the scene's particle size (LawContext), so the same card
 // yields at the same strain in both methods; `shockbench material` measures how far the two
 // curves are apart (a lattice has a spread of bond lengths and orientations, the bundle none).
-// With lattice.hugoniot_stress every direction carries the lattice's Hugoniot stiffening G(c) as
-// well (workbench/physics/hugoniot_stiffening.hpp, the same calibration on the same card keys):
-// f -= G(-eps_n) in compression, elastic, its energy A w_k int G stored; the stable step sees its
-// tangent (tangent_ratio()).
+// With lattice.hugoniot_stress the card's Hugoniot adds a pressure: dP(eta) = max(0, sigma_H -
+// sigma_b) at the volumetric compression eta = -tr(eps), sigma_b the springs' own uniaxial curve
+// (workbench/physics/hugoniot_stiffening.hpp, the calibration the lattice's springs get from the
+// same key), so the point carries max(sigma_b, sigma_H) in uniaxial strain exactly: the card's
+// EOS (its Us-up Hugoniot) as the pressure beyond what the springs carry, with the bundle's
+// deviator (its strength) on top. Barotropic, like the lattice's stiffening (elastic, no heating):
+// its energy int dP d eta is stored; the stable step sees its tangent (tangent_ratio()). Where the
+// two differ: off the uniaxial path (hydrostatic compression reaches dP at a third of the strain
+// the lattice's springs need).
 // Dissipation is counted at each update from the closed forms at fixed strain: a damage step
 // dD releases 1/2 l dD eps_n^2, a plastic step the drop of 1/2 (1 - l)(eps_n + P*)^2, a break
 // the energy the direction held beyond its contact, times A w_k.
@@ -88,7 +93,6 @@ template <bool rate_dependent> struct RockLawT : IsotropicElastic {
   double eps_s = std::numeric_limits<double>::infinity();
   double alpha = 0, rate_ref = 0;                           // rate_ref = v_ref / l, 1/s
   std::shared_ptr<const sb::HugoniotStiffening> stiffening; // lattice.hugoniot_stress, or none
-  double stiffening_onset = std::numeric_limits<double>::infinity(); // no G below this strain
 
   static RockLawT from_body(const sb::Body& body, const LawContext& ctx) {
     const auto& m = body.material;
@@ -129,7 +133,6 @@ template <bool rate_dependent> struct RockLawT : IsotropicElastic {
       law.stiffening =
           sb::hugoniot_stiffening(body, *top, {c.eps_c1, c.eps_c2, c.beta_c1, c.beta_c2},
                                   where.substr(0, where.size() - 1));
-      law.stiffening_onset = law.stiffening->onset();
     }
     return law;
   }
@@ -137,14 +140,22 @@ template <bool rate_dependent> struct RockLawT : IsotropicElastic {
   /// The stable step's factor: the stiffened springs' largest uniaxial tangent over the elastic.
   double tangent_ratio() const { return stiffening ? stiffening->tangent_ratio() : 1.0; }
 
-  /// Energy density of the stiffening in the directions' compressions e (J/m^3).
-  double stiffening_energy(const std::array<double, kBundleDirections>& e) const {
-    if (!stiffening) return 0.0;
-    const auto& w = SpringBundle::weights();
-    double sum = 0;
-    for (int k = 0; k < kBundleDirections; ++k)
-      if (e[k] < 0) sum += w[k] * stiffening->energy(-e[k]);
-    return bundle.A * sum;
+  /// The Hugoniot's pressure beyond the springs' at this strain (Pa; 0 without the key).
+  double hugoniot_pressure(const Sym2& eps) const {
+    return stiffening ? stiffening->pressure(-dealii::trace(eps)) : 0.0;
+  }
+
+  Sym2 stress(const Tensor2& grad_u, const State& old, State& st, const PointStep& step) const {
+    Sym2 s = bundle_stress(grad_u, old, st, step);
+    if (stiffening)
+      s -= hugoniot_pressure(small_strain(grad_u)) * dealii::unit_symmetric_tensor<3>();
+    return s;
+  }
+
+  LawEnergy energy(const Tensor2& grad_u, const State& st) const {
+    LawEnergy e = bundle_energy(grad_u, st);
+    if (stiffening) e.stored += stiffening->pressure_energy(-dealii::trace(small_strain(grad_u)));
+    return e;
   }
 
   /// Eq. 21-22 factor of direction k at compression c; runs its clock.
@@ -170,15 +181,16 @@ template <bool rate_dependent> struct RockLawT : IsotropicElastic {
     return 0.5 * lambda_dp * (1.0 - D) * e * e + 0.5 * (1.0 - lambda_dp) * (e + P) * (e + P);
   }
 
-  Sym2 stress(const Tensor2& grad_u, const State& old, State& st, const PointStep& step) const {
+  /// The springs' stress (seed Eq. 10-22 over the bundle's directions).
+  Sym2 bundle_stress(const Tensor2& grad_u, const State& old, State& st,
+                     const PointStep& step) const {
     const Sym2 eps = small_strain(grad_u);
     st = old;
     // No direction's |n . eps . n| or |eps n - eps_n n| exceeds |eps| (Frobenius): an intact point
     // strained less than every threshold is Hooke's law exactly, without the 21 projections.
     const double norm = eps.norm();
     const bool intact = !st.yielded && st.broken == 0;
-    if (intact && norm < 0.99 * curve.eps_c1 && norm < eps_t && norm < eps_s &&
-        !(norm > stiffening_onset)) {
+    if (intact && norm < 0.99 * curve.eps_c1 && norm < eps_t && norm < eps_s) {
       st.rate_start = unloaded_clock();
       return hooke(lame, eps);
     }
@@ -188,7 +200,7 @@ template <bool rate_dependent> struct RockLawT : IsotropicElastic {
     if (intact) {
       bool elastic = !(norm >= eps_s); // no shear break possible (see below)
       for (int k = 0; k < kBundleDirections && elastic; ++k)
-        elastic = -e[k] < 0.99 * curve.eps_c1 && e[k] < eps_t && !(-e[k] > stiffening_onset);
+        elastic = -e[k] < 0.99 * curve.eps_c1 && e[k] < eps_t;
       if (elastic) {
         st.rate_start = unloaded_clock();
         return hooke(lame, eps);
@@ -222,7 +234,6 @@ template <bool rate_dependent> struct RockLawT : IsotropicElastic {
         if (f[k] > 0) st.dissipated += bundle.A * w[k] * direction_energy(e[k], D, P);
       }
       if (st.broken & bit) f[k] = std::min(f[k], 0.0);
-      if (e[k] < 0 && stiffening) f[k] -= stiffening->force(-e[k]);
     }
     const bool shear = !(bundle.B < 0 && st.yielded);
     // Shear breaks: no direction's |s| exceeds |eps| (Frobenius), so below eps_s none can break and
@@ -254,14 +265,11 @@ template <bool rate_dependent> struct RockLawT : IsotropicElastic {
     return s;
   }
 
-  LawEnergy energy(const Tensor2& grad_u, const State& st) const {
+  LawEnergy bundle_energy(const Tensor2& grad_u, const State& st) const {
     const Sym2 eps = small_strain(grad_u);
-    if (!st.yielded && st.broken == 0 && !(eps.norm() > stiffening_onset))
-      return {elastic_energy(lame, eps), st.dissipated};
+    if (!st.yielded && st.broken == 0) return {elastic_energy(lame, eps), st.dissipated};
     std::array<double, kBundleDirections> e;
     SpringBundle::normal_strains(eps, e);
-    if (!st.yielded && st.broken == 0)
-      return {elastic_energy(lame, eps) + stiffening_energy(e), st.dissipated};
     const auto& w = SpringBundle::weights();
     double stored = 0;
     for (int k = 0; k < kBundleDirections; ++k) {
@@ -280,7 +288,7 @@ template <bool rate_dependent> struct RockLawT : IsotropicElastic {
           if (!(st.broken >> k & 1u)) stored += 0.5 * bundle.B * w[k] * squared_norm(sv[k]);
       }
     }
-    return {stored + stiffening_energy(e), st.dissipated};
+    return {stored, st.dissipated};
   }
 
   /// Mean damage over the directions (weights w_k), 0..1.

@@ -132,10 +132,11 @@ TEST(MaterialCommand, HydroAndRockCurvesOfOneCardAgreeOnUniaxialStrainAndShear) 
 // The Hugoniot stiffening (lattice.hugoniot_stress) in both methods from one card key: marble to
 // 12 % uniaxial strain, beyond the onset (7.0 %), where both curves should follow the card's
 // Hugoniot, sigma_H(0.12) = 2680 kg/m^3 (2620 m/s)^2 0.12 / (1 - 3.319 x 0.12)^2 = 6.097 GPa
-// (hand computed). Measured: continuum -0.6 % (the 21 directions of the bundle against the
-// orientation average the calibration inverts: 3 %, the bound for a pair), lattice +1.7 %
-// / +3.8 % (blocks r1, r2; the block's own elastic error is +3 % on M at d = 1 mm): 5 %, the bound
-// the other pair tests use for a lattice block. The blocks must reach equilibrium (no warning).
+// (hand computed). Measured: continuum -0.03 % (the Hugoniot's excess as a pressure, exact on this
+// path but for the 21-direction bundle's own tri-linear part: up to -1.4 % near the crossing at
+// 7 %; 3 %, the bound for a pair), lattice +1.7 % / +3.8 % (blocks r1, r2; the block's own
+// elastic error is +3 % on M at d = 1 mm): 5 %, the bound the other pair tests use for a lattice
+// block. The blocks must reach equilibrium (no warning).
 TEST(MaterialCommand, HugoniotStiffeningMakesBothMethodsFollowTheCardsHugoniot) {
   const fs::path out = fresh_dir("hugoniot");
   const Result r = shockbench("material " + headline +
@@ -151,6 +152,14 @@ TEST(MaterialCommand, HugoniotStiffeningMakesBothMethodsFollowTheCardsHugoniot) 
   EXPECT_TRUE(j["warnings"].empty()) << j["warnings"].dump();
   for (std::size_t b = 1; b < j["curves"].size(); ++b)
     EXPECT_NEAR(j["curves"][b]["peak_path_stress_pa"].get<double>() / sH, 1.0, 0.05) << r.out;
+  // check names it with the body's law pair.
+  const Result c =
+      shockbench("check " + headline + " --set bodies.marble1.lattice.hugoniot_stress=\"12 GPa\"");
+  ASSERT_EQ(c.code, 0) << c.out;
+  EXPECT_NE(c.out.find("laws of marble1: hydro / rock (counterparts), following the card's "
+                       "Hugoniot to 12 GPa"),
+            std::string::npos)
+      << c.out;
   // Without the key the seed's springs carry less than half of it (2.7 GPa, the plateau).
   const Result plain = shockbench("material " + headline +
                                   " --body marble1 --strain 0.12 --steps 24 --out " + out.string());

@@ -82,6 +82,29 @@ TEST(HugoniotStiffening, StoredEnergyIsTheIntegralOfTheForce) {
   EXPECT_GT(h.force(1.2 * h.end()), h.force(h.end()));
 }
 
+// The continuum's form of the same excess, a pressure of the volumetric compression: the bundle's
+// uniaxial stress plus it is sigma_H beyond the crossing and the springs' own curve before it;
+// its energy is its integral (Simpson here).
+TEST(HugoniotStiffening, PressureFormCarriesTheSameExcess) {
+  const auto b = BundleConstants::from_young(40e9, 0.2);
+  const HugoniotStiffening h(kMarble, b, kTri, 12e9, "test");
+  EXPECT_NEAR(h.crossing(), 0.0701, 1e-4); // sigma_H = sigma_b = 2.19 GPa there
+  EXPECT_EQ(h.pressure(0.95 * h.crossing()), 0.0);
+  // 1e-5: the table's linear interpolation across its 2048 intervals (the excess is smooth).
+  for (double eta : {0.075, 0.083, 0.1, 0.12, 0.15}) {
+    const double sH = kMarble.stress_at_compression(eta);
+    EXPECT_NEAR((h.springs_uniaxial_stress(eta) + h.pressure(eta)) / sH, 1.0, 1e-5) << eta;
+  }
+  for (double eta : {0.09, 0.15, 0.18}) {
+    const int n = 20000;
+    const double a = h.crossing(), w = (eta - a) / n;
+    double sum = h.pressure(a) + h.pressure(eta);
+    for (int i = 1; i < n; ++i)
+      sum += (i % 2 ? 4.0 : 2.0) * h.pressure(a + i * w);
+    EXPECT_NEAR(h.pressure_energy(eta), sum * w / 3.0, 1e-7 * h.pressure_energy(eta)) << eta;
+  }
+}
+
 TEST(HugoniotStiffening, SaysWhyItCannotFollowTheHugoniot) {
   const auto b = BundleConstants::from_young(40e9, 0.2);
   try {

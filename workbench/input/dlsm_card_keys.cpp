@@ -41,7 +41,8 @@ void declare_hydro_keys(Schema& s) {
       s.declare("lattice.hugoniot_stress", T::number, dim::stress,
                 "follow the card's [eos] Hugoniot in uniaxial strain up to this stress: a "
                 "Hugoniot-calibrated compression stiffening of the hydro springs (lattice) and "
-                "of the rock bundle's springs (continuum); absent: the seed's tri-linear law"));
+                "the Hugoniot's excess as a pressure in the rock laws (continuum); absent: the "
+                "seed's tri-linear law"));
 }
 
 void declare_rate_keys(Schema& s) {

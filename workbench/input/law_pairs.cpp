@@ -55,10 +55,13 @@ std::string counterpart_of(const std::string& lattice_law) {
 } // namespace
 
 std::string law_pair_description(const Body& b) {
+  const auto top = b.material.law_constant("lattice.hugoniot_stress");
+  const std::string hugoniot =
+      top ? fmt::format(", following the card's Hugoniot to {:.4g} GPa", *top * 1e-9) : "";
   if (laws_are_counterparts(b))
-    return fmt::format("{} / {} (counterparts)", b.lattice_law, b.continuum_law);
-  return fmt::format("{} / {} (not counterparts: the lattice law's is {})", b.lattice_law,
-                     b.continuum_law, counterpart_of(b.lattice_law));
+    return fmt::format("{} / {} (counterparts){}", b.lattice_law, b.continuum_law, hugoniot);
+  return fmt::format("{} / {} (not counterparts: the lattice law's is {}){}", b.lattice_law,
+                     b.continuum_law, counterpart_of(b.lattice_law), hugoniot);
 }
 
 std::vector<std::string> law_pair_warnings(const Scene& s) {

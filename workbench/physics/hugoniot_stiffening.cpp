@@ -66,20 +66,14 @@ HugoniotStiffening::HugoniotStiffening(const LinearHugoniot& hugoniot, BundleCon
   // G steps up at eta_x (by 2 eta_x X'(eta_x) / A); a linear ramp centred there, of width w,
   // moves the force it misses just above eta_x to just below it, so T (which integrates G) is
   // exact again beyond the ramp to O(w^2 G'), and no particle has to settle on a step.
-  const double crossing = lo > 0 ? hi : 0.0, w = kRampWidth * crossing;
-  onset_ = crossing - 0.5 * w;
-  n_ = kIntervals;
-  step_ = (end_ - onset_) / double(n_);
-  g_.resize(n_ + 1);
-  phi_.assign(n_ + 1, 0.0);
-  const double ramp_end = crossing + 0.5 * w, ramp_top = closed_form_force(ramp_end);
-  for (std::size_t i = 0; i <= n_; ++i) {
-    const double e = onset_ + double(i) * step_;
-    g_[i] = e < ramp_end ? ramp_top * (e - onset_) / w : std::max(0.0, closed_form_force(e));
-  }
-  for (std::size_t i = 0; i < n_; ++i)
-    phi_[i + 1] = phi_[i] + 0.5 * step_ * (g_[i] + g_[i + 1]);
-  end_slope_ = (g_[n_] - g_[n_ - 1]) / step_;
+  crossing_ = lo > 0 ? hi : 0.0;
+  const double w = kRampWidth * crossing_, foot = crossing_ - 0.5 * w;
+  const double ramp_end = crossing_ + 0.5 * w, ramp_top = closed_form_force(ramp_end);
+  force_ = TabulatedCurve(foot, end_, kIntervals, [&](double e) {
+    return e < ramp_end ? ramp_top * (e - foot) / w : std::max(0.0, closed_form_force(e));
+  });
+  pressure_ = TabulatedCurve(crossing_, end_, kIntervals,
+                             [&](double eta) { return std::max(0.0, excess(eta)); });
   // The uniaxial tangent modulus over the elastic one, largest at the end (sigma_H convex).
   const double elastic = springs_uniaxial_stress(1e-9 * end_) / (1e-9 * end_);
   tangent_ratio_ = std::max(1.0, hugoniot.slope_at_compression(end_) / elastic);
@@ -115,7 +109,7 @@ double HugoniotStiffening::closed_form_force(double e) const {
 }
 
 double HugoniotStiffening::stiffened_uniaxial_stress(double eta) const {
-  return springs_uniaxial_stress(eta) + (eta > onset_ ? std::max(0.0, excess(eta)) : 0.0);
+  return springs_uniaxial_stress(eta) + (eta > crossing_ ? std::max(0.0, excess(eta)) : 0.0);
 }
 
 } // namespace sb

@@ -48,6 +48,48 @@ struct BundleConstants {
   }
 };
 
+/// A function tabulated at start + i step (i = 0..n), read by linear interpolation, 0 before start
+/// and continued at its last slope after the table; integral() is the exact integral of that
+/// interpolant from start (so a force read from value() is the derivative of the energy).
+struct TabulatedCurve {
+  double start = 0, step = 1, end_slope = 0;
+  std::vector<double> values, integrals;
+
+  TabulatedCurve() = default;
+  template <class F> TabulatedCurve(double start, double end, std::size_t n, F f);
+  double end() const { return start + step * double(values.size() - 1); }
+  double value(double x) const {
+    if (!(x > start)) return 0.0;
+    const double u = (x - start) / step;
+    const std::size_t n = values.size() - 1;
+    if (u >= double(n)) return values.back() + end_slope * (x - end());
+    const std::size_t i = static_cast<std::size_t>(u);
+    return values[i] + (u - double(i)) * (values[i + 1] - values[i]);
+  }
+  double integral(double x) const {
+    if (!(x > start)) return 0.0;
+    const double u = (x - start) / step;
+    const std::size_t n = values.size() - 1;
+    if (u >= double(n)) {
+      const double y = x - end();
+      return integrals.back() + values.back() * y + 0.5 * end_slope * y * y;
+    }
+    const std::size_t i = static_cast<std::size_t>(u);
+    const double t = u - double(i);
+    return integrals[i] + step * t * (values[i] + 0.5 * t * (values[i + 1] - values[i]));
+  }
+};
+
+template <class F>
+TabulatedCurve::TabulatedCurve(double a, double b, std::size_t n, F f)
+    : start(a), step((b - a) / double(n)), values(n + 1), integrals(n + 1, 0.0) {
+  for (std::size_t i = 0; i <= n; ++i)
+    values[i] = f(a + double(i) * step);
+  for (std::size_t i = 0; i < n; ++i)
+    integrals[i + 1] = integrals[i] + 0.5 * step * (values[i] + values[i + 1]);
+  end_slope = (values[n] - values[n - 1]) / step;
+}
+
 class HugoniotStiffening {
 public:
   /// Throws InputError (naming `where`) when the Hugoniot never rises above the springs' own
@@ -56,30 +98,20 @@ public:
                      double max_stress, const char* where);
 
   /// G(e), strain units, at compression strain e (0 for e <= onset()).
-  double force(double e) const {
-    if (!(e > onset_)) return 0.0;
-    const double x = (e - onset_) / step_;
-    if (x >= double(n_)) return g_.back() + end_slope_ * (e - end_);
-    const std::size_t i = static_cast<std::size_t>(x);
-    const double t = x - double(i);
-    return g_[i] + t * (g_[i + 1] - g_[i]);
-  }
+  double force(double e) const { return force_.value(e); }
   /// int_0^e G, strain units squared (the spring's energy over k l^2).
-  double energy(double e) const {
-    if (!(e > onset_)) return 0.0;
-    const double x = (e - onset_) / step_;
-    if (x >= double(n_)) {
-      const double y = e - end_;
-      return phi_.back() + g_.back() * y + 0.5 * end_slope_ * y * y;
-    }
-    const std::size_t i = static_cast<std::size_t>(x);
-    const double t = x - double(i);
-    return phi_[i] + step_ * t * (g_[i] + 0.5 * t * (g_[i + 1] - g_[i]));
-  }
+  double energy(double e) const { return force_.integral(e); }
+  /// The same excess as a pressure (Pa) at volumetric compression eta = -tr(eps): the Hugoniot's
+  /// stress above the springs' own uniaxial curve, max(0, sigma_H - sigma_b), and its energy
+  /// density int_0^eta (J/m^3). Added to a bundle's pressure it makes the bundle carry
+  /// max(sigma_b, sigma_H) in uniaxial strain (the continuum's rock laws, continuum/law_rock.hpp).
+  double pressure(double eta) const { return pressure_.value(eta); }
+  double pressure_energy(double eta) const { return pressure_.integral(eta); }
   /// Largest uniaxial tangent modulus of the stiffened springs over the elastic one, >= 1.
   double tangent_ratio() const { return tangent_ratio_; }
-  double onset() const { return onset_; } // where G starts: the ramp's foot, 0.95 eta_x
-  double end() const { return end_; }     // compression of max_stress on the Hugoniot
+  double onset() const { return force_.start; } // where G starts: the ramp's foot, 0.95 eta_x
+  double crossing() const { return crossing_; } // eta_x, where sigma_H overtakes sigma_b
+  double end() const { return end_; }           // compression of max_stress on the Hugoniot
 
   /// Uniaxial-strain stress of the isotropic bundle without G: sigma_b above (Pa, compression > 0).
   double springs_uniaxial_stress(double eta) const;
@@ -95,9 +127,8 @@ private:
   LinearHugoniot hugoniot_;
   BundleConstants bundle_;
   TriLinearStrains tri_;
-  double onset_ = 0, end_ = 0, step_ = 0, end_slope_ = 0, tangent_ratio_ = 1;
-  std::size_t n_ = 0;
-  std::vector<double> g_, phi_; // G and int G at onset_ + i step_, i = 0..n_
+  double crossing_ = 0, end_ = 0, tangent_ratio_ = 1;
+  TabulatedCurve force_, pressure_;
 };
 
 } // namespace sb
