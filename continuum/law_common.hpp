@@ -87,7 +87,8 @@ struct Lame {
   double lambda = 0;
   double mu = 0;
   static Lame from(double E, double nu) {
-    return {E * nu / ((1 + nu) * (1 - 2 * nu)), E / (2 * (1 + nu))};
+    const auto l = sb::LameConstants::from_young(E, nu);
+    return {l.lambda, l.mu};
   }
   double constrained() const { return lambda + 2.0 * mu; } // P-wave modulus M
 };

@@ -94,7 +94,7 @@ struct EosJ2Law {
     }
     // Pressure from the Mie-Grüneisen EOS with the trapezoidal energy update.
     const double J = volume_ratio(grad_u), eta = 1.0 - J, dJ = J - old.volume_ratio;
-    if (!(s * eta < 0.9)) {
+    if (!(eta < sb::LinearHugoniot{rho0, C0, s}.max_compression())) {
       const double nan = std::numeric_limits<double>::quiet_NaN();
       updated.pressure = nan; // over-compressed beyond the Hugoniot's range: report as unstable
       return Sym2() * nan;

@@ -27,7 +27,9 @@
 // With lattice.hugoniot_stress the card's Hugoniot adds a pressure: dP(eta) = max(0, sigma_H -
 // sigma_b) at the volumetric compression eta = -tr(eps), sigma_b the springs' own uniaxial curve
 // (workbench/physics/hugoniot_stiffening.hpp, the calibration the lattice's springs get from the
-// same key), so the point carries max(sigma_b, sigma_H) in uniaxial strain exactly: the card's
+// same key, on the orientation average), so the point carries max(sigma_b, sigma_H) in uniaxial
+// strain up to the 21 directions' quadrature of the springs' own curve (-1.4 % ... +0.3 % for
+// marble from 6.5 to 15 %): the card's
 // EOS (its Us-up Hugoniot) as the pressure beyond what the springs carry, with the bundle's
 // deviator (its strength) on top. Barotropic, like the lattice's stiffening (elastic, no heating):
 // its energy int dP d eta is stored; the stable step sees its tangent (tangent_ratio()). Where the
@@ -138,17 +140,17 @@ template <bool rate_dependent> struct RockLawT : IsotropicElastic {
   }
 
   /// The stable step's factor: the stiffened springs' largest uniaxial tangent over the elastic.
-  double tangent_ratio() const { return stiffening ? stiffening->tangent_ratio() : 1.0; }
+  double tangent_ratio() const { return stiffening ? stiffening->pressure_tangent_ratio() : 1.0; }
 
   /// The Hugoniot's pressure beyond the springs' at this strain (Pa; 0 without the key).
-  double hugoniot_pressure(const Sym2& eps) const {
+  double stiffening_pressure(const Sym2& eps) const {
     return stiffening ? stiffening->pressure(-dealii::trace(eps)) : 0.0;
   }
 
   Sym2 stress(const Tensor2& grad_u, const State& old, State& st, const PointStep& step) const {
     Sym2 s = bundle_stress(grad_u, old, st, step);
     if (stiffening)
-      s -= hugoniot_pressure(small_strain(grad_u)) * dealii::unit_symmetric_tensor<3>();
+      s -= stiffening_pressure(small_strain(grad_u)) * dealii::unit_symmetric_tensor<3>();
     return s;
   }
 

@@ -181,8 +181,9 @@ struct HydroLaw {
                               fmt::format("bodies.{}: lattice law '{}'", body.name, law));
     return p;
   }
-  /// Stable-step contribution: the largest tangent stiffness of the spring over k_n (with the
-  /// stiffening, the uniaxial tangent modulus over the elastic one at lattice.hugoniot_stress).
+  /// Stable-step contribution: the largest tangent stiffness of the spring over k_n; with the
+  /// stiffening a modal estimate instead, the uniaxial tangent modulus over the elastic one at
+  /// lattice.hugoniot_stress (HugoniotStiffening::tangent_ratio() says why).
   static double tangent_ratio(const LawParameters& p) {
     return std::max({1.0, std::abs(p.beta_c1), std::abs(p.beta_c2),
                      p.stiffening ? p.stiffening->tangent_ratio() : 0.0});

@@ -97,13 +97,15 @@ std::vector<MaterialSample> drive_material_block(MaterialBlock& block, StrainPat
   // normal ones at the law's largest tangent: the Hugoniot stiffening's is several times k_n).
   std::vector<double> stiffness(n, 0.0);
   double kn_sum = 0;
-  for (const BondGroup* g : group_ptrs)
+  for (const BondGroup* g : group_ptrs) {
+    const double tangent = g->tangent_ratio();
     for (std::size_t b = g->begin(); b < g->end(); ++b) {
-      const double k = g->tangent_ratio() * std::abs(L.bonds.kn[b]) + 3.0 * std::abs(L.bonds.ks[b]);
+      const double k = tangent * std::abs(L.bonds.kn[b]) + 3.0 * std::abs(L.bonds.ks[b]);
       stiffness[L.bonds.i[b]] += 2.0 * k;
       stiffness[L.bonds.j[b]] += 2.0 * k;
       kn_sum += L.bonds.kn[b];
     }
+  }
   const double bond_force_scale = kn_sum / nb * L.mean_bond_length();
   double peak = 0;
   for (double e : schedule.strain)

@@ -160,6 +160,13 @@ TEST(MaterialCommand, HugoniotStiffeningMakesBothMethodsFollowTheCardsHugoniot) 
                        "Hugoniot to 12 GPa"),
             std::string::npos)
       << c.out;
+  // A body whose laws do not read the key is told so (PMMA: elastic / brittle here).
+  const Result p =
+      shockbench("check " + headline + " --set bodies.pmma.lattice.hugoniot_stress=\"12 GPa\"");
+  EXPECT_NE(p.out.find("warning: bodies.pmma: lattice.hugoniot_stress is read by the hydro, "
+                       "hydro_rate, rock and rock_rate laws only"),
+            std::string::npos)
+      << p.out;
   // Without the key the seed's springs carry less than half of it (2.7 GPa, the plateau).
   const Result plain = shockbench("material " + headline +
                                   " --body marble1 --strain 0.12 --steps 24 --out " + out.string());

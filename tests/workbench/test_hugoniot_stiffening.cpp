@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -60,10 +61,15 @@ TEST(HugoniotStiffening, IsotropicSpringsFollowTheHugoniotBeyondTheOnset) {
     const double sH = kMarble.stress_at_compression(eta);
     EXPECT_GT(quadrature_stress(h, b, eta, true) / sH, 1.0) << "eta " << eta;
     EXPECT_NEAR(quadrature_stress(h, b, eta, true) / sH, 1.0, tol) << "eta " << eta;
-    EXPECT_NEAR(h.stiffened_uniaxial_stress(eta) / sH, 1.0, 1e-12);
   }
-  // The stable step's factor: sigma_H'(end) / M, M = lambda + 2 mu = 44.44 GPa.
-  EXPECT_NEAR(h.tangent_ratio(), kMarble.slope_at_compression(h.end()) / 44.444e9, 1e-3);
+  // The stable steps' factors: sigma_H'(end) / M, M = lambda + 2 mu = 44.44 GPa (lattice), and
+  // 1 + dP'(end) / M with dP' = sigma_H' - sigma_b' (continuum), sigma_b' by a difference here.
+  const double M = 44.444e9, e = h.end(), de = 1e-6;
+  EXPECT_NEAR(h.tangent_ratio(), kMarble.slope_at_compression(e) / M, 1e-3);
+  const double sb_slope =
+      (h.springs_uniaxial_stress(e + de) - h.springs_uniaxial_stress(e - de)) / (2 * de);
+  EXPECT_NEAR(h.pressure_tangent_ratio(), 1.0 + (kMarble.slope_at_compression(e) - sb_slope) / M,
+              1e-3);
 }
 
 TEST(HugoniotStiffening, StoredEnergyIsTheIntegralOfTheForce) {
@@ -119,6 +125,11 @@ TEST(HugoniotStiffening, SaysWhyItCannotFollowTheHugoniot) {
   // sigma_H(0.9 / s) = 499 GPa: beyond the Hugoniot's range.
   EXPECT_THROW(HugoniotStiffening(kMarble, b, kTri, 1000e9, "x"), InputError);
   EXPECT_THROW(HugoniotStiffening(kMarble, b, {0.03, 0.1, -0.1, 0.0}, 12e9, "x"), InputError);
+  // A card without u_c2 (infinite: the first yield's slope for ever) calibrates too.
+  const double inf = std::numeric_limits<double>::infinity();
+  const HugoniotStiffening no_c2(kMarble, b, {0.03, inf, 0.1, 0.0}, 12e9, "x");
+  EXPECT_GT(no_c2.crossing(), 0.03);
+  EXPECT_TRUE(std::isfinite(no_c2.force(0.12)));
 }
 
 } // namespace

@@ -42,7 +42,7 @@ void declare_hydro_keys(Schema& s) {
                 "follow the card's [eos] Hugoniot in uniaxial strain up to this stress: a "
                 "Hugoniot-calibrated compression stiffening of the hydro springs (lattice) and "
                 "the Hugoniot's excess as a pressure in the rock laws (continuum); absent: the "
-                "seed's tri-linear law"));
+                "seed's tri-linear law (calibrated on the static envelope)"));
 }
 
 void declare_rate_keys(Schema& s) {

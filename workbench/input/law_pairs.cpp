@@ -52,12 +52,23 @@ std::string counterpart_of(const std::string& lattice_law) {
     if (p.lattice == lattice_law) return p.continuum;
   return "?";
 }
+
+// The laws that read lattice.hugoniot_stress: the hydro springs and their continuum counterparts.
+bool reads_hugoniot_stress(const std::string& law) {
+  return law == "hydro" || law == "hydro_rate" || law == "rock" || law == "rock_rate";
+}
 } // namespace
 
 std::string law_pair_description(const Body& b) {
   const auto top = b.material.law_constant("lattice.hugoniot_stress");
-  const std::string hugoniot =
-      top ? fmt::format(", following the card's Hugoniot to {:.4g} GPa", *top * 1e-9) : "";
+  const bool lat = reads_hugoniot_stress(b.lattice_law),
+             con = reads_hugoniot_stress(b.continuum_law);
+  std::string hugoniot;
+  if (top && (lat || con))
+    hugoniot = fmt::format(", following the card's Hugoniot to {:.4g} GPa{}", *top * 1e-9,
+                           lat && con ? ""
+                           : lat      ? " in the lattice only"
+                                      : " in the continuum only");
   if (laws_are_counterparts(b))
     return fmt::format("{} / {} (counterparts){}", b.lattice_law, b.continuum_law, hugoniot);
   return fmt::format("{} / {} (not counterparts: the lattice law's is {}){}", b.lattice_law,
@@ -73,6 +84,17 @@ std::vector<std::string> law_pair_warnings(const Scene& s) {
                               "the methods there is a difference of physics",
                               b.name, b.lattice_law, b.continuum_law,
                               counterpart_of(b.lattice_law)));
+  for (const auto& b : s.bodies)
+    if (b.material.law_constant("lattice.hugoniot_stress") &&
+        !(reads_hugoniot_stress(b.lattice_law) && reads_hugoniot_stress(b.continuum_law)))
+      w.push_back(
+          fmt::format("bodies.{}: lattice.hugoniot_stress is read by the hydro, "
+                      "hydro_rate, rock and rock_rate laws only: laws '{}' / '{}' leave "
+                      "{} of it",
+                      b.name, b.lattice_law, b.continuum_law,
+                      reads_hugoniot_stress(b.lattice_law) || reads_hugoniot_stress(b.continuum_law)
+                          ? "one method"
+                          : "both methods"));
   // The pairs turn the card's raw deformations into the same strains only when the continuum
   // divides them by the lattice's mean bond length.
   const double lattice_bond = mean_bond_length(s.lattice.particle_size);

@@ -37,8 +37,9 @@ struct LinearHugoniot {
     const double b = 2.0 * sigma * s + K;
     return 2.0 * sigma / (b + std::sqrt(b * b - 4.0 * sigma * sigma * s * s));
   }
-  /// The particle velocity behind the shock of compression eta (m/s).
-  double particle_velocity_at_compression(double eta) const { return eta * C0 / (1.0 - s * eta); }
+  /// The compression a linear fit is used to: s eta < 0.9 (beyond, sigma_H runs to infinity at
+  /// s eta = 1).
+  double max_compression() const { return s > 0 ? 0.9 / s : 0.9; }
 };
 
 } // namespace sb

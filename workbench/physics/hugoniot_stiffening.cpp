@@ -31,18 +31,23 @@ HugoniotStiffening::HugoniotStiffening(const LinearHugoniot& hugoniot, BundleCon
                                        TriLinearStrains tri, double max_stress, const char* where)
     : hugoniot_(hugoniot), bundle_(bundle), tri_(tri) {
   if (!(hugoniot.rho0 > 0) || !(hugoniot.C0 > 0) || !(hugoniot.s >= 0) || !(bundle.A > 0))
-    throw InputError(fmt::format("{}: the Hugoniot stiffening needs density > 0, eos.C0 > 0, "
-                                 "eos.s >= 0 and a valid elastic set",
-                                 where));
+    throw InputError(fmt::format("{}: lattice.hugoniot_stress needs density > 0, eos.C0 > 0, "
+                                 "eos.s >= 0 and a stable elastic set (got density {} kg/m^3, "
+                                 "eos.C0 = {} m/s, eos.s = {}, spring constant A = {:.4g} GPa)",
+                                 where, hugoniot.rho0, hugoniot.C0, hugoniot.s, bundle.A * 1e-9));
   if (!(tri.c1 > 0) || !(tri.c2 > tri.c1) || tri.b1 < 0 || tri.b2 < 0)
-    throw InputError(fmt::format("{}: the Hugoniot stiffening needs 0 < uc1 < uc2 and beta_c1, "
-                                 "beta_c2 >= 0 (got beta {}, {})",
-                                 where, tri.b1, tri.b2));
+    throw InputError(fmt::format("{}: lattice.hugoniot_stress needs yield strains 0 < uc1 < uc2 "
+                                 "and lattice.beta_c1, lattice.beta_c2 >= 0 (the calibration "
+                                 "takes no softening envelope; got uc1 = {:.4g}, uc2 = {:.4g} "
+                                 "of the bond length, beta_c1 = {}, beta_c2 = {})",
+                                 where, tri.c1, tri.c2, tri.b1, tri.b2));
   end_ = hugoniot.compression_at_stress(max_stress);
-  if (!(max_stress > 0) || !(hugoniot.s * end_ < 0.9))
-    throw InputError(fmt::format("{}: lattice.hugoniot_stress = {:.4g} GPa: expected a stress "
-                                 "> 0 within the Hugoniot's range (s eta < 0.9)",
-                                 where, max_stress * 1e-9));
+  if (!(max_stress > 0) || !(end_ < hugoniot.max_compression()))
+    throw InputError(
+        fmt::format("{}: lattice.hugoniot_stress = {:.4g} GPa: expected a stress "
+                    "> 0 within the Hugoniot's range (s eta < 0.9: below {:.4g} GPa)",
+                    where, max_stress * 1e-9,
+                    hugoniot.stress_at_compression(hugoniot.max_compression()) * 1e-9));
   // eta_x: the first compression where the Hugoniot rises above the springs' own curve.
   const int scan = 4000;
   double lo = 0, hi = -1;
@@ -77,6 +82,7 @@ HugoniotStiffening::HugoniotStiffening(const LinearHugoniot& hugoniot, BundleCon
   // The uniaxial tangent modulus over the elastic one, largest at the end (sigma_H convex).
   const double elastic = springs_uniaxial_stress(1e-9 * end_) / (1e-9 * end_);
   tangent_ratio_ = std::max(1.0, hugoniot.slope_at_compression(end_) / elastic);
+  pressure_tangent_ratio_ = 1.0 + std::max(0.0, excess_slope(end_)) / elastic;
 }
 
 double HugoniotStiffening::springs_uniaxial_stress(double eta) const {
@@ -86,9 +92,12 @@ double HugoniotStiffening::springs_uniaxial_stress(double eta) const {
   const double c2_force = tri_.c1 + tri_.b1 * (tri_.c2 - tri_.c1);
   const auto p3 = [](double a, double b) { return (b * b * b - a * a * a) / 3.0; };
   const auto p5 = [](double a, double b) { return (pow5(b) - pow5(a)) / 5.0; };
-  const double avg = eta * p5(0.0, m.m1) + tri_.c1 * (1.0 - tri_.b1) * p3(m.m1, m.m2) +
-                     tri_.b1 * eta * p5(m.m1, m.m2) +
-                     (c2_force - tri_.b2 * tri_.c2) * p3(m.m2, 1.0) + tri_.b2 * eta * p5(m.m2, 1.0);
+  // A piece no spring reaches is skipped (u_c2 may be infinite: 0 x infinity would be NaN).
+  double avg = eta * p5(0.0, m.m1);
+  if (m.m1 < 1.0)
+    avg += tri_.c1 * (1.0 - tri_.b1) * p3(m.m1, m.m2) + tri_.b1 * eta * p5(m.m1, m.m2);
+  if (m.m2 < 1.0)
+    avg += (c2_force - tri_.b2 * tri_.c2) * p3(m.m2, 1.0) + tri_.b2 * eta * p5(m.m2, 1.0);
   return bundle_.A * avg + 2.0 * bundle_.B / 15.0 * eta;
 }
 

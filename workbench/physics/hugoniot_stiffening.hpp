@@ -35,6 +35,14 @@ struct TriLinearStrains {
   double c1 = 0, c2 = 0, b1 = 0, b2 = 0; // yield compressions (strain) and slopes after them
 };
 
+/// Lame constants (Pa) from Young's modulus and Poisson's ratio.
+struct LameConstants {
+  double lambda = 0, mu = 0;
+  static LameConstants from_young(double E, double nu) {
+    return {E * nu / ((1 + nu) * (1 - 2 * nu)), E / (2 * (1 + nu))};
+  }
+};
+
 /// Normal (A) and shear (B) spring constants of the isotropic spring bundle with these Lame
 /// constants (Pa): lambda = (A - B) / 15, mu = A / 15 + B / 10.
 struct BundleConstants {
@@ -43,8 +51,8 @@ struct BundleConstants {
     return {9.0 * lambda + 6.0 * mu, 6.0 * (mu - lambda)};
   }
   static BundleConstants from_young(double E, double nu) {
-    const double mu = E / (2.0 * (1.0 + nu));
-    return from_lame(2.0 * mu * nu / (1.0 - 2.0 * nu), mu);
+    const auto l = LameConstants::from_young(E, nu);
+    return from_lame(l.lambda, l.mu);
   }
 };
 
@@ -107,17 +115,23 @@ public:
   /// max(sigma_b, sigma_H) in uniaxial strain (the continuum's rock laws, continuum/law_rock.hpp).
   double pressure(double eta) const { return pressure_.value(eta); }
   double pressure_energy(double eta) const { return pressure_.integral(eta); }
-  /// Largest uniaxial tangent modulus of the stiffened springs over the elastic one, >= 1.
+  /// The lattice's stable-step factor: the uniaxial tangent modulus at end() over the elastic
+  /// one (sigma_H is convex: its largest), >= 1. A modal estimate for a random isotropic lattice,
+  /// not a bound on one spring: a spring along the compression reaches 1 + G'(end) (15.4 for
+  /// marble at 12 GPa), but a particle's bonds spread over directions (row tangents 3.2-4.0).
   double tangent_ratio() const { return tangent_ratio_; }
+  /// The continuum's: its largest tangent modulus over the elastic M, 1 + dP/deta(end) / M (an
+  /// elastic unloading of an intact point at end() stiffens by all of dP').
+  double pressure_tangent_ratio() const { return pressure_tangent_ratio_; }
   double onset() const { return force_.start; } // where G starts: the ramp's foot, 0.95 eta_x
   double crossing() const { return crossing_; } // eta_x, where sigma_H overtakes sigma_b
   double end() const { return end_; }           // compression of max_stress on the Hugoniot
 
   /// Uniaxial-strain stress of the isotropic bundle without G: sigma_b above (Pa, compression > 0).
   double springs_uniaxial_stress(double eta) const;
-  /// The same with G: max(sigma_b, sigma_H) up to end() (Pa).
+  /// What G is calibrated to carry: max(sigma_b, sigma_H) up to end() (Pa; the ramp at the
+  /// crossing aside).
   double stiffened_uniaxial_stress(double eta) const;
-  const LinearHugoniot& hugoniot() const { return hugoniot_; }
 
 private:
   double excess(double eta) const;       // X(eta) = sigma_H - sigma_b, Pa
@@ -127,7 +141,7 @@ private:
   LinearHugoniot hugoniot_;
   BundleConstants bundle_;
   TriLinearStrains tri_;
-  double crossing_ = 0, end_ = 0, tangent_ratio_ = 1;
+  double crossing_ = 0, end_ = 0, tangent_ratio_ = 1, pressure_tangent_ratio_ = 1;
   TabulatedCurve force_, pressure_;
 };
 

@@ -11,7 +11,7 @@ namespace {
 
 // Largest compression the linear Hugoniot is used to (the eos_j2 law stops there too).
 double eta_limit(const ElasticPlasticMaterial& m) {
-  return m.s > 0 ? 0.9 / m.s : 0.9;
+  return LinearHugoniot{m.rho0, m.C0, m.s}.max_compression();
 }
 
 // Bisection of a monotone increasing f on [lo, hi] for f = 0 (f(lo) <= 0 <= f(hi)).
