@@ -29,15 +29,14 @@
 // (workbench/physics/hugoniot_stiffening.hpp, the calibration the lattice's springs get from the
 // same key, on the orientation average), so the point carries max(sigma_b, sigma_H) in uniaxial
 // strain up to the 21 directions' quadrature of the springs' own curve (-1.4 % ... +0.3 % for
-// marble from 6.5 to 15 %): the card's
-// EOS (its Us-up Hugoniot) as the pressure beyond what the springs carry, with the bundle's
-// deviator (its strength) on top. Barotropic, like the lattice's stiffening (elastic, no heating):
-// its energy int dP d eta is stored; the stable step sees its tangent (tangent_ratio()). Where the
-// two differ: off the uniaxial path (hydrostatic compression reaches dP at a third of the strain
-// the lattice's springs need).
-// Dissipation is counted at each update from the closed forms at fixed strain: a damage step
-// dD releases 1/2 l dD eps_n^2, a plastic step the drop of 1/2 (1 - l)(eps_n + P*)^2, a break
-// the energy the direction held beyond its contact, times A w_k.
+// marble from 6.5 to 15 %): the card's EOS (its Us-up Hugoniot) as the pressure beyond what the
+// springs carry, with the bundle's deviator (its strength) on top. Barotropic, like the lattice's
+// stiffening (elastic, no heating): its energy int dP d eta is stored; the stable step sees its
+// tangent (tangent_ratio()). Where the two differ: off the uniaxial path (hydrostatic compression
+// reaches dP at a third of the strain the lattice's springs need). Dissipation is counted at each
+// update from the closed forms at fixed strain: a damage step dD releases 1/2 l dD eps_n^2, a
+// plastic step the drop of 1/2 (1 - l)(eps_n + P*)^2, a break the energy the direction held beyond
+// its contact, times A w_k.
 #pragma once
 
 #include "continuum/law_common.hpp"
@@ -139,18 +138,14 @@ template <bool rate_dependent> struct RockLawT : IsotropicElastic {
     return law;
   }
 
-  /// The stable step's factor: the stiffened springs' largest uniaxial tangent over the elastic.
+  /// The stable step's factor: the largest tangent with the Hugoniot's pressure over the elastic.
   double tangent_ratio() const { return stiffening ? stiffening->pressure_tangent_ratio() : 1.0; }
-
-  /// The Hugoniot's pressure beyond the springs' at this strain (Pa; 0 without the key).
-  double stiffening_pressure(const Sym2& eps) const {
-    return stiffening ? stiffening->pressure(-dealii::trace(eps)) : 0.0;
-  }
 
   Sym2 stress(const Tensor2& grad_u, const State& old, State& st, const PointStep& step) const {
     Sym2 s = bundle_stress(grad_u, old, st, step);
     if (stiffening)
-      s -= stiffening_pressure(small_strain(grad_u)) * dealii::unit_symmetric_tensor<3>();
+      s -= stiffening->pressure(-dealii::trace(small_strain(grad_u))) *
+           dealii::unit_symmetric_tensor<3>();
     return s;
   }
 

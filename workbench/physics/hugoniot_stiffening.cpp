@@ -117,8 +117,4 @@ double HugoniotStiffening::closed_form_force(double e) const {
   return (3.0 * excess(e) + 2.0 * e * excess_slope(e)) / bundle_.A;
 }
 
-double HugoniotStiffening::stiffened_uniaxial_stress(double eta) const {
-  return springs_uniaxial_stress(eta) + (eta > crossing_ ? std::max(0.0, excess(eta)) : 0.0);
-}
-
 } // namespace sb

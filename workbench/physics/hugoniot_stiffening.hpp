@@ -129,9 +129,6 @@ public:
 
   /// Uniaxial-strain stress of the isotropic bundle without G: sigma_b above (Pa, compression > 0).
   double springs_uniaxial_stress(double eta) const;
-  /// What G is calibrated to carry: max(sigma_b, sigma_H) up to end() (Pa; the ramp at the
-  /// crossing aside).
-  double stiffened_uniaxial_stress(double eta) const;
 
 private:
   double excess(double eta) const;       // X(eta) = sigma_H - sigma_b, Pa
