@@ -7,6 +7,7 @@
 #include "workbench/analysis/coupling_plan.hpp"
 #include "workbench/analysis/ensemble.hpp"
 #include "workbench/analysis/figure_error.hpp"
+#include "workbench/analysis/gauge_analysis.hpp"
 #include "workbench/analysis/history_error.hpp"
 #include "workbench/analysis/run_summary.hpp"
 #include "workbench/base/error.hpp"
@@ -40,14 +41,31 @@ Mesh method_mesh(const Scene& s, MeshKind kind, const fs::path& cache) {
                        kind == MeshKind::tetrahedral ? s.lattice.realization : 0);
 }
 
+// The exact history analysed by the same gauge analysis as every method, so that differences
+// compare like with like. A gauge at the far end of the shocked material has an exact arrival but
+// no exact stress after it (the transmitted state needs the material's release, which the match
+// does not trace): the wave speed to it comes from the exact arrivals.
+nlohmann::json exact_figures(const Scene& s, const SceneReference& ref) {
+  nlohmann::json f = gauge_figures(s, ref.record);
+  if (f["between_gauges"].empty())
+    for (std::size_t g = 1; g < ref.gauges.size(); ++g) {
+      const auto &a = ref.gauges[g - 1], &b = ref.gauges[g];
+      if (b.arrival_time > a.arrival_time)
+        f["between_gauges"].push_back(
+            {{"from", a.name},
+             {"to", b.name},
+             {"wave_speed_m_per_s", wave_speed(a.z, a.arrival_time, b.z, b.arrival_time)},
+             {"from_exact_arrivals", true}});
+    }
+  return f;
+}
+
 nlohmann::json exact_json(const Scene& s, const SceneReference& ref) {
   if (!ref.available()) return {{"kind", ref.kind}, {"unavailable", ref.why}};
   nlohmann::json j;
   j["kind"] = ref.kind;
   j["what"] = ref.why;
-  // The exact history analysed by the same gauge analysis as every method, so that differences
-  // compare like with like.
-  j["figures"] = gauge_figures(s, ref.record);
+  j["figures"] = exact_figures(s, ref);
   j["impact_time_s"] = ref.impact_time;
   j["valid_until_s"] = ref.valid_until;
   j["valid_until_reason"] = ref.valid_until_reason;
@@ -198,6 +216,12 @@ int analytic(const Options& o) {
 
 namespace {
 
+// The exact reference a method's run is measured against: its history and its figures.
+struct ExactGauges {
+  GaugeRecord record;
+  nlohmann::json figures;
+};
+
 struct MethodRun {
   GaugeRecord gauges;
   nlohmann::json summary; // the method's own keys, its gauge figures and history errors
@@ -205,7 +229,7 @@ struct MethodRun {
 
 // Runs one method of scene s into `dir` (dir/gauges.csv) and reduces its gauges to figures.
 MethodRun run_one(const Scene& s, const Options& o, const std::string& name, const fs::path& dir,
-                  const std::optional<GaugeRecord>& exact) {
+                  const std::optional<ExactGauges>& exact) {
   const bool writer = launcher_rank() == 0;
   RunContext ctx;
   ctx.out_dir = dir;
@@ -223,8 +247,8 @@ MethodRun run_one(const Scene& s, const Options& o, const std::string& name, con
   j["gauges"] = fig["gauges"];
   j["between_gauges"] = fig["between_gauges"];
   if (exact) {
-    j["history_error"] = history_errors(*exact, r.gauges);
-    j["figure_error"] = figure_errors(gauge_figures(s, *exact), fig);
+    j["history_error"] = history_errors(exact->record, r.gauges);
+    j["figure_error"] = figure_errors(exact->figures, fig);
   }
   if (writer)
     fmt::print("{}: {} steps, dt = {:.4g} ns, wall {:.2f} s -> {}\n", name, j.value("steps", 0L),
@@ -237,7 +261,7 @@ MethodRun run_one(const Scene& s, const Options& o, const std::string& name, con
 // its envelope. The summary's figures are the ensemble means; "ensemble" holds mean, sd, 95 % CI
 // and every run's value of each figure, "runs" each run's own summary.
 nlohmann::json run_realizations(const Scene& s, const Options& o,
-                                const std::optional<GaugeRecord>& exact,
+                                const std::optional<ExactGauges>& exact,
                                 std::vector<ReportSource>* records) {
   const long r0 = s.lattice.realization;
   if (r0 < 1)
@@ -324,13 +348,13 @@ nlohmann::json run_methods(const Scene& s, const Options& o, const std::vector<s
   if (writer)
     for (const auto& w : summary["warnings"])
       fmt::print(stderr, "shockbench: warning: {}\n", w.get<std::string>());
-  std::optional<GaugeRecord> exact;
+  std::optional<ExactGauges> exact;
   try {
     const SceneReference ref = scene_reference(s, kExactInterval);
     summary["exact"] = exact_json(s, ref);
     if (ref.available()) {
       write_gauges(ref.record, o.out / "exact" / "gauges.csv");
-      exact = ref.record;
+      exact = ExactGauges{ref.record, summary["exact"]["figures"]};
       if (records) records->push_back({"exact", ref.record});
     } else if (writer) {
       fmt::print(stderr, "shockbench: note: {}\n", ref.why);

@@ -82,27 +82,6 @@ nlohmann::json table_row(const SweepJob& job, const nlohmann::json& m) {
   return row;
 }
 
-std::string csv_of(const std::vector<nlohmann::json>& rows) {
-  std::vector<std::string> cols;
-  for (const auto& r : rows)
-    for (const auto& [k, v] : r.items())
-      if (std::find(cols.begin(), cols.end(), k) == cols.end()) cols.push_back(k);
-  std::string s;
-  for (size_t i = 0; i < cols.size(); ++i)
-    s += (i ? "," : "") + cols[i];
-  s += "\n";
-  for (const auto& r : rows) {
-    for (size_t i = 0; i < cols.size(); ++i) {
-      if (i) s += ",";
-      if (!r.contains(cols[i])) continue;
-      const auto& v = r[cols[i]];
-      s += v.is_string() ? v.get<std::string>() : v.dump();
-    }
-    s += "\n";
-  }
-  return s;
-}
-
 } // namespace
 
 int sweep(const Options& o, std::vector<std::string> vary, int parallel) {
@@ -142,7 +121,7 @@ int sweep(const Options& o, std::vector<std::string> vary, int parallel) {
   std::vector<nlohmann::json> rows;
   for (size_t i = 0; i < jobs.size(); ++i)
     rows.push_back(table_row(jobs[i], results[i]));
-  write_file_atomically(o.out / "sweep.csv", csv_of(rows));
+  write_file_atomically(o.out / "sweep.csv", sweep_csv(rows));
   nlohmann::json summary;
   summary["case"] = o.case_file.string();
   summary["axes"] = nlohmann::json::object();

@@ -100,28 +100,17 @@ template <bool rate_dependent> struct RockLawT : IsotropicElastic {
     const auto raw = [&](const char* key) { return m.law_constant(std::string("lattice.") + key); };
     const std::string where = std::string("body '") + body.name + "' (material '" + m.name +
                               "'): continuum law '" + name + "' ";
-    const double E = body.elastic.E, l = ctx.lattice_reference_length;
+    const double l = ctx.lattice_reference_length;
     RockLawT law;
     static_cast<IsotropicElastic&>(law) = IsotropicElastic::from(body, name);
     law.bundle = SpringBundle::from(law.lame);
-    if (const auto uc1 = raw("uc1"))
-      law.curve.eps_c1 = *uc1 / l;
-    else if (m.strength.compressive)
-      law.curve.eps_c1 = *m.strength.compressive / E;
-    else
-      throw sb::InputError(where + "needs lattice.uc1 or strength.compressive");
-    law.curve.beta_c1 = raw("beta_c1").value_or(0.0);
-    law.curve.beta_c2 = raw("beta_c2").value_or(0.0);
+    const sb::TriLinearStrains tri = sb::hydro_strains(body, l, where);
+    law.curve = {tri.c1, tri.c2, tri.b1, tri.b2};
+    // lambda_dp's range [0, 1] is the card and case schemas' (material.cpp, case_schema.cpp).
     law.lambda_dp = raw("lambda_dp").value_or(1.0);
-    if (const auto uc2 = raw("uc2")) law.curve.eps_c2 = *uc2 / l;
     const BreakStrains breaks = break_strains(body, l);
     law.eps_t = breaks.tensile;
     law.eps_s = breaks.shear;
-    if (!(law.curve.eps_c1 > 0) || !(law.curve.eps_c2 > law.curve.eps_c1))
-      throw sb::InputError(where + "needs 0 < uc1 < uc2 (lattice.uc1, lattice.uc2)");
-    // lambda_dp's range [0, 1] is the card and case schemas' (material.cpp, case_schema.cpp).
-    if (law.curve.beta_c1 > 1 || law.curve.beta_c2 > 1)
-      throw sb::InputError(where + "needs beta <= 1");
     if (rate_dependent) {
       const auto v_ref = raw("v_ref"), alpha = raw("alpha");
       if (!v_ref || !alpha || !(*v_ref > 0) || !(*alpha > 0))
@@ -129,12 +118,8 @@ template <bool rate_dependent> struct RockLawT : IsotropicElastic {
       law.alpha = *alpha;
       law.rate_ref = *v_ref / l;
     }
-    if (const auto top = raw("hugoniot_stress")) {
-      const auto& c = law.curve;
-      law.stiffening =
-          sb::hugoniot_stiffening(body, *top, {c.eps_c1, c.eps_c2, c.beta_c1, c.beta_c2},
-                                  where.substr(0, where.size() - 1));
-    }
+    if (const auto top = raw("hugoniot_stress"))
+      law.stiffening = sb::hugoniot_stiffening(body, *top, tri, where.substr(0, where.size() - 1));
     return law;
   }
 

@@ -174,3 +174,63 @@ TEST(MaterialCommand, HugoniotStiffeningMakesBothMethodsFollowTheCardsHugoniot) 
   EXPECT_LT(read_json(out / "material.json")["curves"][0]["peak_path_stress_pa"].get<double>(),
             0.5 * sH);
 }
+
+namespace {
+// The headline with an elastic copper flyer and both marble layers following the card's
+// Hugoniot (lattice.hugoniot_stress): the laws both methods carry have a closed-form shock match.
+std::string hugoniot_scene(double v) {
+  return headline + " --set bodies.flyer.law='\"elastic\"' --set " +
+         "bodies.marble1.lattice.hugoniot_stress='\"12 GPa\"' --set " +
+         "bodies.marble2.lattice.hugoniot_stress='\"12 GPa\"' --set " + "impact.velocity='\"" +
+         std::to_string(int(v)) + " m/s\"'";
+}
+} // namespace
+
+TEST(ExactReference, RockFollowingTheHugoniotIsComparedWithTheShockMatch) {
+  const fs::path out = fresh_dir("hugoniot");
+  const double v = 1000;
+  const Result r = shockbench("analytic " + hugoniot_scene(v) + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto e = read_json(out / "summary.json")["exact"];
+  ASSERT_EQ(e["kind"], "hugoniot_shock") << r.out;
+  // Hand computation: the elastic flyer's stress Z (v - u), Z = rho c_L (copper card: 8930
+  // kg/m^3, E 130.8 GPa, nu 0.31), against the marble card's rho0 (C0 + s u) u (2680 kg/m^3,
+  // 2.62 km/s, 3.319): a quadratic in u. 10.2 GPa lies above the springs' own curve (the
+  // crossing is 2.2 GPa) and the shock (5.1 km/s) outruns marble's elastic wave (4.07 km/s), so
+  // one shock from rest is the exact state. The match bisects to 1e-15: 1e-9 is round-off.
+  const double E = 130.8e9, nu = 0.31, rf = 8930.0;
+  const double Z = rf * std::sqrt(E * (1 - nu) / ((1 + nu) * (1 - 2 * nu)) / rf);
+  const double rho0 = 2680.0, C0 = 2620.0, s = 3.319;
+  const double b = rho0 * C0 + Z;
+  const double u = (-b + std::sqrt(b * b + 4 * rho0 * s * Z * v)) / (2 * rho0 * s);
+  const double sigma = rho0 * (C0 + s * u) * u;
+  EXPECT_NEAR(sigma, 10.2e9, 0.01e9);
+  EXPECT_NEAR(e["gauges"]["gauge1"]["plateau_Pa"].get<double>() / sigma, 1.0, 1e-9);
+  EXPECT_NEAR(e["figures"]["gauges"]["gauge1"]["plateau_window_Pa"].get<double>() / sigma, 1.0,
+              1e-9);
+  // Gauge 2 sits at the marble - PMMA interface: its arrival is exact, its stress (the
+  // transmitted one) is not traced, so the wave speed comes from the arrivals: U = C0 + s u.
+  EXPECT_NEAR(e["figures"]["between_gauges"][0]["wave_speed_m_per_s"].get<double>() / (C0 + s * u),
+              1.0, 1e-9);
+
+  // Below 437 m/s of particle velocity the shock is slower than marble's elastic wave (the
+  // springs' yield runs ahead as a ramp); above 12 GPa the springs no longer follow the card.
+  const Result slow = shockbench("analytic " + hugoniot_scene(550) + " --out " + out.string());
+  ASSERT_EQ(slow.code, 0) << slow.out;
+  EXPECT_NE(slow.out.find("no exact reference for this scene: the shock the card's Hugoniot gives "
+                          "marble1 (4.708 GPa) runs at 4057.1 m/s, below its elastic wave speed "
+                          "4072.3 m/s"),
+            std::string::npos)
+      << slow.out;
+  const Result fast = shockbench("analytic " + hugoniot_scene(1500) + " --out " + out.string());
+  EXPECT_NE(fast.out.find("lies above lattice.hugoniot_stress = 12 GPa"), std::string::npos)
+      << fast.out;
+  // The rate form lifts the springs' curve with the rate: no closed form.
+  const Result rate =
+      shockbench("analytic " + hugoniot_scene(v) +
+                 " --set bodies.marble1.law='\"hydro_rate\"' --out " + out.string());
+  EXPECT_NE(rate.out.find("no exact reference for this scene: marble1 (rock_rate) carry rock "
+                          "damage or rate laws"),
+            std::string::npos)
+      << rate.out;
+}

@@ -102,3 +102,14 @@ TEST(SweepStudies, ResolutionStudyReadsThePlateauAndArrivalErrors) {
   EXPECT_NEAR(g["points"][1]["wave_speed_error"].get<double>(), 2e-4, 1e-15);
   EXPECT_FALSE(g.contains("observed_order")) << "no history errors in these rows";
 }
+
+TEST(SweepCsv, QuotesTextThatHoldsCommasAndQuotes) {
+  // The wave classifier's reasons hold commas; unquoted they shifted every later column.
+  const std::vector<nlohmann::json> rows{
+      {{"run", "a"}, {"why", "a precursor, then the main wave"}, {"Us", 4316.5}},
+      {{"run", "b"}, {"why", "said \"steady\""}}};
+  // (Columns in the rows' key order: nlohmann::json objects keep keys sorted.)
+  EXPECT_EQ(sweep_csv(rows), "Us,run,why\n"
+                             "4316.5,a,\"a precursor, then the main wave\"\n"
+                             ",b,\"said \"\"steady\"\"\"\n");
+}

@@ -4,6 +4,7 @@
 #include "workbench/input/parameters.hpp"
 #include "workbench/input/scene.hpp"
 
+#include <limits>
 #include <string>
 
 namespace sb {
@@ -51,6 +52,25 @@ void declare_rate_keys(Schema& s) {
   positive(
       s.declare("lattice.v_ref", T::number, dim::velocity, "reference deformation rate (Eq. 21)"));
   s.declare("lattice.alpha", T::number, dim::none, "rate coefficient (Eq. 21-22)").min = 0;
+}
+
+TriLinearStrains hydro_strains(const Body& body, double l, const std::string& where) {
+  const MaterialCard& m = body.material;
+  TriLinearStrains tri;
+  if (const auto uc1 = m.law_constant("lattice.uc1"))
+    tri.c1 = *uc1 / l;
+  else if (m.strength.compressive)
+    tri.c1 = *m.strength.compressive / body.elastic.E;
+  else
+    throw InputError(where + "needs lattice.uc1 or strength.compressive");
+  const auto uc2 = m.law_constant("lattice.uc2");
+  tri.c2 = uc2 ? *uc2 / l : std::numeric_limits<double>::infinity();
+  tri.b1 = m.law_constant("lattice.beta_c1").value_or(0.0);
+  tri.b2 = m.law_constant("lattice.beta_c2").value_or(0.0);
+  if (!(tri.c1 > 0) || !(tri.c2 > tri.c1))
+    throw InputError(where + "needs 0 < uc1 < uc2 (lattice.uc1, lattice.uc2)");
+  if (tri.b1 > 1 || tri.b2 > 1) throw InputError(where + "needs beta <= 1");
+  return tri;
 }
 
 std::shared_ptr<const HugoniotStiffening> hugoniot_stiffening(const Body& body, double max_stress,

@@ -23,6 +23,12 @@ void declare_hydro_keys(Schema& card);
 /// lattice.v_ref, lattice.alpha: the strain-rate dependence of the yield deformations (Eq. 20-22).
 void declare_rate_keys(Schema& card);
 
+/// The tri-linear envelope of a body's hydro springs in strain units over the bond length l, as the
+/// continuum's rock laws read it: lattice.uc1 / l (or strength.compressive / E), lattice.uc2 / l
+/// (infinite without it), beta_c1 and beta_c2 (0 without them). Throws InputError, `where` (the
+/// body and its law) first, when uc1 is missing or 0 < uc1 < uc2 or beta <= 1 fails.
+TriLinearStrains hydro_strains(const Body& body, double l, const std::string& where);
+
 /// The Hugoniot stiffening of a body's hydro springs (lattice.hugoniot_stress = max_stress) from
 /// its card's [eos], density and elastic set, on the envelope `tri` (strain units). Throws
 /// InputError naming `where` (the body and its law) when the card has no [eos] or the Hugoniot

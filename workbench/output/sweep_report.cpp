@@ -16,6 +16,16 @@
 namespace sb {
 namespace {
 
+// RFC 4180: a text field with a comma, a quote or a line break is quoted, its quotes doubled (the
+// wave classifier's reasons hold commas).
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text)
+    quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
 // The seed paper's estimate of the particle velocity behind the shock from the impact velocity
 // (Zhang et al. 2017, used for Fig. 11).
 constexpr double kParticleVelocityRatio = 0.67;
@@ -401,6 +411,27 @@ void write_sweep_report(const std::filesystem::path& dir, const nlohmann::json& 
   }
   body += histories_section(dir, summary);
   write_file_atomically(dir / "report.html", html_page("shockbench sweep", body));
+}
+
+std::string sweep_csv(const std::vector<nlohmann::json>& rows) {
+  std::vector<std::string> cols;
+  for (const auto& r : rows)
+    for (const auto& [k, v] : r.items())
+      if (std::find(cols.begin(), cols.end(), k) == cols.end()) cols.push_back(k);
+  std::string s;
+  for (size_t i = 0; i < cols.size(); ++i)
+    s += (i ? "," : "") + cols[i];
+  s += "\n";
+  for (const auto& r : rows) {
+    for (size_t i = 0; i < cols.size(); ++i) {
+      if (i) s += ",";
+      if (!r.contains(cols[i])) continue;
+      const auto& v = r[cols[i]];
+      s += v.is_string() ? csv_field(v.get<std::string>()) : v.dump();
+    }
+    s += "\n";
+  }
+  return s;
 }
 
 } // namespace sb

@@ -15,6 +15,10 @@ nlohmann::json
 sweep_studies(const std::vector<nlohmann::json>& rows,
               const std::vector<std::pair<std::string, std::vector<std::string>>>& axes);
 
+/// sweep.csv: one row per run, the union of the rows' keys as columns (in the rows' key order),
+/// text quoted where it holds a comma, a quote or a line break (RFC 4180).
+std::string sweep_csv(const std::vector<nlohmann::json>& rows);
+
 /// The printed table of a sweep summary.
 std::string sweep_table(const nlohmann::json& summary);
 

@@ -3,6 +3,7 @@
 #include "workbench/base/error.hpp"
 #include "workbench/physics/hugoniot.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -65,6 +66,7 @@ double ElasticPlasticMaterial::hugoniot_pressure(double eta) const {
 }
 
 double ElasticPlasticMaterial::stress(double eta) const {
+  if (springs) return std::max(springs->springs_uniaxial_stress(eta), hugoniot_pressure(eta));
   const double ey = eta_yield();
   const double dev = ey > 0 && eta > ey ? 2.0 / 3.0 * yield : 4.0 / 3.0 * shear_modulus * eta;
   return hugoniot_pressure(eta) + dev;
@@ -72,6 +74,7 @@ double ElasticPlasticMaterial::stress(double eta) const {
 
 double ElasticPlasticMaterial::release_speed(double eta) const {
   const double dP = LinearHugoniot{rho0, C0, s}.slope_at_compression(eta);
+  if (springs) return std::sqrt((dP + springs_modulus) / rho0);
   return std::sqrt((dP + 4.0 / 3.0 * shear_modulus) / rho0);
 }
 

@@ -18,23 +18,36 @@
 //     u = u_Y + (eta - eta_Y) U_p;
 //   - where U_p >= U_e the plastic shock overtakes its precursor: one shock from rest.
 // A body without [eos] is acoustic (C0 = c_L, s = 0, no yield): the match is then the elastic
-// one. The flyer's curve is the same with the particle velocity counted from the flyer's, and
-// the contact state is where the two curves cross (bisection on the particle velocity).
+// one. A rock law that follows the card's Hugoniot (lattice.hugoniot_stress, `springs` set) loads
+// along sigma(eta) = max(sigma_b(eta), P_H(eta)), sigma_b its springs' own uniaxial curve
+// (workbench/physics/hugoniot_stiffening.hpp), with no yield offset: its Hugoniot is the card's
+// stress Hugoniot, and one shock from rest reaches it where U >= c_L (elastic_plastic_reference
+// checks that; slower, the springs' yield spreads a precursor ramp ahead, not traced here). The
+// flyer's curve is the same with the particle velocity counted from the flyer's, and the contact
+// state is where the two curves cross (bisection on the particle velocity).
 #pragma once
 
+#include "workbench/physics/hugoniot_stiffening.hpp"
+
+#include <memory>
 #include <string>
 
 namespace sb {
 
 struct ElasticPlasticMaterial {
   double rho0 = 0, C0 = 0, s = 0;
-  double shear_modulus = 0;        // G, Pa (0: no deviatoric stiffness)
-  double yield = 0;                // Y, Pa (0 with G = 0: a fluid or an acoustic body)
+  double shear_modulus = 0; // G, Pa (0: no deviatoric stiffness)
+  double yield = 0;         // Y, Pa (0 with G = 0: a fluid or an acoustic body)
+  /// A rock following the Hugoniot (header comment): its springs' curve, and their uniaxial
+  /// modulus M (Pa, the release bound); null for an eos_j2 or acoustic body.
+  std::shared_ptr<const HugoniotStiffening> springs;
+  double springs_modulus = 0;
   double eta_yield() const;        // Y / (2 G); 0 without strength
   double stress(double eta) const; // sigma(eta), Pa
   double hugoniot_pressure(double eta) const;
   /// Lagrangian speed of a small release from the state at eta (unloading is elastic):
-  /// sqrt((P_H'(eta) + 4/3 G) / rho0), m/s.
+  /// sqrt((P_H'(eta) + 4/3 G) / rho0), m/s; for a rock sqrt((P_H'(eta) + M) / rho0), a bound
+  /// (its damaged springs unload softer than M, the Hugoniot's excess along its own slope).
   double release_speed(double eta) const;
 };
 

@@ -1,26 +1,74 @@
 #include "workbench/reference/scene_reference.hpp"
 
 #include "workbench/base/error.hpp"
+#include "workbench/input/dlsm_card_keys.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
+#include <tuple>
 
 namespace sb {
 namespace {
 
-ElasticPlasticMaterial elastic_plastic_material(const Body& b) {
-  if (b.continuum_law == "eos_j2")
-    return {b.material.density, b.material.eos->C0, b.material.eos->s,
-            b.elastic.E / (2.0 * (1.0 + b.elastic.nu)), b.material.strength.yield.value_or(0.0)};
-  return {b.material.density, longitudinal_wave_speed(b.elastic, b.material.density), 0.0, 0.0,
-          0.0};
+// A rock law (not the rate form, which lifts the springs' curve with the rate) that follows the
+// card's Hugoniot: its uniaxial loading curve is closed form.
+bool follows_hugoniot(const Body& b) {
+  return b.continuum_law == "rock" && b.material.law_constant("lattice.hugoniot_stress");
+}
+
+ElasticPlasticMaterial elastic_plastic_material(const Body& b, const Scene& scene) {
+  const double c_L = longitudinal_wave_speed(b.elastic, b.material.density);
+  ElasticPlasticMaterial m;
+  m.rho0 = b.material.density;
+  if (b.continuum_law == "eos_j2") {
+    m.C0 = b.material.eos->C0;
+    m.s = b.material.eos->s;
+    m.shear_modulus = b.elastic.E / (2.0 * (1.0 + b.elastic.nu));
+    m.yield = b.material.strength.yield.value_or(0.0);
+  } else if (follows_hugoniot(b)) {
+    // The springs over the continuum's bond length, as its rock law has them (both methods
+    // carry the card's Hugoniot above the crossing, which is all a single shock reaches).
+    const std::string where = "bodies." + b.name + ": exact reference";
+    m.C0 = b.material.eos->C0;
+    m.s = b.material.eos->s;
+    m.springs =
+        hugoniot_stiffening(b, *b.material.law_constant("lattice.hugoniot_stress"),
+                            hydro_strains(b, scene.continuum.bond_length, where + " "), where);
+    m.springs_modulus = b.material.density * c_L * c_L;
+  } else {
+    m.C0 = c_L; // acoustic
+  }
+  return m;
 }
 
 bool same_material(const Body& a, const Body& b) {
   return a.material.name == b.material.name && a.elastic_set == b.elastic_set &&
-         a.elastic.nu == b.elastic.nu && a.continuum_law == b.continuum_law;
+         a.elastic.nu == b.elastic.nu && a.continuum_law == b.continuum_law &&
+         a.material.law_constant("lattice.hugoniot_stress") ==
+             b.material.law_constant("lattice.hugoniot_stress");
+}
+
+// Why a rock's match is not exact, or empty: one shock from rest needs U >= c_L (slower, the
+// springs' yield runs ahead as a precursor ramp), and a state the springs follow the Hugoniot to.
+std::string rock_match_limit(const Body& b, const ElasticPlasticMaterial& m,
+                             const TwoWaveState& st) {
+  const double c_L = std::sqrt(m.springs_modulus / m.rho0);
+  const double top = *b.material.law_constant("lattice.hugoniot_stress");
+  if (st.shock_speed < c_L)
+    return fmt::format("no exact reference for this scene: the shock the card's Hugoniot gives {} "
+                       "({:.4g} GPa) runs at {:.1f} m/s, below its elastic wave speed {:.1f} m/s, "
+                       "so the springs' yield runs ahead of it as a precursor ramp, which the "
+                       "shock match does not trace; the methods are compared with each other only",
+                       b.name, st.stress * 1e-9, st.shock_speed, c_L);
+  if (st.stress > top)
+    return fmt::format("no exact reference for this scene: the shock state in {} ({:.4g} GPa) "
+                       "lies above lattice.hugoniot_stress = {:.4g} GPa, beyond which its springs "
+                       "no longer follow the card's Hugoniot; the methods are compared with each "
+                       "other only",
+                       b.name, st.stress * 1e-9, top * 1e-9);
+  return {};
 }
 
 // The elastic-plastic shock match flyer -> first target material, at the gauges in that material
@@ -42,17 +90,32 @@ void elastic_plastic_reference(const Scene& scene, const std::vector<const Body*
                       g.name, g.plane.center[2] * 1e3, stack[0]->material.name, run_end * 1e3);
       return;
     }
-  const ElasticPlasticMaterial mf = elastic_plastic_material(flyer);
-  const ElasticPlasticMaterial mt = elastic_plastic_material(*stack[0]);
+  const ElasticPlasticMaterial mf = elastic_plastic_material(flyer, scene);
+  const ElasticPlasticMaterial mt = elastic_plastic_material(*stack[0], scene);
   const ElasticPlasticImpact ep = elastic_plastic_impact(mf, mt, scene.impact_velocity);
-  ref.kind = "elastic_plastic_shock";
+  for (const auto& [body, m, st] :
+       {std::tuple{&flyer, &mf, &ep.flyer}, std::tuple{stack[0], &mt, &ep.target}})
+    if (m->springs)
+      if (std::string why = rock_match_limit(*body, *m, *st); !why.empty()) {
+        ref.kind = "none";
+        ref.why = why;
+        return;
+      }
+  ref.kind = mt.springs ? "hugoniot_shock" : "elastic_plastic_shock";
   ref.why =
-      fmt::format("elastic-plastic shock impedance match {} -> {}: {:.4g} GPa at u = {:.1f} "
-                  "m/s{}",
-                  flyer.name, stack[0]->name, ep.target.stress * 1e-9, ep.contact_velocity,
-                  ep.target.two_waves ? fmt::format(" behind an elastic precursor of {:.4g} GPa",
-                                                    ep.target.precursor_stress * 1e-9)
-                                      : "");
+      mt.springs
+          ? fmt::format("shock impedance match {} -> {} on the card's Hugoniot (its rock follows "
+                        "it, lattice.hugoniot_stress): {:.4g} GPa at u = {:.1f} m/s, one shock at "
+                        "{:.1f} m/s",
+                        flyer.name, stack[0]->name, ep.target.stress * 1e-9, ep.contact_velocity,
+                        ep.target.shock_speed)
+          : fmt::format("elastic-plastic shock impedance match {} -> {}: {:.4g} GPa at u = "
+                        "{:.1f} m/s{}",
+                        flyer.name, stack[0]->name, ep.target.stress * 1e-9, ep.contact_velocity,
+                        ep.target.two_waves
+                            ? fmt::format(" behind an elastic precursor of {:.4g} GPa",
+                                          ep.target.precursor_stress * 1e-9)
+                            : "");
   ref.elastic_plastic = ep;
 
   // The earliest a release can reach a gauge at depth z: from the flyer's free back (its
@@ -207,8 +270,10 @@ SceneReference scene_reference(const Scene& scene, double dt_out) {
   for (const auto& b : scene.bodies) {
     const std::string item =
         fmt::format("{}{} ({})", damaging.empty() ? "" : ", ", b.name, b.continuum_law);
-    if (b.continuum_law == "rock" || b.continuum_law == "rock_rate") damaging += item;
-    if (b.continuum_law == "eos_j2") plastic += (plastic.empty() ? "" : ", ") + b.name;
+    const bool rock = b.continuum_law == "rock" || b.continuum_law == "rock_rate";
+    if (rock && !follows_hugoniot(b)) damaging += item;
+    if (b.continuum_law == "eos_j2" || follows_hugoniot(b))
+      plastic += (plastic.empty() ? "" : ", ") + b.name;
   }
   if (!damaging.empty()) {
     ref.kind = "none";

@@ -8,7 +8,10 @@
 //     (workbench/reference/elastic_plastic_match.hpp) at the gauges in the first target material,
 //     with the elastic precursor, the plastic shock and the plateau until the first release can
 //     arrive;
-//   - rock damage or rate laws (rock, rock_rate): none; kind = "none" and `why` says so.
+//   - a `rock` body that follows the card's Hugoniot (lattice.hugoniot_stress) takes the same
+//     match on that Hugoniot (kind "hugoniot_shock") where one shock from rest reaches the state
+//     (U >= c_L) and the state lies below the key's stress; otherwise none, saying which;
+//   - other rock damage or rate laws (rock, rock_rate): none; kind = "none" and `why` says so.
 // The layers (and the acoustic shock match) are filled in every case: the stability map's speed
 // bound and `check` use them.
 #pragma once
@@ -38,7 +41,7 @@ struct GaugeExpectation {
 };
 
 struct SceneReference {
-  std::string kind; // "layered_elastic" | "elastic_plastic_shock" | "none"
+  std::string kind; // "layered_elastic" | "elastic_plastic_shock" | "hugoniot_shock" | "none"
   std::string why;  // what the reference is, or why there is none
   bool available() const { return kind != "none"; }
   std::optional<ElasticPlasticImpact> elastic_plastic;
