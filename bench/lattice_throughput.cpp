@@ -5,7 +5,8 @@
 //    against a full elastic step (integration, rollers, stability checks): "physics a scene does
 //    not use costs nothing" (issue 3: within 1.1x);
 //  - shear forms: none (normal springs only) / paper / conservative;
-//  - laws: elastic / brittle / hydro / hydro_rate (the same lattice, laws that never break).
+//  - laws: elastic / brittle / hydro / hydro_rate (the same lattice, laws that never break);
+//  - hydro with bond dashpots (lattice.bond_viscosity = 0.1) against hydro without.
 //
 // The machine may be shared: every figure is the best of `repeats` runs, the variants taking
 // turns in each round.
@@ -36,8 +37,8 @@ struct Timer {
   double cpu() const { return double(std::clock() - c0) / CLOCKS_PER_SEC; }
 };
 
-double run_solver(const Lattice& L, ShearForm form, const std::string& law, int steps,
-                  int threads) {
+double run_solver(const Lattice& L, ShearForm form, const std::string& law, int steps, int threads,
+                  double bond_viscosity = 0) {
   LawParameters p;
   // Strengths far beyond what the random velocities reach, yield well inside: the laws take
   // their full code path (history, rate average) without breaking anything.
@@ -50,6 +51,7 @@ double run_solver(const Lattice& L, ShearForm form, const std::string& law, int 
   SolverSettings s;
   s.shear_form = form;
   s.threads = threads;
+  s.bond_viscosity = bond_viscosity;
   Lattice copy = L;
   auto groups = make_bond_groups(copy, {law}, {p});
   Solver solver(std::move(copy), std::move(groups), {}, s);
@@ -112,7 +114,10 @@ int main(int argc, char** argv) {
       {"step, elastic, normal springs only", step(ShearForm::none, "elastic")},
       {"step, brittle, conservative", step(ShearForm::conservative, "brittle")},
       {"step, hydro, conservative", step(ShearForm::conservative, "hydro")},
-      {"step, hydro_rate, conservative", step(ShearForm::conservative, "hydro_rate")}};
+      {"step, hydro_rate, conservative", step(ShearForm::conservative, "hydro_rate")},
+      // Per bond update; the dashpots also shorten the step by sqrt(1 + zeta^2) - zeta.
+      {"step, hydro, conservative, dashpots 0.1",
+       [&] { return run_solver(L, ShearForm::conservative, "hydro", steps, threads, 0.1); }}};
   // Interleaved rounds: a slow spell of the shared machine hits every variant alike.
   for (int r = 0; r < repeats; ++r)
     for (Variant& v : variants)

@@ -1,7 +1,7 @@
 // The bonds of one body, updated by that body's law. The time loop holds a list of groups and
 // calls compute() on each (one virtual call per group per step); inside, LawBondGroup<Law> is a
 // plain loop over the group's bonds with the law inlined, so an elastic body pays nothing for
-// damage or rate state, and the loop names no concrete law.
+// damage or rate state, and the loop names no concrete law (nor the dashpots a scene may add).
 #pragma once
 
 #include "lattice/bond_kinematics.hpp"
@@ -38,6 +38,15 @@ struct BondSweepInput {
   const double* strain = nullptr; // local strains, 6 per particle; null: no shear springs
   double time = 0, dt = 0;
   int threads = 1;
+  /// Bond dashpots (lattice.bond_viscosity): c per bond, N s/m, on the relative normal velocity
+  /// w = (v_j - v_i) . n of the velocities v (3 per particle, the half step before u); null: none.
+  /// Beside the law's spring, not part of it: f_n += c w. The previous update's force c w_prev did
+  /// the leapfrog's work c w_prev (w_prev + w) / 2 dt on the step since (its force times the
+  /// central displacement, (u_{n+1} - u_{n-1}) / 2): that is the dissipation counted (c w^2 dt
+  /// would overcount the fastest modes by up to (1 - cos omega dt) / 2); w replaces w_prev.
+  const double* dashpot = nullptr;
+  const double* v = nullptr;
+  double* dashpot_rate = nullptr; // w of the previous update, per bond (in and out)
 };
 
 class BondGroup {
@@ -134,10 +143,11 @@ public:
   }
 
   void compute(const BondSweepInput& in, BondForces& out) override {
-    if (in.strain)
-      sweep<true>(in, out);
+    // Shear form "none": normal springs only; the dashpots only where the scene asks for them.
+    if (in.dashpot)
+      in.strain ? sweep<true, true>(in, out) : sweep<false, true>(in, out);
     else
-      sweep<false>(in, out); // shear form "none": normal springs only
+      in.strain ? sweep<true, false>(in, out) : sweep<false, false>(in, out);
   }
 
   double stored_energy(const BondSweepInput& in) const override {
@@ -180,7 +190,8 @@ public:
   }
 
 private:
-  template <bool WithShear> void sweep(const BondSweepInput& in, BondForces& out) {
+  template <bool WithShear, bool WithDashpot>
+  void sweep(const BondSweepInput& in, BondForces& out) {
     constexpr bool guard = GuardsNegativeShear<Law>::value;
     const long b0 = static_cast<long>(begin_), b1 = static_cast<long>(end_);
     double* f = out.packed.data();
@@ -212,6 +223,14 @@ private:
         }
         const SpringResponse r = Law::respond(params_, st, d);
         f[4 * b] = r.fn;
+        if constexpr (WithDashpot) {
+          const double w =
+              normal_deformation(in.v, in.bonds->i[b], in.bonds->j[b], in.bonds->normal(b));
+          const double w_prev = in.dashpot_rate[b];
+          f[4 * b] += in.dashpot[b] * w;
+          dissipated += in.dashpot[b] * w_prev * 0.5 * (w_prev + w) * in.dt;
+          in.dashpot_rate[b] = w;
+        }
         if constexpr (WithShear) {
           const double k = r.shear_factor * ks[b];
           f[4 * b + 1] = k * s[0];

@@ -45,11 +45,14 @@ void LatticeModel::setup() {
   setup_seconds_ = seconds_since(t0);
   if (progress_)
     fmt::print(stderr,
-               "lattice: {} particles, {} bonds, d = {:.4g} mm; dt = {:.4g} ns = {} x the "
-               "Gershgorin bound {:.4g} ns; shear '{}', alpha '{}'\n",
+               "lattice: {} particles, {} bonds, d = {:.4g} mm; dt = {:.4g} ns = {:.4g} x the "
+               "Gershgorin bound {:.4g} ns{}; shear '{}', alpha '{}'\n",
                solver_->lattice().particle_count(), solver_->lattice().bond_count(),
                solver_->lattice().mean_bond_length() * 1e3, solver_->dt() * 1e9,
-               scene_.lattice.dt_safety, solver_->bound().dt_critical * 1e9,
+               solver_->dt() / solver_->bound().dt_critical, solver_->bound().dt_critical * 1e9,
+               scene_.lattice.bond_viscosity > 0
+                   ? fmt::format(" (bond dashpots at zeta = {})", scene_.lattice.bond_viscosity)
+                   : "",
                enum_name(scene_.lattice.shear_form), enum_name(scene_.lattice.alpha_mode));
 }
 

@@ -21,6 +21,7 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
   m.gauge_kind = ls.gauge_kind;
   m.settings.dt_safety = ls.dt_safety;
   m.settings.damping = ls.damping;
+  m.settings.bond_viscosity = ls.bond_viscosity;
   m.settings.contact_stiffness_factor = ls.contact_stiffness_factor;
   m.settings.threads = std::max(1, threads);
 

@@ -22,8 +22,20 @@ Solver::Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
   f_.assign(3 * n, 0.0);
   for (const auto& g : groups_)
     group_ptrs_.push_back(g.get());
-  fused_ = settings_.shear_form == ShearForm::none &&
+  fused_ = settings_.shear_form == ShearForm::none && settings_.bond_viscosity == 0 &&
            std::all_of(groups_.begin(), groups_.end(), [](const auto& g) { return g->linear(); });
+  if (settings_.bond_viscosity > 0) {
+    // Each bond's dashpot at the damping ratio zeta of its two-particle mode: c = 2 zeta
+    // sqrt(k_n mu), mu the reduced mass.
+    const Bonds& B = lattice_.bonds;
+    const auto& m = lattice_.particles.mass;
+    dashpot_.resize(lattice_.bond_count());
+    dashpot_rate_.assign(lattice_.bond_count(), 0.0);
+    for (std::size_t b = 0; b < dashpot_.size(); ++b) {
+      const double mi = m[B.i[b]], mj = m[B.j[b]];
+      dashpot_[b] = 2.0 * settings_.bond_viscosity * std::sqrt(B.kn[b] * mi * mj / (mi + mj));
+    }
+  }
   // Largest tangent stiffness of each body's normal springs relative to k_n.
   std::vector<double> tangent(lattice_.body_names.size(), 1.0);
   for (const auto& g : groups_) {
@@ -44,7 +56,7 @@ Solver::Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
     lattice_.adjacency = Adjacency{}; // nothing after this point walks the CSR rows
   }
   bound_ = time_step_bound(bonded_bound_, {}, lattice_.particles.mass);
-  dt_ = dt_prev_ = dt_initial_ = settings_.dt_safety * bound_.dt_critical;
+  dt_ = dt_prev_ = dt_initial_ = step_factor() * bound_.dt_critical;
   if (!(dt_ > 0))
     throw InputError(fmt::format("lattice: no positive time step (dt_safety = {}, bound {} s)",
                                  settings_.dt_safety, bound_.dt_critical));
@@ -54,12 +66,19 @@ double Solver::dt_in_flush_contact() const {
   if (!(settings_.contact && contact_.enabled())) return dt_;
   const TimeStepBound b =
       time_step_bound(bonded_bound_, contact_.flush_bound(), lattice_.particles.mass);
-  return std::min(dt_, settings_.dt_safety * b.dt_critical);
+  return std::min(dt_, step_factor() * b.dt_critical);
+}
+
+double Solver::step_factor() const {
+  // Central differences with a damping force on the half-step velocity are stable to
+  // omega dt = 2 (sqrt(1 + zeta^2) - zeta): the dashpots shorten the undamped limit by that factor.
+  const double z = settings_.bond_viscosity;
+  return settings_.dt_safety * (std::sqrt(1.0 + z * z) - z);
 }
 
 void Solver::update_time_step() {
   bound_ = time_step_bound(bonded_bound_, contact_.stiffness_bound(), lattice_.particles.mass);
-  dt_ = std::min(dt_, settings_.dt_safety * bound_.dt_critical);
+  dt_ = std::min(dt_, step_factor() * bound_.dt_critical);
 }
 
 void Solver::set_velocity_hook(VelocityHook hook) {
@@ -84,6 +103,11 @@ BondSweepInput Solver::sweep_input() const {
   in.time = time_;
   in.dt = dt_prev_;
   in.threads = settings_.threads;
+  if (!dashpot_.empty()) {
+    in.dashpot = dashpot_.data();
+    in.v = v_.data();
+    in.dashpot_rate = dashpot_rate_.data();
+  }
   return in;
 }
 
@@ -117,6 +141,8 @@ void Solver::start(const std::vector<double>& velocity) {
     throw InputError(fmt::format("lattice: initial velocity has {} values for {} particles",
                                  velocity.size(), lattice_.particle_count()));
   std::fill(u_.begin(), u_.end(), 0.0);
+  std::fill(v_.begin(), v_.end(), 0.0); // (the dashpots of the first forces see the rest state)
+  std::fill(dashpot_rate_.begin(), dashpot_rate_.end(), 0.0);
   time_ = 0;
   step_ = 0;
   synced_step_ = 0;       // u_, v_, f_ are the current state from here on
@@ -210,15 +236,17 @@ void Solver::drift(double dt) {
 
 std::size_t Solver::state_bytes() const {
   std::size_t b = 0;
-  const std::array<const std::vector<double>*, 9> all{&inv_mass_,
-                                                      &u_,
-                                                      &v_,
-                                                      &f_,
-                                                      &work_.strain,
-                                                      &work_.hstress,
-                                                      &bonded_bound_,
-                                                      &thread_forces_,
-                                                      &work_.forces.packed};
+  const std::array<const std::vector<double>*, 11> all{&dashpot_,
+                                                       &dashpot_rate_,
+                                                       &inv_mass_,
+                                                       &u_,
+                                                       &v_,
+                                                       &f_,
+                                                       &work_.strain,
+                                                       &work_.hstress,
+                                                       &bonded_bound_,
+                                                       &thread_forces_,
+                                                       &work_.forces.packed};
   for (const auto* v : all)
     b += v->capacity() * sizeof(double);
   return b + (network_ ? network_->bytes() : 0);

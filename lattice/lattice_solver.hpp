@@ -5,6 +5,7 @@
 //            form [(1 - c dt/2) v + dt a] / (1 + c dt/2)),  u_{n+1} = u_n + dt v_{n+1/2},
 //            then the forces at u_{n+1}: local strains -> bond groups (f_n, f_s per bond) ->
 //            gather per particle (-> conservative multi-body shear) -> contact -> rollers;
+//            with bond dashpots (lattice.bond_viscosity) f_n += c (v_j - v_i) . n on v_{n+1/2};
 //            with every law linear and no shear springs, one fused pass instead of the sweep
 //            and the gather (per-bond forces then computed only when the gauges ask); and when
 //            besides there is one thread and no contact, rollers or damping, the whole step runs
@@ -34,6 +35,7 @@ struct SolverSettings {
   ShearForm shear_form = ShearForm::conservative;
   double dt_safety = 0.5;
   double damping = 0.0;                  // 1/s, mass proportional
+  double bond_viscosity = 0.0;           // damping ratio of the bond dashpots (bond_group.hpp)
   double contact_stiffness_factor = 2.0; // penalty = factor x K_p (surface_contact.hpp)
   bool contact = true;
   int threads = 1;
@@ -120,6 +122,7 @@ private:
   void drift(double dt); // u += dt v, the rollers as above
   BondSweepInput sweep_input() const;
   void update_time_step();
+  double step_factor() const; // dt / the Gershgorin bound: dt_safety and the dashpots' share
   /// Copies u, v, f back from the spring network when it holds a newer state.
   void sync() const;
 
@@ -129,8 +132,10 @@ private:
   SolverSettings settings_;
   SurfaceContact contact_;
   std::vector<double> inv_mass_;
-  std::vector<BondGroup*> group_ptrs_;    // groups_, for the pipeline
-  mutable std::vector<double> u_, v_, f_; // (mutable: sync())
+  std::vector<double> dashpot_; // c per bond, N s/m (lattice.bond_viscosity; empty without)
+  mutable std::vector<double> dashpot_rate_; // w of each bond's last update (BondSweepInput)
+  std::vector<BondGroup*> group_ptrs_;       // groups_, for the pipeline
+  mutable std::vector<double> u_, v_, f_;    // (mutable: sync())
   std::unique_ptr<LinearSpringNetwork> network_;
   mutable long synced_step_ = 0;       // step u_, v_, f_ belong to (with a network)
   mutable BondedWork work_;            // strains, H, per-bond forces (mutable: bond_forces())

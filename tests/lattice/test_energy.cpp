@@ -1,6 +1,7 @@
 // Energy (issue 3, "Verification"): an undamped elastic lattice without contact, started from
 // random velocities, under the `conservative` shear form keeps its energy; the `paper` form,
-// whose stiffness is not symmetric, gains energy. Both at nu = 0.2 and with k_s < 0.
+// whose stiffness is not symmetric, gains energy. Both at nu = 0.2 and with k_s < 0. With bond
+// dashpots (lattice.bond_viscosity) what the motion loses is what they dissipate.
 #include "lattice/lattice_solver.hpp"
 #include "lattice_test_support.hpp"
 
@@ -65,6 +66,55 @@ TEST(Energy, ConservativeShearConservesEnergyAndStaysBounded) {
 TEST(Energy, PaperShearGainsEnergy) {
   const Drift d = run_energy(0.2, ShearForm::paper, 1.0 / 3.0, 10000);
   EXPECT_GT(d.growth, 0.01);
+}
+
+// Bond dashpots (lattice.bond_viscosity) act on relative motion only: a rigid translation keeps
+// its velocity exactly and dissipates nothing (Galilean invariance of c (v_j - v_i) . n).
+TEST(Energy, BondDashpotsLeaveARigidTranslationAlone) {
+  Lattice L = test::box_lattice(4, 4, 4, 1.0, 40e9, 0.2, 2680);
+  const std::size_t n = L.particle_count();
+  SolverSettings s;
+  s.bond_viscosity = 0.3;
+  auto groups = make_bond_groups(L, {"elastic"}, {LawParameters{}});
+  Solver solver(std::move(L), std::move(groups), {}, s);
+  std::vector<double> v(3 * n);
+  for (std::size_t p = 0; p < n; ++p)
+    v[3 * p] = 10.0, v[3 * p + 1] = -3.0, v[3 * p + 2] = 1.0;
+  solver.start(v);
+  for (int k = 0; k < 200; ++k)
+    solver.step();
+  // u = v t to round-off: the relative normal velocities are differences of equal numbers (0).
+  for (std::size_t p = 0; p < n; ++p)
+    EXPECT_EQ(solver.velocity()[3 * p], 10.0);
+  EXPECT_EQ(solver.energy().dissipated, 0.0);
+}
+
+// Random motion of the elastic box with dashpots: the motion dies out and what it loses is what
+// the dashpots dissipate, at zeta = 0.2 and at the largest the key accepts, 1 (where the step
+// shrinks by sqrt(2) - 1 for stability). The leapfrog work of each dashpot force (its force
+// times the central displacement) is counted, which the scheme's energy balances to round-off
+// when dt is constant: within 1e-3 of E0 while more than half of E0 is dissipated (the printed
+// line gives the figures).
+TEST(Energy, BondDashpotsDissipateWhatTheMotionLoses) {
+  for (double zeta : {0.2, 1.0}) {
+    Lattice L = test::box_lattice(6, 6, 6, 1.0, 40e9, 0.2, 2680);
+    const std::size_t n = L.particle_count();
+    SolverSettings s;
+    s.bond_viscosity = zeta;
+    auto groups = make_bond_groups(L, {"elastic"}, {LawParameters{}});
+    Solver solver(std::move(L), std::move(groups), {}, s);
+    solver.start(test::random_velocities(n, 7));
+    const double e0 = solver.energy().total();
+    for (int k = 0; k < 2000; ++k)
+      solver.step();
+    const EnergyBalance e = solver.energy();
+    std::printf("[dashpots zeta=%.1f] %zu particles, 2000 steps, dt %.3g s: kinetic + spring %.4f "
+                "E0, dissipated %.4f E0, total %.6f E0\n",
+                zeta, n, solver.dt(), (e.kinetic + e.spring) / e0, e.dissipated / e0,
+                e.total() / e0);
+    EXPECT_GT(e.dissipated, 0.5 * e0) << zeta;
+    EXPECT_NEAR(e.total() / e0, 1.0, 1e-3) << zeta;
+  }
 }
 
 } // namespace

@@ -50,6 +50,13 @@ void LatticeSettings::declare(Schema& s) {
             "bodies that lose particles to porosity ([] = every body but the flyer)", "[]");
   non_negative(s.declare("lattice.damping", T::number, per_time,
                          "mass-proportional damping coefficient (0 = none)", "0.0"));
+  between(s.declare("lattice.bond_viscosity", T::number, dim::none,
+                    "damping ratio zeta of a dashpot beside every normal spring, c = 2 zeta "
+                    "sqrt(k_n m_i m_j / (m_i + m_j)) on the bond's relative normal velocity: the "
+                    "lattice's shock viscosity, which damps the ringing behind a shock front (0 = "
+                    "none, the seed's lattice)",
+                    "0.0"),
+          0.0, 1.0);
   positive(s.declare("lattice.contact_stiffness_factor", T::number, dim::none,
                      "contact spring / the normal stiffness K_p = sum k_n (n_b . n_p)^2 with "
                      "which a surface particle is held to its body (surface_contact.hpp); 2 is "
@@ -71,6 +78,7 @@ LatticeSettings LatticeSettings::parse(const ParameterTable& t,
   L.porous_bodies = t.string_list("lattice.porous_bodies");
   require_case_bodies(t, "lattice.porous_bodies", L.porous_bodies, bodies);
   L.damping = t.number("lattice.damping");
+  L.bond_viscosity = t.number("lattice.bond_viscosity");
   L.contact_stiffness_factor = t.number("lattice.contact_stiffness_factor");
   return L;
 }

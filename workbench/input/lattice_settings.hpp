@@ -48,6 +48,7 @@ struct LatticeSettings {
   long realization = 1; // which lattice of this size (mesh_realization.hpp); 0 = gmsh's mesh
   std::vector<std::string> porous_bodies; // empty: every body but the flyer
   double damping = 0.0;                   // 1/s, mass-proportional; 0 = none
+  double bond_viscosity = 0.0;            // damping ratio of the bond dashpots; 0 = none
   double contact_stiffness_factor = 2.0;  // x K_p (surface_contact.hpp)
 
   /// Declares every lattice.* key of a case.
