@@ -42,15 +42,16 @@ Mesh method_mesh(const Scene& s, MeshKind kind, const fs::path& cache) {
 }
 
 // The exact history analysed by the same gauge analysis as every method, so that differences
-// compare like with like. A gauge at the far end of the shocked material has an exact arrival but
-// no exact stress after it (the transmitted state needs the material's release, which the match
-// does not trace): the wave speed to it comes from the exact arrivals.
+// compare like with like. In a shock match, a gauge at the far end of the shocked material has an
+// exact arrival but no exact stress after it (the transmitted state needs the material's release,
+// which the match does not trace): the wave speed to it comes from the exact arrivals.
 nlohmann::json exact_figures(const Scene& s, const SceneReference& ref) {
   nlohmann::json f = gauge_figures(s, ref.record);
-  if (f["between_gauges"].empty())
+  if (f["between_gauges"].empty() && ref.elastic_plastic)
     for (std::size_t g = 1; g < ref.gauges.size(); ++g) {
       const auto &a = ref.gauges[g - 1], &b = ref.gauges[g];
-      if (b.arrival_time > a.arrival_time)
+      if (std::isfinite(b.arrival_time) && b.arrival_time > a.arrival_time &&
+          b.arrival_time <= ref.valid_until * (1 + 1e-12))
         f["between_gauges"].push_back(
             {{"from", a.name},
              {"to", b.name},

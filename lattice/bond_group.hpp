@@ -69,6 +69,8 @@ public:
   virtual double tangent_ratio() const = 0;
 
   double dissipated() const { return dissipated_; } // J, accumulated since the start
+  /// J dissipated by the bond dashpots of the group (numerical, not the law's), since the start.
+  double dashpot_dissipated() const { return dashpot_dissipated_; }
   std::size_t begin() const { return begin_; }
   std::size_t end() const { return end_; }
 
@@ -76,6 +78,7 @@ protected:
   std::size_t begin_, end_;
   LawParameters params_;
   double dissipated_ = 0;
+  double dashpot_dissipated_ = 0;
 };
 
 /// Deformations of bond b (both springs); s receives the shear deformation vector.
@@ -196,14 +199,14 @@ private:
     const long b0 = static_cast<long>(begin_), b1 = static_cast<long>(end_);
     double* f = out.packed.data();
     const double* ks = in.bonds->ks.data();
-    double dissipated = 0;
+    double dissipated = 0, dashpot_work = 0;
     const unsigned char* near = nullptr;
     if constexpr (guard) {
       if (near_.empty()) near_ = yielded_particles(in);
       near = near_.data();
       newly_yielded_.resize(in.threads);
     }
-#pragma omp parallel num_threads(in.threads) reduction(+ : dissipated)
+#pragma omp parallel num_threads(in.threads) reduction(+ : dissipated, dashpot_work)
     {
       std::vector<int>* newly = nullptr;
       if constexpr (guard) {
@@ -226,10 +229,13 @@ private:
         if constexpr (WithDashpot) {
           const double w =
               normal_deformation(in.v, in.bonds->i[b], in.bonds->j[b], in.bonds->normal(b));
-          const double w_prev = in.dashpot_rate[b];
-          f[4 * b] += in.dashpot[b] * w;
-          dissipated += in.dashpot[b] * w_prev * 0.5 * (w_prev + w) * in.dt;
-          in.dashpot_rate[b] = w;
+          // A broken bond is a contact that only pushes: its dashpot acts in compression only.
+          bool acts = true;
+          if constexpr (Law::stateful) acts = d.delta < 0 || Law::damage(st) < 1.0;
+          const double w_prev = in.dashpot_rate[b], w_now = acts ? w : 0.0;
+          f[4 * b] += in.dashpot[b] * w_now;
+          dashpot_work += in.dashpot[b] * w_prev * 0.5 * (w_prev + w_now) * in.dt;
+          in.dashpot_rate[b] = w_now;
         }
         if constexpr (WithShear) {
           const double k = r.shear_factor * ks[b];
@@ -243,6 +249,7 @@ private:
       }
     }
     dissipated_ += dissipated;
+    dashpot_dissipated_ += dashpot_work;
     // Yield is for good (D*, u_p* only grow): mark the particles of the newly yielded bonds after
     // the sweep, so that every bond of this update saw the same flags (any thread count).
     if constexpr (guard)

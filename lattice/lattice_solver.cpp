@@ -24,6 +24,9 @@ Solver::Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
     group_ptrs_.push_back(g.get());
   fused_ = settings_.shear_form == ShearForm::none && settings_.bond_viscosity == 0 &&
            std::all_of(groups_.begin(), groups_.end(), [](const auto& g) { return g->linear(); });
+  if (!(settings_.bond_viscosity >= 0 && settings_.bond_viscosity <= 1))
+    throw InputError(fmt::format("lattice: bond_viscosity = {} is not a damping ratio in [0, 1]",
+                                 settings_.bond_viscosity));
   if (settings_.bond_viscosity > 0) {
     // Each bond's dashpot at the damping ratio zeta of its two-particle mode: c = 2 zeta
     // sqrt(k_n mu), mu the reduced mass.
@@ -35,6 +38,7 @@ Solver::Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
       const double mi = m[B.i[b]], mj = m[B.j[b]];
       dashpot_[b] = 2.0 * settings_.bond_viscosity * std::sqrt(B.kn[b] * mi * mj / (mi + mj));
     }
+    damping_rate_ = damping_rate_bound(lattice_, dashpot_);
   }
   // Largest tangent stiffness of each body's normal springs relative to k_n.
   std::vector<double> tangent(lattice_.body_names.size(), 1.0);
@@ -56,7 +60,7 @@ Solver::Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
     lattice_.adjacency = Adjacency{}; // nothing after this point walks the CSR rows
   }
   bound_ = time_step_bound(bonded_bound_, {}, lattice_.particles.mass);
-  dt_ = dt_prev_ = dt_initial_ = step_factor() * bound_.dt_critical;
+  dt_ = dt_prev_ = dt_initial_ = stable_step(bound_);
   if (!(dt_ > 0))
     throw InputError(fmt::format("lattice: no positive time step (dt_safety = {}, bound {} s)",
                                  settings_.dt_safety, bound_.dt_critical));
@@ -66,19 +70,16 @@ double Solver::dt_in_flush_contact() const {
   if (!(settings_.contact && contact_.enabled())) return dt_;
   const TimeStepBound b =
       time_step_bound(bonded_bound_, contact_.flush_bound(), lattice_.particles.mass);
-  return std::min(dt_, step_factor() * b.dt_critical);
+  return std::min(dt_, stable_step(b));
 }
 
-double Solver::step_factor() const {
-  // Central differences with a damping force on the half-step velocity are stable to
-  // omega dt = 2 (sqrt(1 + zeta^2) - zeta): the dashpots shorten the undamped limit by that factor.
-  const double z = settings_.bond_viscosity;
-  return settings_.dt_safety * (std::sqrt(1.0 + z * z) - z);
+double Solver::stable_step(const TimeStepBound& b) const {
+  return settings_.dt_safety * damped_time_step(b, damping_rate_);
 }
 
 void Solver::update_time_step() {
   bound_ = time_step_bound(bonded_bound_, contact_.stiffness_bound(), lattice_.particles.mass);
-  dt_ = std::min(dt_, step_factor() * bound_.dt_critical);
+  dt_ = std::min(dt_, stable_step(bound_));
 }
 
 void Solver::set_velocity_hook(VelocityHook hook) {
@@ -273,9 +274,10 @@ EnergyBalance Solver::energy() const {
   for (const auto& g : groups_) {
     e.spring += g->stored_energy(in);
     e.dissipated += g->dissipated();
+    e.damping += g->dashpot_dissipated();
   }
   if (settings_.contact) e.contact = contact_.energy(u_.data());
-  e.damping = damping_loss_;
+  e.damping += damping_loss_;
   return e;
 }
 

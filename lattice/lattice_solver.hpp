@@ -5,13 +5,14 @@
 //            form [(1 - c dt/2) v + dt a] / (1 + c dt/2)),  u_{n+1} = u_n + dt v_{n+1/2},
 //            then the forces at u_{n+1}: local strains -> bond groups (f_n, f_s per bond) ->
 //            gather per particle (-> conservative multi-body shear) -> contact -> rollers;
-//            with bond dashpots (lattice.bond_viscosity) f_n += c (v_j - v_i) . n on v_{n+1/2};
-//            with every law linear and no shear springs, one fused pass instead of the sweep
+//            with bond dashpots (lattice.bond_viscosity) f_n += c (v_j - v_i) . n on v_{n+1/2}
+//            (compression only on a broken bond); with every law linear, no shear springs and
+//            no dashpots, one fused pass instead of the sweep
 //            and the gather (per-bond forces then computed only when the gauges ask); and when
 //            besides there is one thread and no contact, rollers or damping, the whole step runs
 //            in a LinearSpringNetwork (its own layout; u, v, f copied back when asked for).
-// The time step is safety x the Gershgorin bound (stable_time_step.hpp), printed at start and
-// lowered (never raised) when contact candidates stiffen a particle's row.
+// The time step is safety x the Gershgorin bound (stable_time_step.hpp; with dashpots the damped
+// one), printed at start and lowered (never raised) when contact candidates stiffen a row.
 // No allocation happens inside step().
 #pragma once
 
@@ -53,7 +54,7 @@ struct EnergyBalance {
   double spring = 0;     // recoverable energy of the bonds (normal + shear)
   double contact = 0;    // penalty energy of active flyer/specimen contacts
   double dissipated = 0; // by the bond laws (breakage, damage, plasticity)
-  double damping = 0;    // by mass-proportional damping
+  double damping = 0;    // numerical: mass-proportional damping and the bond dashpots
   double total() const { return kinetic + spring + contact + dissipated + damping; }
 };
 
@@ -94,7 +95,8 @@ public:
   /// f_n, f_s of every bond at the current step (computed here on demand when the fused
   /// linear-spring pass skipped the per-bond sweep).
   const BondForces& bond_forces() const;
-  /// True when every law is linear and the shear form is none: one fused force pass per step.
+  /// True when every law is linear, the shear form is none and there are no dashpots: one fused
+  /// force pass per step.
   bool fused_linear_springs() const { return fused_; }
   /// True when the step runs in a LinearSpringNetwork (see above).
   bool spring_network() const { return network_ != nullptr; }
@@ -122,7 +124,8 @@ private:
   void drift(double dt); // u += dt v, the rollers as above
   BondSweepInput sweep_input() const;
   void update_time_step();
-  double step_factor() const; // dt / the Gershgorin bound: dt_safety and the dashpots' share
+  /// safety x the critical step of bound b, shortened for the dashpots (stable_time_step.hpp).
+  double stable_step(const TimeStepBound& b) const;
   /// Copies u, v, f back from the spring network when it holds a newer state.
   void sync() const;
 
@@ -150,6 +153,7 @@ private:
   double first_contact_ = -1;
   std::size_t active_contacts_ = 0;
   double damping_loss_ = 0;
+  double damping_rate_ = 0; // gamma_max of the bond dashpots, 1/s (0 without)
 };
 
 } // namespace sb::lattice

@@ -107,7 +107,10 @@ nlohmann::json time_step_json(const Solver& s) {
           {"omega_max_bound_rad_per_s", s.bound().omega_max},
           {"critical_particle", s.bound().critical_particle},
           {"dt_safety", s.settings().dt_safety},
-          {"bound", "Gershgorin row sums of M^-1 K (normal, shear coupling, contact candidates)"}};
+          {"bond_viscosity", s.settings().bond_viscosity},
+          {"dt_over_bound", s.dt() / s.bound().dt_critical},
+          {"bound", "Gershgorin row sums of M^-1 K (normal, shear coupling, contact candidates); "
+                    "with bond dashpots those of M^-1 C shorten it (stable_time_step.hpp)"}};
 }
 
 nlohmann::json energy_json(const EnergyBalance& e) {

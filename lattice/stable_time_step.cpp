@@ -124,4 +124,29 @@ TimeStepBound time_step_bound(const std::vector<double>& bonded, const std::vect
   return t;
 }
 
+double damping_rate_bound(const Lattice& L, const std::vector<double>& dashpot) {
+  if (dashpot.empty()) return 0.0;
+  const auto& B = L.bonds;
+  std::vector<double> rows(3 * L.particle_count(), 0.0);
+  for (std::size_t b = 0; b < B.i.size(); ++b) {
+    const double* nb = B.normal(b);
+    const double n1 = std::abs(nb[0]) + std::abs(nb[1]) + std::abs(nb[2]);
+    for (int a = 0; a < 3; ++a) {
+      const double r = 2.0 * dashpot[b] * std::abs(nb[a]) * n1;
+      rows[3 * B.i[b] + a] += r;
+      rows[3 * B.j[b] + a] += r;
+    }
+  }
+  double gamma = 0;
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    gamma = std::max(gamma, rows[r] / L.particles.mass[r / 3]);
+  return gamma;
+}
+
+double damped_time_step(const TimeStepBound& bound, double gamma_max) {
+  if (!(gamma_max > 0)) return bound.dt_critical;
+  const double w = bound.omega_max, g = 0.5 * gamma_max;
+  return 2.0 / (g + std::sqrt(g * g + w * w));
+}
+
 } // namespace sb::lattice

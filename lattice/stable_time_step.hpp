@@ -9,6 +9,10 @@
 //    K_s = sum_b k_s S_b^T S_b, |K_s| <= sum_b |k_s| |S_b|^T |S_b|; paper: rows of i and j get
 //    |k_s| |S_b| 1;
 //  - contact: SurfaceContact::stiffness_bound() on top.
+// With bond dashpots (c_b n n^T blocks of the damping matrix C) the same rows of M^-1 C bound the
+// damping rate gamma_max, and the step of the explicit scheme with a damping force on the
+// half-step velocity, stable to omega dt <= 2 / (zeta + sqrt(1 + zeta^2)) for each mode, is
+// dt = safety x 2 / (gamma_max / 2 + sqrt(gamma_max^2 / 4 + omega_max^2)) (damped_time_step).
 #pragma once
 
 #include "lattice/force_gather.hpp"
@@ -34,5 +38,13 @@ struct TimeStepBound {
 /// max over rows of (bonded[r] + extra[r]) / m_p, 3 rows per particle (extra may be empty).
 TimeStepBound time_step_bound(const std::vector<double>& bonded, const std::vector<double>& extra,
                               const std::vector<double>& mass);
+
+/// gamma_max, 1/s: the largest Gershgorin row sum of M^-1 C for bond dashpots c (N s/m, one per
+/// bond): 2 c_b |n_a| |n|_1 per bond end, as the normal springs' rows. 0 without dashpots.
+double damping_rate_bound(const Lattice& lattice, const std::vector<double>& dashpot);
+
+/// The undamped critical step 2 / omega_max shortened for a damping rate gamma_max:
+/// 2 / (gamma_max / 2 + sqrt(gamma_max^2 / 4 + omega_max^2)).
+double damped_time_step(const TimeStepBound& bound, double gamma_max);
 
 } // namespace sb::lattice

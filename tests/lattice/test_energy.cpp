@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace sb::lattice {
 namespace {
@@ -86,7 +87,7 @@ TEST(Energy, BondDashpotsLeaveARigidTranslationAlone) {
   // u = v t to round-off: the relative normal velocities are differences of equal numbers (0).
   for (std::size_t p = 0; p < n; ++p)
     EXPECT_EQ(solver.velocity()[3 * p], 10.0);
-  EXPECT_EQ(solver.energy().dissipated, 0.0);
+  EXPECT_EQ(solver.energy().damping, 0.0);
 }
 
 // Random motion of the elastic box with dashpots: the motion dies out and what it loses is what
@@ -96,11 +97,15 @@ TEST(Energy, BondDashpotsLeaveARigidTranslationAlone) {
 // when dt is constant: within 1e-3 of E0 while more than half of E0 is dissipated (the printed
 // line gives the figures).
 TEST(Energy, BondDashpotsDissipateWhatTheMotionLoses) {
-  for (double zeta : {0.2, 1.0}) {
+  // (zeta, dt_safety): the last at the largest safety the key accepts, where only the damped
+  // bound (stable_time_step.hpp) keeps the step stable.
+  for (const auto [zeta, safety] :
+       {std::pair{0.2, 0.5}, std::pair{1.0, 0.5}, std::pair{1.0, 1.0}}) {
     Lattice L = test::box_lattice(6, 6, 6, 1.0, 40e9, 0.2, 2680);
     const std::size_t n = L.particle_count();
     SolverSettings s;
     s.bond_viscosity = zeta;
+    s.dt_safety = safety;
     auto groups = make_bond_groups(L, {"elastic"}, {LawParameters{}});
     Solver solver(std::move(L), std::move(groups), {}, s);
     solver.start(test::random_velocities(n, 7));
@@ -108,11 +113,14 @@ TEST(Energy, BondDashpotsDissipateWhatTheMotionLoses) {
     for (int k = 0; k < 2000; ++k)
       solver.step();
     const EnergyBalance e = solver.energy();
-    std::printf("[dashpots zeta=%.1f] %zu particles, 2000 steps, dt %.3g s: kinetic + spring %.4f "
-                "E0, dissipated %.4f E0, total %.6f E0\n",
-                zeta, n, solver.dt(), (e.kinetic + e.spring) / e0, e.dissipated / e0,
+    std::printf("[dashpots zeta=%.1f, safety %.1f] %zu particles, 2000 steps, dt %.3g s: kinetic + "
+                "spring %.4f "
+                "E0, dashpots %.4f E0, total %.6f E0\n",
+                zeta, safety, n, solver.dt(), (e.kinetic + e.spring) / e0, e.damping / e0,
                 e.total() / e0);
-    EXPECT_GT(e.dissipated, 0.5 * e0) << zeta;
+    // Booked as numerical damping, as the continuum books its artificial viscosity.
+    EXPECT_GT(e.damping, 0.5 * e0) << zeta;
+    EXPECT_EQ(e.dissipated, 0.0) << zeta;
     EXPECT_NEAR(e.total() / e0, 1.0, 1e-3) << zeta;
   }
 }

@@ -30,12 +30,13 @@ ElasticPlasticMaterial elastic_plastic_material(const Body& b, const Scene& scen
   } else if (follows_hugoniot(b)) {
     // The springs over the continuum's bond length, as its rock law has them (both methods
     // carry the card's Hugoniot above the crossing, which is all a single shock reaches).
+    // (hugoniot_stiffening says so when the card has no [eos].)
     const std::string where = "bodies." + b.name + ": exact reference";
-    m.C0 = b.material.eos->C0;
-    m.s = b.material.eos->s;
     m.springs =
         hugoniot_stiffening(b, *b.material.law_constant("lattice.hugoniot_stress"),
                             hydro_strains(b, scene.continuum.bond_length, where + " "), where);
+    m.C0 = b.material.eos->C0;
+    m.s = b.material.eos->s;
     m.springs_modulus = b.material.density * c_L * c_L;
   } else {
     m.C0 = c_L; // acoustic
@@ -56,7 +57,7 @@ std::string rock_match_limit(const Body& b, const ElasticPlasticMaterial& m,
                              const TwoWaveState& st) {
   const double c_L = std::sqrt(m.springs_modulus / m.rho0);
   const double top = *b.material.law_constant("lattice.hugoniot_stress");
-  if (st.shock_speed < c_L)
+  if (st.shock_speed < c_L * (1 - 1e-9)) // (an elastic impact's U is c_L to round-off)
     return fmt::format("no exact reference for this scene: the shock the card's Hugoniot gives {} "
                        "({:.4g} GPa) runs at {:.1f} m/s, below its elastic wave speed {:.1f} m/s, "
                        "so the springs' yield runs ahead of it as a precursor ramp, which the "
