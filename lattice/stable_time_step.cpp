@@ -24,6 +24,18 @@ Block strain_block(const StencilScalar* g, const double* n, double l) {
   return B;
 }
 
+// Row sums of a c n n^T coupling along bond b (a normal spring c = k, a dashpot c = c_b): 2 c
+// |n_a| |n|_1 on each end's three rows (the diagonal block and the off-diagonal one).
+void add_axial_rows(const Bonds& B, std::size_t b, double c, double* rows) {
+  const double* nb = B.normal(b);
+  const double n1 = std::abs(nb[0]) + std::abs(nb[1]) + std::abs(nb[2]);
+  for (int a = 0; a < 3; ++a) {
+    const double r = 2.0 * c * std::abs(nb[a]) * n1;
+    rows[3 * B.i[b] + a] += r;
+    rows[3 * B.j[b] + a] += r;
+  }
+}
+
 // Adds the row sums of bonds [b0, b1) to rows (3 per particle).
 void add_bond_rows(const Lattice& L, ShearForm form, const std::vector<double>& tangent_factor,
                    std::size_t b0, std::size_t b1, double* rows) {
@@ -37,12 +49,7 @@ void add_bond_rows(const Lattice& L, ShearForm form, const std::vector<double>& 
   for (std::size_t b = b0; b < b1; ++b) {
     const double* nb = B.normal(b);
     const double t = tangent_factor.empty() ? 1.0 : tangent_factor[B.body[b]];
-    const double n1 = std::abs(nb[0]) + std::abs(nb[1]) + std::abs(nb[2]);
-    for (int a = 0; a < 3; ++a) {
-      const double r = 2.0 * t * B.kn[b] * std::abs(nb[a]) * n1;
-      rows[3 * B.i[b] + a] += r;
-      rows[3 * B.j[b] + a] += r;
-    }
+    add_axial_rows(B, b, t * B.kn[b], rows);
     const double ks = std::abs(B.ks[b]);
     if (ks == 0 || form == ShearForm::none) continue;
     // Blocks of S_b over its support (both ends' stencils), merged per particle.
@@ -128,15 +135,8 @@ double damping_rate_bound(const Lattice& L, const std::vector<double>& dashpot) 
   if (dashpot.empty()) return 0.0;
   const auto& B = L.bonds;
   std::vector<double> rows(3 * L.particle_count(), 0.0);
-  for (std::size_t b = 0; b < B.i.size(); ++b) {
-    const double* nb = B.normal(b);
-    const double n1 = std::abs(nb[0]) + std::abs(nb[1]) + std::abs(nb[2]);
-    for (int a = 0; a < 3; ++a) {
-      const double r = 2.0 * dashpot[b] * std::abs(nb[a]) * n1;
-      rows[3 * B.i[b] + a] += r;
-      rows[3 * B.j[b] + a] += r;
-    }
-  }
+  for (std::size_t b = 0; b < B.i.size(); ++b)
+    add_axial_rows(B, b, dashpot[b], rows.data());
   double gamma = 0;
   for (std::size_t r = 0; r < rows.size(); ++r)
     gamma = std::max(gamma, rows[r] / L.particles.mass[r / 3]);

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <utility>
 
 namespace sb::lattice {
@@ -20,14 +21,20 @@ struct Drift {
   double max_kinetic = 0; // max kinetic / E(0): <= 1 while the stiffness is positive definite
 };
 
+// The solver of an elastic marble-like box (side mm, 1 mm tets, E 40 GPa, 2680 kg/m^3).
+std::unique_ptr<Solver> elastic_box(double side, double nu, const SolverSettings& s) {
+  Lattice L = test::box_lattice(side, side, side, 1.0, 40e9, nu, 2680);
+  auto groups = make_bond_groups(L, {"elastic"}, {LawParameters{}});
+  return std::make_unique<Solver>(std::move(L), std::move(groups), RollerConstraints{}, s);
+}
+
 Drift run_energy(double nu, ShearForm form, double safety, long steps) {
-  Lattice L = test::box_lattice(6, 6, 6, 1.0, 40e9, nu, 2680);
-  const std::size_t n = L.particle_count();
   SolverSettings s;
   s.shear_form = form;
   s.dt_safety = safety;
-  auto groups = make_bond_groups(L, {"elastic"}, {LawParameters{}});
-  Solver solver(std::move(L), std::move(groups), {}, s);
+  const auto box = elastic_box(6, nu, s);
+  Solver& solver = *box;
+  const std::size_t n = solver.lattice().particle_count();
   const std::vector<double> v = test::random_velocities(n, 7);
   solver.start(v);
   const double e0 = solver.energy().total();
@@ -72,12 +79,11 @@ TEST(Energy, PaperShearGainsEnergy) {
 // Bond dashpots (lattice.bond_viscosity) act on relative motion only: a rigid translation keeps
 // its velocity exactly and dissipates nothing (Galilean invariance of c (v_j - v_i) . n).
 TEST(Energy, BondDashpotsLeaveARigidTranslationAlone) {
-  Lattice L = test::box_lattice(4, 4, 4, 1.0, 40e9, 0.2, 2680);
-  const std::size_t n = L.particle_count();
   SolverSettings s;
   s.bond_viscosity = 0.3;
-  auto groups = make_bond_groups(L, {"elastic"}, {LawParameters{}});
-  Solver solver(std::move(L), std::move(groups), {}, s);
+  const auto box = elastic_box(4, 0.2, s);
+  Solver& solver = *box;
+  const std::size_t n = solver.lattice().particle_count();
   std::vector<double> v(3 * n);
   for (std::size_t p = 0; p < n; ++p)
     v[3 * p] = 10.0, v[3 * p + 1] = -3.0, v[3 * p + 2] = 1.0;
@@ -91,31 +97,28 @@ TEST(Energy, BondDashpotsLeaveARigidTranslationAlone) {
 }
 
 // Random motion of the elastic box with dashpots: the motion dies out and what it loses is what
-// the dashpots dissipate, at zeta = 0.2 and at the largest the key accepts, 1 (where the step
-// shrinks by sqrt(2) - 1 for stability). The leapfrog work of each dashpot force (its force
-// times the central displacement) is counted, which the scheme's energy balances to round-off
-// when dt is constant: within 1e-3 of E0 while more than half of E0 is dissipated (the printed
-// line gives the figures).
+// the dashpots dissipate, at zeta = 0.2 and at the largest the key accepts, 1. The leapfrog work of
+// each dashpot force (its force times the central displacement) is counted, which the scheme's
+// energy balances to round-off when dt is constant: within 1e-3 of E0 while more than half of E0 is
+// dissipated (the printed line gives the figures).
 TEST(Energy, BondDashpotsDissipateWhatTheMotionLoses) {
   // (zeta, dt_safety): the last at the largest safety the key accepts, where only the damped
   // bound (stable_time_step.hpp) keeps the step stable.
   for (const auto [zeta, safety] :
        {std::pair{0.2, 0.5}, std::pair{1.0, 0.5}, std::pair{1.0, 1.0}}) {
-    Lattice L = test::box_lattice(6, 6, 6, 1.0, 40e9, 0.2, 2680);
-    const std::size_t n = L.particle_count();
     SolverSettings s;
     s.bond_viscosity = zeta;
     s.dt_safety = safety;
-    auto groups = make_bond_groups(L, {"elastic"}, {LawParameters{}});
-    Solver solver(std::move(L), std::move(groups), {}, s);
+    const auto box = elastic_box(6, 0.2, s);
+    Solver& solver = *box;
+    const std::size_t n = solver.lattice().particle_count();
     solver.start(test::random_velocities(n, 7));
     const double e0 = solver.energy().total();
     for (int k = 0; k < 2000; ++k)
       solver.step();
     const EnergyBalance e = solver.energy();
-    std::printf("[dashpots zeta=%.1f, safety %.1f] %zu particles, 2000 steps, dt %.3g s: kinetic + "
-                "spring %.4f "
-                "E0, dashpots %.4f E0, total %.6f E0\n",
+    std::printf("[dashpots zeta=%.1f, safety %.1f] %zu particles, 2000 steps, dt %.3g s: kinetic "
+                "+ spring %.4f E0, dashpots %.4f E0, total %.6f E0\n",
                 zeta, safety, n, solver.dt(), (e.kinetic + e.spring) / e0, e.damping / e0,
                 e.total() / e0);
     // Booked as numerical damping, as the continuum books its artificial viscosity.

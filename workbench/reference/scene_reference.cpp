@@ -25,7 +25,7 @@ ElasticPlasticMaterial elastic_plastic_material(const Body& b, const Scene& scen
   if (b.continuum_law == "eos_j2") {
     m.C0 = b.material.eos->C0;
     m.s = b.material.eos->s;
-    m.shear_modulus = b.elastic.E / (2.0 * (1.0 + b.elastic.nu));
+    m.shear_modulus = LameConstants::from_young(b.elastic.E, b.elastic.nu).mu;
     m.yield = b.material.strength.yield.value_or(0.0);
   } else if (follows_hugoniot(b)) {
     // The springs over the continuum's bond length, as its rock law has them (both methods
