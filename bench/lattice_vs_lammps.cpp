@@ -388,5 +388,7 @@ int main(int argc, char** argv) {
               per(normal.lattice.total() + normal.state), lammps_mb * 1048576.0 / n);
   std::printf("bench wall time %.1f s\n", now() - wall0);
   std::printf("normal springs: %.2fx LAMMPS per core\n", r_ns / r_lmp);
+  // What users run (the case's laws, shear form and contact) against the same LAMMPS loop.
+  std::printf("full DLSM: %.2fx LAMMPS harmonic per core\n", r_full / r_lmp);
   return 0;
 }

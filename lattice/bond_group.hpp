@@ -1,16 +1,23 @@
-// The bonds of one body, updated by that body's law. The time loop holds a list of groups and
-// calls compute() on each (one virtual call per group per step); inside, LawBondGroup<Law> is a
+// The bonds of one body, updated by that body's law. The pipeline (bonded_forces.hpp) holds a
+// list of groups and calls each thread's share of every group inside one parallel region (a few
+// virtual calls per group per step, no barrier between groups); inside, LawBondGroup<Law> is a
 // plain loop over the group's bonds with the law inlined, so an elastic body pays nothing for
 // damage or rate state, and the loop names no concrete law (nor the dashpots a scene may add).
+// One pass per bond: the deformations, the law, and the bond's force added to both particles
+// (and its shear stress to both H for the conservative shear), split between threads without
+// write conflicts by thread_partition.hpp.
 #pragma once
 
 #include "lattice/bond_kinematics.hpp"
 #include "lattice/lattice.hpp"
 #include "lattice/law_parameters.hpp"
 #include "lattice/spring_response.hpp"
+#include "lattice/thread_partition.hpp"
+#include "workbench/input/lattice_settings.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #ifdef _OPENMP
 #include <omp.h>
@@ -49,13 +56,31 @@ struct BondSweepInput {
   double* dashpot_rate = nullptr; // w of the previous update, per bond (in and out)
 };
 
+/// Where a sweep puts its results: every bond's f_n, f_s, and the particle sums it adds to.
+///  - force[3p..] += the bonded force: +-f_n n for both shear forms and none, and +-f_s too for
+///    `paper` (the seed's reading of Eq. 4: +f_s on i, -f_s on j);
+///  - hstress[6p..] += H_p = 1/2 sum_{b at p} T_b, T_b = l sym(f_s (x) n), for `conservative`
+///    (the multi-body shear force comes from H afterwards, force_gather.hpp); null otherwise.
+struct BondTargets {
+  BondForces* bonds = nullptr;
+  double* force = nullptr;
+  double* hstress = nullptr;
+  ShearForm form = ShearForm::none; // none: no shear springs (in.strain is null)
+};
+
 class BondGroup {
 public:
   BondGroup(std::size_t begin, std::size_t end, const LawParameters& p)
       : begin_(begin), end_(end), params_(p) {}
   virtual ~BondGroup() = default;
-  /// f_n and f_s of every bond of the group at the current deformation; advances law history.
-  virtual void compute(const BondSweepInput& in, BondForces& out) = 0;
+  /// One update of the group's bonds at the current deformation, in three calls: prepare() on
+  /// one thread, then sweep_owned() by every thread t of `part` (inside one parallel region),
+  /// then sweep_cross() and finish() on one thread (the bonds whose j another thread owns, then
+  /// the law history's bookkeeping). Advances the law history; writes and adds to `out`.
+  virtual void prepare(const BondSweepInput& in, const ThreadPartition& part) = 0;
+  virtual void sweep_owned(const BondSweepInput& in, const BondTargets& out, int t) = 0;
+  virtual void sweep_cross(const BondSweepInput& in, const BondTargets& out) = 0;
+  virtual void finish() = 0;
   /// Elastic energy the springs hold now (recoverable), J.
   virtual double stored_energy(const BondSweepInput& in) const = 0;
   /// 0 intact .. 1 broken, per bond of the group (index b - begin()).
@@ -82,14 +107,15 @@ protected:
 };
 
 /// Deformations of bond b (both springs); s receives the shear deformation vector.
-inline BondDeformation bond_deformation(const BondSweepInput& in, std::size_t b, double* s) {
+[[gnu::always_inline]] inline BondDeformation bond_deformation(const BondSweepInput& in,
+                                                               std::size_t b, double* s) {
   const Bonds& B = *in.bonds;
   const int i = B.i[b], j = B.j[b];
   const double* n = B.normal(b);
   shear_deformation(in.strain + 6 * i, in.strain + 6 * j, n, B.length(b), s);
   BondDeformation d;
   d.delta = normal_deformation(in.u, i, j, n);
-  d.shear_norm = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+  d.shear2 = s[0] * s[0] + s[1] * s[1] + s[2] * s[2];
   d.kn = B.kn[b];
   d.ks = B.ks[b];
   d.length = B.length(b);
@@ -112,9 +138,17 @@ inline int omp_thread() {
   return 0;
 #endif
 }
+inline int omp_team_size() {
+#ifdef _OPENMP
+  return omp_get_num_threads();
+#else
+  return 1;
+#endif
+}
 
 /// Deformations of bond b when the lattice has no shear springs (shear form "none").
-inline BondDeformation normal_only_deformation(const BondSweepInput& in, std::size_t b) {
+[[gnu::always_inline]] inline BondDeformation normal_only_deformation(const BondSweepInput& in,
+                                                                      std::size_t b) {
   const Bonds& B = *in.bonds;
   BondDeformation d;
   d.delta = normal_deformation(in.u, B.i[b], B.j[b], B.normal(b));
@@ -145,12 +179,36 @@ public:
     if constexpr (Law::stateful) state_.resize(end - begin);
   }
 
-  void compute(const BondSweepInput& in, BondForces& out) override {
-    // Shear form "none": normal springs only; the dashpots only where the scene asks for them.
-    if (in.dashpot)
-      in.strain ? sweep<true, true>(in, out) : sweep<false, true>(in, out);
-    else
-      in.strain ? sweep<true, false>(in, out) : sweep<false, false>(in, out);
+  void prepare(const BondSweepInput& in, const ThreadPartition& part) override {
+    if (split_.made_for != part.first) split_ = BondSplit::make(*in.bonds, begin_, end_, part);
+    tally_.resize(part.threads() + 1); // the last: the cross bonds
+    for (Tally& t : tally_)
+      t = Tally{};
+    if constexpr (GuardsNegativeShear<Law>::value)
+      if (near_.empty()) near_ = yielded_particles(in);
+  }
+
+  void sweep_owned(const BondSweepInput& in, const BondTargets& out, int t) override {
+    for (const BondSplit::Segment& seg : split_.segments[t])
+      dispatch(in, out, seg.begin, seg.end, nullptr, seg.owned_end, tally_[t]);
+  }
+
+  void sweep_cross(const BondSweepInput& in, const BondTargets& out) override {
+    const long n = static_cast<long>(split_.cross.size());
+    dispatch(in, out, 0, n, split_.cross.data(), std::numeric_limits<int>::max(), tally_.back());
+  }
+
+  void finish() override {
+    for (const Tally& t : tally_) {
+      dissipated_ += t.dissipated;
+      dashpot_dissipated_ += t.dashpot_work;
+    }
+    // Yield is for good (D*, u_p* only grow): mark the particles of the newly yielded bonds after
+    // the sweep, so that every bond of this update saw the same flags (any thread count).
+    if constexpr (GuardsNegativeShear<Law>::value)
+      for (const Tally& t : tally_)
+        for (int b : t.newly_yielded)
+          near_[bi_[b]] = near_[bj_[b]] = 1;
   }
 
   double stored_energy(const BondSweepInput& in) const override {
@@ -193,69 +251,136 @@ public:
   }
 
 private:
-  template <bool WithShear, bool WithDashpot>
-  void sweep(const BondSweepInput& in, BondForces& out) {
-    constexpr bool guard = GuardsNegativeShear<Law>::value;
-    const long b0 = static_cast<long>(begin_), b1 = static_cast<long>(end_);
-    double* f = out.packed.data();
-    const double* ks = in.bonds->ks.data();
+  // The far end j of a bond is a neighbour in space but not always in memory (a space-filling
+  // curve jumps): its displacement, strain, force and H are fetched this many bonds ahead.
+  static constexpr long kPrefetch = 12;
+  template <ShearForm Form>
+  static void prefetch_particle(const BondSweepInput& in, const BondTargets& out, int j) {
+    __builtin_prefetch(in.u + 3 * j);
+    __builtin_prefetch(out.force + 3 * j, 1);
+    if constexpr (Form != ShearForm::none) __builtin_prefetch(in.strain + 6 * j);
+    if constexpr (Form == ShearForm::conservative) __builtin_prefetch(out.hstress + 6 * j, 1);
+  }
+
+  // What one thread's part of a sweep adds up besides the forces (its own cache line).
+  struct alignas(64) Tally {
     double dissipated = 0, dashpot_work = 0;
-    const unsigned char* near = nullptr;
-    if constexpr (guard) {
-      if (near_.empty()) near_ = yielded_particles(in);
-      near = near_.data();
-      newly_yielded_.resize(in.threads);
+    std::vector<int> newly_yielded; // bonds that yielded in this update
+  };
+
+  void dispatch(const BondSweepInput& in, const BondTargets& out, long k0, long k1, const int* list,
+                int owned_end, Tally& tally) {
+    bi_ = in.bonds->i.data(); // (for finish())
+    bj_ = in.bonds->j.data();
+    const bool dash = in.dashpot != nullptr;
+    switch (in.strain ? out.form : ShearForm::none) {
+    case ShearForm::conservative:
+      return dash ? sweep<ShearForm::conservative, true>(in, out, k0, k1, list, owned_end, tally)
+                  : sweep<ShearForm::conservative, false>(in, out, k0, k1, list, owned_end, tally);
+    case ShearForm::paper:
+      return dash ? sweep<ShearForm::paper, true>(in, out, k0, k1, list, owned_end, tally)
+                  : sweep<ShearForm::paper, false>(in, out, k0, k1, list, owned_end, tally);
+    case ShearForm::none:
+      return dash ? sweep<ShearForm::none, true>(in, out, k0, k1, list, owned_end, tally)
+                  : sweep<ShearForm::none, false>(in, out, k0, k1, list, owned_end, tally);
     }
-#pragma omp parallel num_threads(in.threads) reduction(+ : dissipated, dashpot_work)
-    {
-      std::vector<int>* newly = nullptr;
-      if constexpr (guard) {
-        newly = &newly_yielded_[omp_thread()];
-        newly->clear();
-      }
-#pragma omp for schedule(static)
-      for (long b = b0; b < b1; ++b) {
+  }
+
+  // Bonds list[k] (or k itself without a list) for k in [k0, k1), skipping those whose j is at or
+  // beyond owned_end (a later thread's). Consecutive bonds of the same i keep i's sums in
+  // registers (a store per bond would chain each bond on the previous one's).
+  template <ShearForm Form, bool WithDashpot>
+  void sweep(const BondSweepInput& in, const BondTargets& out, long k0, long k1, const int* list,
+             int owned_end, Tally& tally) {
+    constexpr bool guard = GuardsNegativeShear<Law>::value;
+    constexpr bool with_shear = Form != ShearForm::none;
+    const Bonds& B = *in.bonds;
+    const int* bi = B.i.data();
+    const int* bj = B.j.data();
+    const double* ks = B.ks.data();
+    double* f = out.bonds->packed.data();
+    double* F = out.force;
+    double* H = out.hstress;
+    const unsigned char* near = nullptr;
+    if constexpr (guard) near = near_.data();
+    double dissipated = 0, dashpot_work = 0;
+    long k = k0;
+    while (k < k1) {
+      const int i = bi[list ? list[k] : k];
+      double Fi[3] = {0, 0, 0}, Hi[6] = {0, 0, 0, 0, 0, 0};
+      for (; k < k1; ++k) {
+        const long b = list ? list[k] : k;
+        if (bi[b] != i) break;
+        const int j = bj[b];
+        if (!list && k + kPrefetch < k1) prefetch_particle<Form>(in, out, bj[k + kPrefetch]);
+        if (j >= owned_end) continue;
         double s[3] = {0, 0, 0};
-        BondDeformation d = WithShear ? bond_deformation(in, b, s) : normal_only_deformation(in, b);
+        BondDeformation d =
+            with_shear ? bond_deformation(in, b, s) : normal_only_deformation(in, b);
         typename Law::State scratch{};
         typename Law::State& st = state_for(b, scratch);
         bool was_yielded = false;
         if constexpr (guard) {
-          d.near_yield = near[in.bonds->i[b]] || near[in.bonds->j[b]];
+          d.near_yield = near[i] || near[j];
           was_yielded = Law::yielded(st);
         }
         const SpringResponse r = Law::respond(params_, st, d);
-        f[4 * b] = r.fn;
+        double fn = r.fn;
         if constexpr (WithDashpot) {
-          const double w =
-              normal_deformation(in.v, in.bonds->i[b], in.bonds->j[b], in.bonds->normal(b));
+          const double w = normal_deformation(in.v, i, j, B.normal(b));
           // A broken bond is a contact that only pushes: its dashpot acts in compression only.
           bool acts = true;
           if constexpr (Law::stateful) acts = d.delta < 0 || Law::damage(st) < 1.0;
           const double w_prev = in.dashpot_rate[b], w_now = acts ? w : 0.0;
-          f[4 * b] += in.dashpot[b] * w_now;
+          fn += in.dashpot[b] * w_now;
           dashpot_work += in.dashpot[b] * w_prev * 0.5 * (w_prev + w_now) * in.dt;
           in.dashpot_rate[b] = w_now;
         }
-        if constexpr (WithShear) {
-          const double k = r.shear_factor * ks[b];
-          f[4 * b + 1] = k * s[0];
-          f[4 * b + 2] = k * s[1];
-          f[4 * b + 3] = k * s[2];
-        }
         if constexpr (Law::stateful) dissipated += r.dissipated;
         if constexpr (guard)
-          if (!was_yielded && Law::yielded(st)) newly->push_back(static_cast<int>(b));
+          if (!was_yielded && Law::yielded(st)) tally.newly_yielded.push_back(static_cast<int>(b));
+        const double* n = B.normal(b);
+        double* fb = f + 4 * b;
+        fb[0] = fn;
+        double Fb[3] = {fn * n[0], fn * n[1], fn * n[2]};
+        if constexpr (with_shear) {
+          const double kk = r.shear_factor * ks[b];
+          fb[1] = kk * s[0];
+          fb[2] = kk * s[1];
+          fb[3] = kk * s[2];
+          if constexpr (Form == ShearForm::paper)
+            for (int a = 0; a < 3; ++a)
+              Fb[a] += fb[1 + a];
+          if constexpr (Form == ShearForm::conservative) {
+            // 1/2 T_b = 1/2 l sym(f_s (x) n): the same for both ends (f_s and n flip together).
+            const double h = 0.5 * B.length(b);
+            const double T[6] = {h * fb[1] * n[0],
+                                 h * fb[2] * n[1],
+                                 h * fb[3] * n[2],
+                                 0.5 * h * (fb[2] * n[2] + fb[3] * n[1]),
+                                 0.5 * h * (fb[1] * n[2] + fb[3] * n[0]),
+                                 0.5 * h * (fb[1] * n[1] + fb[2] * n[0])};
+            double* Hj = H + 6 * j;
+            for (int c = 0; c < 6; ++c) {
+              Hi[c] += T[c];
+              Hj[c] += T[c];
+            }
+          }
+        }
+        double* Fj = F + 3 * j;
+        for (int a = 0; a < 3; ++a) {
+          Fi[a] += Fb[a];
+          Fj[a] -= Fb[a];
+        }
       }
+      for (int a = 0; a < 3; ++a)
+        F[3 * i + a] += Fi[a];
+      if constexpr (Form == ShearForm::conservative)
+        for (int c = 0; c < 6; ++c)
+          H[6 * i + c] += Hi[c];
     }
-    dissipated_ += dissipated;
-    dashpot_dissipated_ += dashpot_work;
-    // Yield is for good (D*, u_p* only grow): mark the particles of the newly yielded bonds after
-    // the sweep, so that every bond of this update saw the same flags (any thread count).
-    if constexpr (guard)
-      for (const auto& list : newly_yielded_)
-        for (int b : list)
-          near_[in.bonds->i[b]] = near_[in.bonds->j[b]] = 1;
+    tally.dissipated += dissipated;
+    tally.dashpot_work += dashpot_work;
   }
 
   // Particles with a yielded bond of this group (from the states of the last update).
@@ -282,8 +407,10 @@ private:
     return scratch;
   }
   std::vector<typename Law::State> state_;
-  std::vector<unsigned char> near_;             // particles with a yielded bond of this group
-  std::vector<std::vector<int>> newly_yielded_; // per thread, bonds that yielded in this update
+  std::vector<unsigned char> near_; // particles with a yielded bond of this group
+  BondSplit split_;                 // the group's bonds per thread
+  std::vector<Tally> tally_;        // per thread, then the cross bonds'
+  const int *bi_ = nullptr, *bj_ = nullptr;
 };
 
 /// A group of `law` (a name from known_laws()) over bonds [begin, end). Throws InputError for an

@@ -7,14 +7,15 @@
 
 namespace sb::lattice {
 
-inline double normal_deformation(const double* u, int i, int j, const double* n) {
+[[gnu::always_inline]] inline double normal_deformation(const double* u, int i, int j,
+                                                        const double* n) {
   return (u[3 * j] - u[3 * i]) * n[0] + (u[3 * j + 1] - u[3 * i + 1]) * n[1] +
          (u[3 * j + 2] - u[3 * i + 2]) * n[2];
 }
 
 /// s = l (eps n - (n . eps n) n) for eps the mean of the two strains (6 values xx yy zz yz xz xy).
-inline void shear_deformation(const double* ei, const double* ej, const double* n, double l,
-                              double* s) {
+[[gnu::always_inline]] inline void shear_deformation(const double* ei, const double* ej,
+                                                     const double* n, double l, double* s) {
   const double xx = 0.5 * (ei[0] + ej[0]), yy = 0.5 * (ei[1] + ej[1]), zz = 0.5 * (ei[2] + ej[2]);
   const double yz = 0.5 * (ei[3] + ej[3]), xz = 0.5 * (ei[4] + ej[4]), xy = 0.5 * (ei[5] + ej[5]);
   const double t0 = xx * n[0] + xy * n[1] + xz * n[2];

@@ -2,6 +2,8 @@
 
 #include "lattice/strain_sweep.hpp"
 
+#include <algorithm>
+
 namespace sb::lattice {
 
 BondedWork::BondedWork(const Lattice& L, ShearForm form) {
@@ -12,22 +14,48 @@ BondedWork::BondedWork(const Lattice& L, ShearForm form) {
 }
 
 void sweep_bonds(const Lattice& L, ShearForm form, const std::vector<BondGroup*>& groups,
-                 BondSweepInput in, BondedWork& work) {
+                 BondSweepInput in, BondedWork& work, double* force) {
+  const int nt = std::max(1, in.threads);
+  const std::size_t n = L.particle_count();
+  if (work.partition.threads() != nt) work.partition = ThreadPartition::balanced(L.bonds, n, nt);
+  if (work.forces.packed.size() != 4 * L.bond_count()) work.forces.resize(L.bond_count());
   in.bonds = &L.bonds;
   in.strain = nullptr;
+  BondTargets out;
+  out.bonds = &work.forces;
+  out.force = force;
+  out.form = form;
+  if (form == ShearForm::conservative) out.hstress = work.hstress.data();
   if (form != ShearForm::none) {
-    compute_local_strains(L.adjacency, L.stencil, in.u, work.strain.data(), L.particle_count(),
-                          in.threads);
+    compute_local_strains(L.adjacency, L.stencil, in.u, work.strain.data(), force, out.hstress, n,
+                          nt);
     in.strain = work.strain.data();
+  } else {
+    std::fill(force, force + 3 * n, 0.0);
   }
   for (BondGroup* g : groups)
-    g->compute(in, work.forces);
+    g->prepare(in, work.partition);
+    // (A team smaller than asked for takes the missing threads' parts in turn: parts of different
+    // threads never write the same particle.)
+#pragma omp parallel num_threads(nt)
+  for (int t = omp_thread(); t < nt; t += omp_team_size())
+    for (BondGroup* g : groups)
+      g->sweep_owned(in, out, t);
+  for (BondGroup* g : groups) {
+    g->sweep_cross(in, out);
+    g->finish();
+  }
+}
+
+void sweep_bonds(const Lattice& L, ShearForm form, const std::vector<BondGroup*>& groups,
+                 BondSweepInput in, BondedWork& work) {
+  work.force.resize(3 * L.particle_count());
+  sweep_bonds(L, form, groups, in, work, work.force.data());
 }
 
 void bonded_forces(const Lattice& L, ShearForm form, const std::vector<BondGroup*>& groups,
                    const BondSweepInput& in, BondedWork& work, double* force) {
-  sweep_bonds(L, form, groups, in, work);
-  gather_bond_forces(form, L, work.forces, force, work.hstress.data(), in.threads);
+  sweep_bonds(L, form, groups, in, work, force);
   if (form == ShearForm::conservative)
     add_multibody_shear_forces(L, work.hstress.data(), force, in.threads);
 }

@@ -1,12 +1,15 @@
 // The bonded part of the lattice force, one pipeline for the time loop (Solver), the linear
-// operator (ElasticOperator) and the elasticity measurement:
-//   local strains (with shear springs) -> each bond group's sweep (f_n, f_s per bond)
-//   -> gather per particle -> conservative multi-body shear.
+// operator (ElasticOperator), the material block and the elasticity measurement:
+//   local strains (with shear springs; F and H zeroed in the same pass)
+//   -> every group's bonds in one pass each: law, f_n, f_s, and their sums into F and H
+//      (thread_partition.hpp: each thread its own particles' bonds, then the cross bonds)
+//   -> conservative multi-body shear from H.
 #pragma once
 
 #include "lattice/bond_group.hpp"
 #include "lattice/force_gather.hpp"
 #include "lattice/lattice.hpp"
+#include "lattice/thread_partition.hpp"
 
 #include <vector>
 
@@ -16,13 +19,19 @@ namespace sb::lattice {
 struct BondedWork {
   std::vector<double> strain;  // 6 per particle (shear springs only)
   std::vector<double> hstress; // 6 per particle (conservative shear only)
+  std::vector<double> force;   // 3 per particle: sweep_bonds' particle sums (not kept by it)
   BondForces forces;           // f_n, f_s per bond
+  ThreadPartition partition;   // made for the threads of the last call
   BondedWork() = default;
   BondedWork(const Lattice& lattice, ShearForm form);
 };
 
-/// Local strains at in.u (with shear springs), then every group's sweep into work.forces;
-/// in.strain is set here. Advances the groups' law history.
+/// sweep_bonds without the multi-body shear: local strains at in.u (with shear springs), then
+/// every group's sweep into work.forces, the particle sums into `force` (3 per particle,
+/// overwritten) and work.hstress; in.strain is set here. Advances the groups' law history.
+void sweep_bonds(const Lattice& lattice, ShearForm form, const std::vector<BondGroup*>& groups,
+                 BondSweepInput in, BondedWork& work, double* force);
+/// The same into work.force (for a caller that wants the per-bond forces only).
 void sweep_bonds(const Lattice& lattice, ShearForm form, const std::vector<BondGroup*>& groups,
                  BondSweepInput in, BondedWork& work);
 

@@ -7,72 +7,6 @@
 
 namespace sb::lattice {
 
-namespace {
-
-template <ShearForm Form>
-void gather(const Lattice& L, const BondForces& bf, double* force, double* hstress, int threads) {
-  const int* row = L.adjacency.row.data();
-  const int* bond = L.adjacency.bond.data();
-  const signed char* side = L.adjacency.side.data();
-  const double* geo = L.bonds.geometry.data(); // n, l
-  const double* fp = bf.packed.data();         // f_n, f_s
-  const long n = static_cast<long>(L.particle_count());
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (long p = 0; p < n; ++p) {
-    double F0 = 0, F1 = 0, F2 = 0;
-    double Hxx = 0, Hyy = 0, Hzz = 0, Hyz = 0, Hxz = 0, Hxy = 0;
-    for (int q = row[p]; q < row[p + 1]; ++q) {
-      const double* g = geo + 4 * bond[q];
-      const double* f = fp + 4 * bond[q];
-      const double sign = side[q];
-      const double sfn = sign * f[0];
-      if constexpr (Form == ShearForm::paper) {
-        F0 += sfn * g[0] + sign * f[1];
-        F1 += sfn * g[1] + sign * f[2];
-        F2 += sfn * g[2] + sign * f[3];
-      } else {
-        F0 += sfn * g[0];
-        F1 += sfn * g[1];
-        F2 += sfn * g[2];
-      }
-      if constexpr (Form == ShearForm::conservative) {
-        // 1/2 T_b = 1/2 l sym(f_s (x) n); the same for both ends (f_s and n flip together).
-        const double h = 0.5 * g[3];
-        Hxx += h * f[1] * g[0];
-        Hyy += h * f[2] * g[1];
-        Hzz += h * f[3] * g[2];
-        Hyz += 0.5 * h * (f[2] * g[2] + f[3] * g[1]);
-        Hxz += 0.5 * h * (f[1] * g[2] + f[3] * g[0]);
-        Hxy += 0.5 * h * (f[1] * g[1] + f[2] * g[0]);
-      }
-    }
-    force[3 * p] = F0;
-    force[3 * p + 1] = F1;
-    force[3 * p + 2] = F2;
-    if constexpr (Form == ShearForm::conservative) {
-      double* H = hstress + 6 * p;
-      H[0] = Hxx;
-      H[1] = Hyy;
-      H[2] = Hzz;
-      H[3] = Hyz;
-      H[4] = Hxz;
-      H[5] = Hxy;
-    }
-  }
-}
-
-} // namespace
-
-void gather_bond_forces(ShearForm form, const Lattice& L, const BondForces& bf, double* force,
-                        double* hstress, int threads) {
-  if (form == ShearForm::paper)
-    gather<ShearForm::paper>(L, bf, force, hstress, threads);
-  else if (form == ShearForm::none)
-    gather<ShearForm::none>(L, bf, force, hstress, threads);
-  else
-    gather<ShearForm::conservative>(L, bf, force, hstress, threads);
-}
-
 void linear_normal_spring_forces(const Lattice& L, const double* u, double* force,
                                  std::vector<double>& scratch, int threads) {
   // One pass over the bonds in storage order (by body, then i, then j: the bond arrays stream and
@@ -131,6 +65,7 @@ void add_multibody_shear_forces(const Lattice& L, const double* H, double* force
   const double* gsum = L.stencil.grad_sum.data();
   const StencilScalar* grev = L.stencil.grad_reverse.data();
   const long n = static_cast<long>(L.particle_count());
+  const int last = n > 0 ? row[n] - 1 : 0;
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (long p = 0; p < n; ++p) {
     const double* Hp = H + 6 * p;
@@ -138,6 +73,7 @@ void add_multibody_shear_forces(const Lattice& L, const double* H, double* force
     const double a0 = gsum[3 * p], a1 = gsum[3 * p + 1], a2 = gsum[3 * p + 2];
     double F0 = 0, F1 = 0, F2 = 0;
     for (int q = row[p]; q < row[p + 1]; ++q) {
+      __builtin_prefetch(H + 6 * nbr[std::min(q + kNeighbourPrefetch, last)]);
       const double* Hk = H + 6 * nbr[q];
       const StencilScalar* gk = grev + 3 * q; // g_kp
       F0 -= Hk[0] * gk[0] + Hk[5] * gk[1] + Hk[4] * gk[2];

@@ -1,5 +1,6 @@
-// Kernels that turn the per-bond forces of a sweep into particle forces, per particle (a
-// gather over its CSR row: no write conflicts, deterministic for any thread count).
+// Kernels of particle forces besides the bond sweep's own sums (bond_group.hpp): the fused pass of
+// a lattice of linear normal springs, and the conservative multi-body shear force from H (a
+// gather over each particle's CSR row: no write conflicts, deterministic for any thread count).
 //
 // Two shear forms (lattice.shear; `none` keeps normal springs only):
 //  - `paper`: the seed's reading of Eq. 4, the shear force f_s = k_s s of each bond applied as
@@ -28,11 +29,6 @@ constexpr double kNormalSpringPoissonRatio = 0.25;
 inline const char* shear_form_name(ShearForm form) {
   return enum_name(form);
 }
-
-/// force[3p..] = sum over p's bonds of +-(f_n n) (and +-f_s for `paper`); for `conservative`
-/// also hstress[6p..] = H_p (xx yy zz yz xz xy). Overwrites force (and hstress).
-void gather_bond_forces(ShearForm form, const Lattice& lattice, const BondForces& bond_forces,
-                        double* force, double* hstress, int threads);
 
 /// force[3p..] = sum over p's bonds of k_n ((u_k - u_p).n) n: the whole force of a lattice of
 /// linear normal springs (every law linear, shear form none) in one pass over the bonds, no

@@ -38,6 +38,10 @@ struct Bonds {
   double length(std::size_t b) const { return geometry[4 * b + 3]; }
 };
 
+/// The CSR sweeps fetch a neighbour's data this many entries ahead (neighbours are near in space,
+/// not always in memory: a space-filling curve jumps).
+constexpr int kNeighbourPrefetch = 8;
+
 /// Bonded neighbours of every particle in CSR form (each bond appears twice, once per end).
 struct Adjacency {
   std::vector<int> row;          // entries of particle p: row[p] .. row[p+1]-1

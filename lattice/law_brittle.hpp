@@ -21,7 +21,7 @@ struct BrittleLaw {
 
   static SpringResponse respond(const LawParameters& p, State& st, const BondDeformation& d) {
     SpringResponse r;
-    if (!st.broken && (d.delta >= p.un_star || d.shear_norm >= p.us_star)) {
+    if (!st.broken && (d.delta >= p.un_star || d.shear2 >= p.us_star * p.us_star)) {
       st.broken = 1;
       r.dissipated = stored_intact(d) - broken_bond_energy(d.delta, d.kn);
     }
@@ -40,7 +40,7 @@ struct BrittleLaw {
 
 private:
   static double stored_intact(const BondDeformation& d) {
-    return 0.5 * d.kn * d.delta * d.delta + 0.5 * d.ks * d.shear_norm * d.shear_norm;
+    return 0.5 * d.kn * d.delta * d.delta + 0.5 * d.ks * d.shear2;
   }
 };
 

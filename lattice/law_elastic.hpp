@@ -19,7 +19,7 @@ struct ElasticLaw {
     return {d.kn * d.delta, 1.0, 0.0};
   }
   static double stored_energy(const LawParameters&, const State&, const BondDeformation& d) {
-    return 0.5 * d.kn * d.delta * d.delta + 0.5 * d.ks * d.shear_norm * d.shear_norm;
+    return 0.5 * d.kn * d.delta * d.delta + 0.5 * d.ks * d.shear2;
   }
   static double damage(const State&) { return 0.0; }
 };

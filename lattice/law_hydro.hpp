@@ -42,7 +42,8 @@
 namespace sb::lattice {
 
 /// Eq. 10: compressive force magnitude on the loading envelope at compression c >= 0.
-inline double hydro_envelope(double c, double kn, double uc1, double uc2, double b1, double b2) {
+[[gnu::always_inline]] inline double hydro_envelope(double c, double kn, double uc1, double uc2,
+                                                    double b1, double b2) {
   return kn * tri_linear_envelope(c, uc1, uc2, b1, b2);
 }
 
@@ -63,33 +64,39 @@ inline bool hydro_yielded(const HydroHistory& h) {
 
 /// A negative shear spring (k_s < 0) is switched off once its bond or a neighbour has yielded
 /// (see the header comment).
-inline bool negative_shear_off(const HydroHistory& h, const BondDeformation& d) {
+[[gnu::always_inline]] inline bool negative_shear_off(const HydroHistory& h,
+                                                      const BondDeformation& d) {
   return d.ks < 0 && (d.near_yield || hydro_yielded(h));
 }
 
 /// Eq. 19 force for given history.
-inline double hydro_force(double delta, double kn, double lambda, double D, double P) {
+[[gnu::always_inline]] inline double hydro_force(double delta, double kn, double lambda, double D,
+                                                 double P) {
   return (1.0 - lambda) * kn * (delta + P) + lambda * (1.0 - D) * kn * delta;
 }
 
-inline double hydro_recoverable_energy(double delta, double kn, double lambda, double D, double P) {
+[[gnu::always_inline]] inline double hydro_recoverable_energy(double delta, double kn,
+                                                              double lambda, double D, double P) {
   return 0.5 * lambda * (1.0 - D) * kn * delta * delta +
          0.5 * (1.0 - lambda) * kn * (delta + P) * (delta + P);
 }
 
 /// The Hugoniot stiffening's force (N, compression < 0) and energy (J) on a bond of length l.
-inline double stiffening_force(const LawParameters& p, double delta, double kn, double l) {
+[[gnu::always_inline]] inline double stiffening_force(const LawParameters& p, double delta,
+                                                      double kn, double l) {
   return p.stiffening && delta < 0 ? -kn * l * p.stiffening->force(-delta / l) : 0.0;
 }
-inline double stiffening_energy(const LawParameters& p, double delta, double kn, double l) {
+[[gnu::always_inline]] inline double stiffening_energy(const LawParameters& p, double delta,
+                                                       double kn, double l) {
   return p.stiffening && delta < 0 ? kn * l * l * p.stiffening->energy(-delta / l) : 0.0;
 }
 
 /// Recoverable energy of a hydro bond: the spring's (Eq. 19) when intact; once broken only its
 /// compressive part remains (a zero-strength contact that keeps the crushed spring's history);
 /// the stiffening's in both.
-inline double hydro_bond_energy(const LawParameters& p, const HydroHistory& h, double delta,
-                                double kn, double l) {
+[[gnu::always_inline]] inline double hydro_bond_energy(const LawParameters& p,
+                                                       const HydroHistory& h, double delta,
+                                                       double kn, double l) {
   const double stiff = stiffening_energy(p, delta, kn, l);
   const double rec = hydro_recoverable_energy(delta, kn, p.lambda_dp, h.damage, h.plastic);
   if (!h.broken) return rec + stiff;
@@ -100,16 +107,17 @@ inline double hydro_bond_energy(const LawParameters& p, const HydroHistory& h, d
 /// A bond broken in tension or shear becomes a zero-strength contact that keeps its compressive
 /// history: f_n = min(Eq. 19, 0), no shear (a plastically shortened copper bond must not snap
 /// back to its original length as a contact).
-inline SpringResponse hydro_update(const LawParameters& p, double uc1, double uc2, HydroHistory& h,
-                                   const BondDeformation& d) {
+[[gnu::always_inline]] inline SpringResponse hydro_update(const LawParameters& p, double uc1,
+                                                          double uc2, HydroHistory& h,
+                                                          const BondDeformation& d) {
   SpringResponse r;
   const double lam = p.lambda_dp;
   const double stored_before = hydro_bond_energy(p, h, h.delta_prev, d.kn, d.length);
   const bool shear_off_before = negative_shear_off(h, d);
-  if (!h.broken && (d.delta >= p.un_star || d.shear_norm >= p.us_star)) {
+  if (!h.broken && (d.delta >= p.un_star || d.shear2 >= p.us_star * p.us_star)) {
     // Break: the shear spring's energy goes (the normal part through the work balance below).
     h.broken = 1;
-    if (!shear_off_before) r.dissipated += 0.5 * d.ks * d.shear_norm * d.shear_norm;
+    if (!shear_off_before) r.dissipated += 0.5 * d.ks * d.shear2;
   }
   const double c = -d.delta;
   if (c > uc1) {
@@ -137,8 +145,7 @@ inline double hydro_stored_energy(const LawParameters& p, const HydroHistory& h,
                                   const BondDeformation& d) {
   // A negative shear spring switched off near yielding holds no energy.
   const double shear = h.broken || negative_shear_off(h, d) ? 0.0 : 1.0;
-  return hydro_bond_energy(p, h, d.delta, d.kn, d.length) +
-         0.5 * shear * d.ks * d.shear_norm * d.shear_norm;
+  return hydro_bond_energy(p, h, d.delta, d.kn, d.length) + 0.5 * shear * d.ks * d.shear2;
 }
 
 struct HydroLaw {
@@ -189,7 +196,8 @@ struct HydroLaw {
                      p.stiffening ? p.stiffening->tangent_ratio() : 0.0});
   }
 
-  static SpringResponse respond(const LawParameters& p, State& st, const BondDeformation& d) {
+  [[gnu::always_inline]] static SpringResponse respond(const LawParameters& p, State& st,
+                                                       const BondDeformation& d) {
     return hydro_update(p, p.uc1, p.uc2, st, d);
   }
   static double stored_energy(const LawParameters& p, const State& st, const BondDeformation& d) {

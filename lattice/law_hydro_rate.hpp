@@ -43,7 +43,8 @@ struct HydroRateLaw {
   }
   static double tangent_ratio(const LawParameters& p) { return HydroLaw::tangent_ratio(p); }
 
-  static SpringResponse respond(const LawParameters& p, State& st, const BondDeformation& d) {
+  [[gnu::always_inline]] static SpringResponse respond(const LawParameters& p, State& st,
+                                                       const BondDeformation& d) {
     const double c = -d.delta, c_prev = -st.delta_prev, threshold = 0.99 * p.uc1;
     double factor = 1.0;
     if (c >= threshold) {

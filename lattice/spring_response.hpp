@@ -12,7 +12,7 @@ namespace sb::lattice {
 
 struct BondDeformation {
   double delta = 0;        // normal deformation (u_j - u_i).n, m; > 0 in tension
-  double shear_norm = 0;   // |s|, m
+  double shear2 = 0;       // |s|^2, m^2 (the breaks compare it with u_s*^2: no sqrt)
   double kn = 0, ks = 0;   // spring stiffness, N/m
   double length = 0;       // reference length, m
   double time = 0;         // s (rate laws)

@@ -55,6 +55,15 @@ std::vector<double> random_velocities(std::size_t particles, unsigned seed) {
   return v;
 }
 
+double max_rel_diff(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0, m = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    d = std::max(d, std::abs(a[k] - b[k]));
+    m = std::max(m, std::abs(b[k]));
+  }
+  return d / m;
+}
+
 Eigen::MatrixXd assembled_stiffness(const Lattice& L, ShearForm form) {
   ElasticOperator op(L, form);
   const int m = static_cast<int>(op.size());

@@ -29,6 +29,10 @@ Lattice box_lattice(double lx_mm, double ly_mm, double lz_mm, double h_mm, doubl
 /// random start of the energy and stability runs.
 std::vector<double> random_velocities(std::size_t particles, unsigned seed);
 
+/// max_k |a_k - b_k| / max_k |b_k|: how far a run is from a reference run, relative to its largest
+/// value.
+double max_rel_diff(const std::vector<double>& a, const std::vector<double>& b);
+
 /// K assembled column by column from the time loop's own force routine (ElasticOperator; f = -K u
 /// is linear, so K e_j = -f(e_j) exactly), not symmetrised.
 Eigen::MatrixXd assembled_stiffness(const Lattice& lattice,

@@ -40,15 +40,6 @@ Result run(const std::string& law, int threads, long steps) {
   return r;
 }
 
-double max_rel_diff(const std::vector<double>& a, const std::vector<double>& b) {
-  double d = 0, m = 0;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    d = std::max(d, std::abs(a[k] - b[k]));
-    m = std::max(m, std::abs(b[k]));
-  }
-  return d / m;
-}
-
 // 500 steps of a stable linear system: round-off differences of the summation order (~1e-16
 // per step) do not grow exponentially, so 1e-12 of the largest value is a wide margin.
 TEST(FusedSprings, LinearNormalSpringsMatchTheSweepAndGatherPath) {
@@ -59,8 +50,9 @@ TEST(FusedSprings, LinearNormalSpringsMatchTheSweepAndGatherPath) {
   ASSERT_TRUE(fused.network);
   ASSERT_FALSE(fused2.network);
   ASSERT_FALSE(general.fused);
-  const double du = max_rel_diff(fused.u, general.u), df = max_rel_diff(fused.fn, general.fn);
-  const double dt = max_rel_diff(fused2.u, fused.u);
+  const double du = test::max_rel_diff(fused.u, general.u),
+               df = test::max_rel_diff(fused.fn, general.fn);
+  const double dt = test::max_rel_diff(fused2.u, fused.u);
   std::printf("fused (network, 1 thread) vs sweep+gather after 500 steps: displacement %.2e, bond "
               "forces %.2e; 3n pass (2 threads) vs network %.2e\n",
               du, df, dt);
@@ -100,13 +92,13 @@ TEST(FusedSprings, SpringNetworkMatchesTheFusedPassForAnyBlockSize) {
     std::vector<double> u2(3 * n), v2(3 * n), f(3 * n);
     net.store(u2.data(), v2.data(), f.data());
     EXPECT_EQ(u2, u) << "block " << block;
-    const double df = max_rel_diff(f, f3);
+    const double df = test::max_rel_diff(f, f3);
     EXPECT_LT(df, 1e-13) << "block " << block;
     net.load(zero.data(), v0.data(), zero.data());
     for (int k = 0; k < 200; ++k)
       net.step(dt, dt);
     net.store(u2.data(), v2.data(), f.data());
-    const double du = max_rel_diff(u2, u3);
+    const double du = test::max_rel_diff(u2, u3);
     std::printf("network, block %d: forces %.2e, 200 steps: displacement %.2e vs the 3n pass\n",
                 block, df, du);
     EXPECT_LT(du, 1e-12) << "block " << block;

@@ -19,7 +19,7 @@ constexpr double tight = 1e-9;
 BondDeformation at(double delta, double shear = 0.0, double t = 0.0, double dt = 1e-9) {
   BondDeformation d;
   d.delta = delta;
-  d.shear_norm = shear;
+  d.shear2 = shear * shear;
   d.kn = k;
   d.ks = 0.5 * k;
   d.time = t;
