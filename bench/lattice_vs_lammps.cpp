@@ -33,6 +33,9 @@
 // Timing on a shared machine: the timed runs alternate, LAMMPS (a process of its own) then ours,
 // `repeats` times, and the best loop time of each side is compared; every loop time is printed.
 //
+// On 2 cores: the full DLSM on 2 threads against LAMMPS on 2 MPI ranks (the same input),
+// alternating, best of each. The last line is the full DLSM against LAMMPS per core.
+//
 // usage: lattice_vs_lammps BUILD_DIR [CASE] [steps=case end time / dt]
 #include "lattice/lattice_scene.hpp"
 #include "lattice/lattice_solver.hpp"
@@ -147,9 +150,16 @@ struct LammpsLog {
   double loop = 0, bond_time = 0, cpu_pct = 0, mb = 0, ke = NAN;
 };
 
-LammpsLog run_lammps(const fs::path& dir, const std::string& input, long steps) {
-  const std::string cmd = "cd '" + dir.string() + "' && OMP_NUM_THREADS=1 lmp -in " + input +
-                          " -log log.lammps -screen none";
+// `ranks` > 1: LAMMPS's own parallelism, MPI ranks (Debian's LAMMPS has no OPENMP package, so
+// `-sf omp -pk omp 2` is not available).
+LammpsLog run_lammps(const fs::path& dir, const std::string& input, long steps, int ranks = 1) {
+  const std::string mpi =
+      ranks > 1 ? fmt::format("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpiexec "
+                              "--oversubscribe -np {} ",
+                              ranks)
+                : std::string();
+  const std::string cmd = "cd '" + dir.string() + "' && OMP_NUM_THREADS=1 " + mpi + "lmp -in " +
+                          input + " -log log.lammps -screen none 2> lmp.stderr";
   LammpsLog r;
   if (std::system(cmd.c_str()) != 0) return r;
   std::ifstream log(dir / "log.lammps");
@@ -325,6 +335,17 @@ int main(int argc, char** argv) {
   fs_.threads = 1;
   const Run full = run_ours(L, model.laws, model.parameters, model.rollers, fs_,
                             model.initial_velocity, steps, &dt_full, nullptr);
+  // The same on 2 cores: our 2 threads against LAMMPS on 2 MPI ranks, alternating.
+  std::vector<double> lammps2_loops, full2_loops;
+  SolverSettings fs2 = model.settings;
+  fs2.threads = 2;
+  for (int r = 0; r < repeats; ++r) {
+    const LammpsLog log = run_lammps(dir, "in.timing", steps, 2);
+    if (log.loop > 0) lammps2_loops.push_back(log.loop);
+    full2_loops.push_back(run_ours(L, model.laws, model.parameters, model.rollers, fs2,
+                                   model.initial_velocity, steps, nullptr, nullptr)
+                              .seconds);
+  }
   std::vector<double> vcheck(3 * n);
   for (std::size_t p = 0; p < n; ++p) {
     const double* X = &L.particles.position[3 * p];
@@ -388,6 +409,18 @@ int main(int argc, char** argv) {
               per(normal.lattice.total() + normal.state), lammps_mb * 1048576.0 / n);
   std::printf("bench wall time %.1f s\n", now() - wall0);
   std::printf("normal springs: %.2fx LAMMPS per core\n", r_ns / r_lmp);
+  const double full2 = *std::min_element(full2_loops.begin(), full2_loops.end());
+  if (lammps2_loops.empty()) {
+    std::printf("full DLSM, 2 threads: %.4g bond-updates/s (loops %s); LAMMPS on 2 MPI ranks "
+                "failed (see %s/log.lammps)\n",
+                updates / full2, list(full2_loops).c_str(), dir.string().c_str());
+  } else {
+    const double loop2 = *std::min_element(lammps2_loops.begin(), lammps2_loops.end());
+    std::printf("full DLSM, 2 threads: %.4g bond-updates/s (loops %s) vs LAMMPS on 2 MPI ranks "
+                "%.4g (loops %s): %.2fx\n",
+                updates / full2, list(full2_loops).c_str(), updates / loop2,
+                list(lammps2_loops).c_str(), loop2 / full2);
+  }
   // What users run (the case's laws, shear form and contact) against the same LAMMPS loop.
   std::printf("full DLSM: %.2fx LAMMPS harmonic per core\n", r_full / r_lmp);
   return 0;
