@@ -31,7 +31,8 @@ namespace sb::lattice {
 
 /// Per-bond results of a sweep: normal force f_n (tension > 0) and shear force f_s = k_s s
 /// (3 per bond), both as acting on the bond's first particle i.
-/// Stored packed, 4 per bond (f_n, f_s), so the gathers fetch one bond with one cache access.
+/// Stored packed, 4 per bond (f_n, f_s), in bond order as the sweep writes them (the gauges read
+/// them).
 struct BondForces {
   std::vector<double> packed;
   void resize(std::size_t bonds) { packed.assign(4 * bonds, 0.0); }
@@ -180,10 +181,15 @@ public:
   }
 
   void prepare(const BondSweepInput& in, const ThreadPartition& part) override {
-    if (split_.made_for != part.first) split_ = BondSplit::make(*in.bonds, begin_, end_, part);
+    if (!split_.made_for_this(*in.bonds, part))
+      split_ = BondSplit::make(*in.bonds, begin_, end_, part);
+    bi_ = in.bonds->i.data(); // (for finish())
+    bj_ = in.bonds->j.data();
     tally_.resize(part.threads() + 1); // the last: the cross bonds
-    for (Tally& t : tally_)
-      t = Tally{};
+    for (Tally& t : tally_) {
+      t.dissipated = t.dashpot_work = 0;
+      t.newly_yielded.clear(); // (keeps its buffer: no allocation in the time loop)
+    }
     if constexpr (GuardsNegativeShear<Law>::value)
       if (near_.empty()) near_ = yielded_particles(in);
   }
@@ -270,8 +276,6 @@ private:
 
   void dispatch(const BondSweepInput& in, const BondTargets& out, long k0, long k1, const int* list,
                 int owned_end, Tally& tally) {
-    bi_ = in.bonds->i.data(); // (for finish())
-    bj_ = in.bonds->j.data();
     const bool dash = in.dashpot != nullptr;
     switch (in.strain ? out.form : ShearForm::none) {
     case ShearForm::conservative:

@@ -17,7 +17,8 @@ void sweep_bonds(const Lattice& L, ShearForm form, const std::vector<BondGroup*>
                  BondSweepInput in, BondedWork& work, double* force) {
   const int nt = std::max(1, in.threads);
   const std::size_t n = L.particle_count();
-  if (work.partition.threads() != nt) work.partition = ThreadPartition::balanced(L.bonds, n, nt);
+  if (work.partition.threads() != nt || work.partition.first.back() != static_cast<int>(n))
+    work.partition = ThreadPartition::balanced(L.bonds, n, nt);
   if (work.forces.packed.size() != 4 * L.bond_count()) work.forces.resize(L.bond_count());
   in.bonds = &L.bonds;
   in.strain = nullptr;

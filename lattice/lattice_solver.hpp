@@ -3,12 +3,13 @@
 //
 // One step:  v_{n+1/2} = v_{n-1/2} + dt a_n  (mass-proportional damping c: the implicit-in-v
 //            form [(1 - c dt/2) v + dt a] / (1 + c dt/2)),  u_{n+1} = u_n + dt v_{n+1/2},
-//            then the forces at u_{n+1}: local strains -> bond groups (f_n, f_s per bond) ->
-//            gather per particle (-> conservative multi-body shear) -> contact -> rollers;
+//            then the forces at u_{n+1}: local strains -> bond groups, one pass per bond (the
+//            law, f_n, f_s, added to both particles and H; bonded_forces.hpp) (-> conservative
+//            multi-body shear) -> contact -> rollers;
 //            with bond dashpots (lattice.bond_viscosity) f_n += c (v_j - v_i) . n on v_{n+1/2}
 //            (compression only on a broken bond); with every law linear, no shear springs and
-//            no dashpots, one fused pass instead of the sweep
-//            and the gather (per-bond forces then computed only when the gauges ask); and when
+//            no dashpots, one fused pass without laws or per-bond results (per-bond forces
+//            then computed only when the gauges ask); and when
 //            besides there is one thread and no contact, rollers or damping, the whole step runs
 //            in a LinearSpringNetwork (its own layout; u, v, f copied back when asked for).
 // The time step is safety x the Gershgorin bound (stable_time_step.hpp; with dashpots the damped

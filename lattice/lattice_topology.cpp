@@ -146,10 +146,6 @@ void finalize_topology(Lattice& L) {
       A.bond[q] = entries[q - r0].second;
     }
   }
-  A.side.assign(2 * nb, 0);
-  for (std::size_t p = 0; p < n; ++p)
-    for (int q = A.row[p]; q < A.row[p + 1]; ++q)
-      A.side[q] = B.i[A.bond[q]] == static_cast<int>(p) ? 1 : -1;
   A.reverse.assign(2 * nb, -1);
   for (std::size_t p = 0; p < n; ++p)
     for (int q = A.row[p]; q < A.row[p + 1]; ++q) {

@@ -29,6 +29,8 @@ BondSplit BondSplit::make(const Bonds& B, std::size_t begin, std::size_t end,
   BondSplit s;
   s.segments.resize(nt);
   s.made_for = part.first;
+  s.bonds = &B;
+  s.bond_count = B.size();
   // Runs of non-decreasing i, each cut at the partition's particle boundaries.
   std::size_t run = begin;
   while (run < end) {

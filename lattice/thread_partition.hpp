@@ -34,6 +34,12 @@ struct BondSplit {
   std::vector<std::vector<Segment>> segments; // per thread
   std::vector<int> cross;
   std::vector<int> made_for; // ThreadPartition::first it was made for
+  const Bonds* bonds = nullptr;
+  std::size_t bond_count = 0; // of `bonds` then
+
+  bool made_for_this(const Bonds& b, const ThreadPartition& part) const {
+    return bonds == &b && bond_count == b.size() && made_for == part.first;
+  }
 
   static BondSplit make(const Bonds& bonds, std::size_t begin, std::size_t end,
                         const ThreadPartition& part);

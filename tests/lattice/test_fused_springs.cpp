@@ -1,10 +1,11 @@
 // The fused pass for linear normal springs (every law linear, shear form none: one sweep over
-// the bonds adds each force to both ends) against the general path (per-bond law sweep, then the
-// per-particle gather), on the same lattice from the same random velocities. The brittle law
-// with infinite strengths is the same spring but not declared linear, so it takes the general
-// path: the two runs differ only in the order of the floating-point sums. On one thread (and
-// no contact, rollers or damping) the fused case runs in the LinearSpringNetwork, on two in the
-// 3n fused pass: all three are compared, and the network's forces alone for several block sizes.
+// the bonds adds each force to both ends) against the general path (the per-bond law sweep with
+// its per-bond results and law bookkeeping, bond_group.hpp), on the same lattice from the same
+// random velocities. The brittle law with infinite strengths is the same spring but not declared
+// linear, so it takes the general path: the two runs differ only in the order of the floating-point
+// sums. On one thread (and no contact, rollers or damping) the fused case runs in the
+// LinearSpringNetwork, on two in the 3n fused pass: all three are compared, and the network's
+// forces alone for several block sizes.
 #include "lattice/lattice_solver.hpp"
 #include "lattice/linear_spring_network.hpp"
 #include "lattice_test_support.hpp"
@@ -42,7 +43,7 @@ Result run(const std::string& law, int threads, long steps) {
 
 // 500 steps of a stable linear system: round-off differences of the summation order (~1e-16
 // per step) do not grow exponentially, so 1e-12 of the largest value is a wide margin.
-TEST(FusedSprings, LinearNormalSpringsMatchTheSweepAndGatherPath) {
+TEST(FusedSprings, LinearNormalSpringsMatchTheGeneralLawSweep) {
   const Result fused = run("elastic", 1, 500);
   const Result general = run("brittle", 1, 500);
   const Result fused2 = run("elastic", 2, 500);
@@ -53,7 +54,7 @@ TEST(FusedSprings, LinearNormalSpringsMatchTheSweepAndGatherPath) {
   const double du = test::max_rel_diff(fused.u, general.u),
                df = test::max_rel_diff(fused.fn, general.fn);
   const double dt = test::max_rel_diff(fused2.u, fused.u);
-  std::printf("fused (network, 1 thread) vs sweep+gather after 500 steps: displacement %.2e, bond "
+  std::printf("fused (network, 1 thread) vs the law sweep after 500 steps: displacement %.2e, bond "
               "forces %.2e; 3n pass (2 threads) vs network %.2e\n",
               du, df, dt);
   EXPECT_LT(du, 1e-12);

@@ -44,6 +44,17 @@ TEST(ThreadPartition, EveryBondOfARangeIsHandedOutOnce) {
   EXPECT_EQ(part.first.back(), 40);
   EXPECT_TRUE(std::is_sorted(part.first.begin(), part.first.end()));
   const BondSplit s = BondSplit::make(B, 0, B.size(), part);
+  // A thread's segments hold only bonds whose i it owns, and it keeps those whose j it owns:
+  // what rules out two threads writing one particle.
+  for (int t = 0; t < part.threads(); ++t)
+    for (const auto& seg : s.segments[t]) {
+      EXPECT_EQ(seg.owned_end, part.first[t + 1]);
+      for (long b = seg.begin; b < seg.end; ++b) {
+        EXPECT_GE(B.i[b], part.first[t]) << "bond " << b << ", thread " << t;
+        EXPECT_LT(B.i[b], part.first[t + 1]) << "bond " << b << ", thread " << t;
+      }
+    }
+  EXPECT_GT(s.cross.size(), 0u);
   const std::vector<int> count = hand_outs(B, 0, B.size(), s);
   for (std::size_t b = 0; b < B.size(); ++b)
     EXPECT_EQ(count[b], 1) << "bond " << b;
@@ -80,12 +91,15 @@ TEST(ThreadPartition, BondedForcesDoNotDependOnTheThreadCount) {
 }
 
 // A yielding, breaking hydro lattice stepped on 1 and 3 threads: the law history advances once
-// per bond and step on both (same broken bonds, same dissipation to round-off), and the motion
+// per bond and step on both (same broken bonds and yielded-particle flags, same dissipation to
+// round-off), and the motion
 // agrees to 1e-9 after 200 steps (round-off seeds differences of 1e-16 that the yields amplify,
 // far below any physical figure).
 TEST(ThreadPartition, AHydroRunIsTheSameOnOneAndThreeThreads) {
   const auto run = [](int threads) {
-    Lattice L = test::box_lattice(7, 7, 7, 1.0, 40e9, 0.2, 2680);
+    // nu = 0.3: negative shear springs, which the law switches off near yielded bonds (the
+    // flags of the previous update, set after the sweep): that bookkeeping is compared too.
+    Lattice L = test::box_lattice(7, 7, 7, 1.0, 40e9, 0.3, 2680);
     const std::size_t n = L.particle_count();
     LawParameters p;
     p.uc1 = 2e-7; // compressions of this much yield ...
