@@ -237,7 +237,7 @@ void Solver::drift(double dt) {
 
 std::size_t Solver::state_bytes() const {
   std::size_t b = 0;
-  const std::array<const std::vector<double>*, 11> all{&dashpot_,
+  const std::array<const std::vector<double>*, 12> all{&dashpot_,
                                                        &dashpot_rate_,
                                                        &inv_mass_,
                                                        &u_,
@@ -247,7 +247,8 @@ std::size_t Solver::state_bytes() const {
                                                        &work_.hstress,
                                                        &bonded_bound_,
                                                        &thread_forces_,
-                                                       &work_.forces.packed};
+                                                       &work_.forces.packed,
+                                                       &work_.force};
   for (const auto* v : all)
     b += v->capacity() * sizeof(double);
   return b + (network_ ? network_->bytes() : 0);

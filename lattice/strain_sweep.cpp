@@ -5,8 +5,8 @@
 namespace sb::lattice {
 
 void compute_local_strains(const Adjacency& adjacency, const StrainStencil& stencil,
-                           const double* u, double* strain, double* zero, double* zero6,
-                           std::size_t particle_count, int threads) {
+                           const double* u, double* strain, double* force_to_clear,
+                           double* hstress_to_clear, std::size_t particle_count, int threads) {
   const int* row = adjacency.row.data();
   const int* nb = adjacency.neighbour.data();
   const StencilScalar* g = stencil.grad.data();
@@ -39,12 +39,12 @@ void compute_local_strains(const Adjacency& adjacency, const StrainStencil& sten
     e[3] = 0.5 * (G12 + G21);
     e[4] = 0.5 * (G02 + G20);
     e[5] = 0.5 * (G01 + G10);
-    if (zero)
+    if (force_to_clear)
       for (int a = 0; a < 3; ++a)
-        zero[3 * p + a] = 0.0;
-    if (zero6)
+        force_to_clear[3 * p + a] = 0.0;
+    if (hstress_to_clear)
       for (int c = 0; c < 6; ++c)
-        zero6[6 * p + c] = 0.0;
+        hstress_to_clear[6 * p + c] = 0.0;
   }
 }
 
