@@ -6,9 +6,9 @@
 // unpacked lane by lane (Debian's VectorizedArray<double> has one lane anyway).
 //
 // Threads: deal.II 9.4 disables MatrixFree's own task parallelism when TBB is oneAPI (as in
-// Debian), so apply() splits the cell batches into one contiguous range per thread
-// (MultithreadInfo::n_threads()), each integrating into its own copy of the destination, and sums
-// the copies (ghost entries included) before the MPI compress.
+// Debian), so apply() deals the cell batches out to MultithreadInfo::n_threads() threads in
+// fixed chunks, round robin, each thread integrating into its own copy of the destination, and
+// sums the copies (ghost entries included) before the MPI compress.
 #pragma once
 
 #include "continuum/material_model.hpp"
@@ -91,9 +91,10 @@ public:
           *dst = 0;
           dst->zero_out_ghost_values();
         }
-        const std::pair<unsigned int, unsigned int> range{n_batches * t / n_threads,
-                                                          n_batches * (t + 1) / n_threads};
-        pool.emplace_back([this, dst, &u, range] { cell_range(mf_, *dst, u, range); });
+        pool.emplace_back([this, dst, &u, t, n_threads, n_batches] {
+          for (unsigned int first = t * kChunk; first < n_batches; first += n_threads * kChunk)
+            cell_range(mf_, *dst, u, {first, std::min(n_batches, first + kChunk)});
+        });
       }
       for (auto& th : pool)
         th.join();
@@ -144,6 +145,12 @@ public:
   }
 
 private:
+  // Batches are handed out in chunks, round robin: the batches are sorted by body, and a body's
+  // law can cost three times another's (the rock bundle against Hooke), so contiguous ranges left
+  // one thread with 60 % of the work on the headline. Fixed chunks keep the sums' order, and so
+  // the result, independent of timing.
+  static constexpr unsigned int kChunk = 64;
+
   static Tensor2 lane(const dealii::Tensor<2, 3, VA>& t, unsigned int l) {
     Tensor2 out;
     for (unsigned int i = 0; i < 3; ++i)

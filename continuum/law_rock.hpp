@@ -167,6 +167,9 @@ template <bool rate_dependent> struct RockLawT : IsotropicElastic {
   Sym2 bundle_stress(const Tensor2& grad_u, const State& old, State& st,
                      const PointStep& step) const {
     const Sym2 eps = small_strain(grad_u);
+    // The time loop updates a point in place (&old == &st), so what the update needs of the old
+    // state is read before st changes.
+    const std::uint32_t broken_before = old.broken;
     st = old;
     // No direction's |n . eps . n| or |eps n - eps_n n| exceeds |eps| (Frobenius): an intact point
     // strained less than every threshold is Hooke's law exactly, without the 21 projections.
@@ -239,7 +242,7 @@ template <bool rate_dependent> struct RockLawT : IsotropicElastic {
         f[k] = std::min(f[k], 0.0);
       }
       // A direction's shear spring goes with its break (this update's tension breaks included).
-      const bool on_before = shear_before && !(old.broken & bit);
+      const bool on_before = shear_before && !(broken_before & bit);
       g[k] = shear && !(st.broken & bit) ? 1.0 : 0.0;
       if (on_before && g[k] == 0.0) st.dissipated += 0.5 * bundle.B * w[k] * s2;
     }

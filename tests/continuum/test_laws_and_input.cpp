@@ -180,6 +180,47 @@ TEST(RockLaw, RateFormRaisesTheThresholdsByAlphaRateOverReference) {
   EXPECT_EQ(rate_law.damage(sr), 0.0);
 }
 
+TEST(RockLaw, ShearBreaksDissipateWhatTheSpringsHeldAlsoWhenUpdatedInPlace) {
+  // Simple shear gamma = 2 eps_xz to 3 % with u_s* = 0.01 mm at l = 1 mm (eps_s = 0.01): the
+  // directions' shear springs break one group after another. The energy balance of the path,
+  // int sigma : d eps (trapezoidal, 600 increments) = stored + dissipated, holds for the update
+  // with a separate new state (as the material driver calls it) and for the update in place
+  // (&old == &updated, as the time loop calls it). Tolerance: the trapezoidal rule's error over
+  // the breaks' jumps, one increment's work each (at most 21 jumps of 5e-5 strain at < 1 GPa of
+  // a 3 % path: ~1e-3 of the work).
+  sb::Body b = body("marble", "rock", "quasi_static");
+  b.material.law_constants["lattice.us_star"] = 1e-5;
+  LawContext ctx;
+  ctx.lattice_reference_length = 1e-3;
+  const auto law = RockLaw::from_body(b, ctx);
+  const auto run = [&](bool in_place) {
+    RockLaw::State st;
+    double work = 0, prev_s = 0;
+    const int n = 600;
+    for (int k = 1; k <= n; ++k) {
+      Tensor2 g;
+      g[0][2] = 0.03 * k / n; // gamma = 0.03: eps_xz = 0.015
+      Sym2 s;
+      if (in_place) {
+        s = law.stress(g, st, st, {});
+      } else {
+        RockLaw::State next;
+        s = law.stress(g, st, next, {});
+        st = next;
+      }
+      work += 0.5 * (s[0][2] + prev_s) * (0.03 / n); // sigma_xz d gamma = sigma : d eps
+      prev_s = s[0][2];
+    }
+    Tensor2 g;
+    g[0][2] = 0.03;
+    const LawEnergy e = law.energy(g, st);
+    EXPECT_GT(e.dissipated, 0.03 * work) << in_place; // the breaks did happen
+    EXPECT_NEAR(e.stored + e.dissipated, work, 2e-3 * work) << in_place;
+    return e.dissipated;
+  };
+  EXPECT_NEAR(run(true), run(false), 1e-9 * run(false));
+}
+
 template <class F> std::string input_error(F&& f) {
   try {
     f();
