@@ -5,10 +5,11 @@
 //   M_a = U / (1/2 M e^2 V) for uniaxial strain e along axis a (x, y, z),
 //   G_p = U / (1/2 G g^2 V) for simple shear g in plane p (xy, yz, zx),
 // once for the affine field (Eq. 5-6 with the local alpha, no relaxation) and once relaxed, with
-// the card's E (local alpha). Then what a scene gets from the shipped `relaxed` mode, which
-// divides E by kappa_M = mean over the axes of relaxed / affine: M_zz and the mean G of the
-// relaxed cube over that kappa_M (the material driver's block is this cube, loaded along z).
-// Every figure is one realization; the last lines give the mean +- 95 % CI over them.
+// the card's E (local alpha): measure_cube_moduli (relaxed_calibration.hpp). Then what a scene gets
+// from the shipped `relaxed` mode, which divides E by kappa_M = mean over the axes of relaxed /
+// affine: M_zz and the mean G of the relaxed cube over that kappa_M (the material driver's block is
+// this cube, loaded along z); and the same two figures for the `matched` mode (match_card_moduli on
+// this cube). Every figure is one realization; the last lines give the mean +- 95 % CI over them.
 //
 // usage: lattice_calibration_cube [realizations=4] [cells=10] [nu=0.2,0.33]
 #include "lattice/elastic_operator.hpp"
@@ -31,35 +32,7 @@ using namespace sb::lattice;
 
 namespace {
 
-constexpr double kE = 1e10, kStrain = 1e-4, kD = 1e-3;
-
-struct CubeModuli {
-  std::array<double, 3> M_affine{}, M_relaxed{}, G_affine{}, G_relaxed{};
-};
-
-// Energy of the affine field u_i = e X_j (i = j: uniaxial strain, else simple shear), affine and
-// relaxed (surface held), over the card's energy of the same strain.
-CubeModuli measure(const Lattice& L, double nu, double side) {
-  ElasticOperator K(L, ShearForm::conservative, 2);
-  const std::size_t n = L.particle_count();
-  const double lambda = kE * nu / ((1 + nu) * (1 - 2 * nu)), mu = kE / (2 * (1 + nu));
-  const double V = side * side * side;
-  CubeModuli c;
-  for (int a = 0; a < 3; ++a)
-    for (int shear = 0; shear < 2; ++shear) {
-      const int j = shear ? (a + 1) % 3 : a;
-      std::vector<double> u(3 * n, 0.0);
-      for (std::size_t p = 0; p < n; ++p)
-        u[3 * p + a] = kStrain * L.particles.position[3 * p + j];
-      const double card = 0.5 * (shear ? mu : lambda + 2 * mu) * kStrain * kStrain * V;
-      const double affine = elastic_energy(K, u) / card;
-      const RelaxationResult r = relax_free_particles(K, L.particles.on_surface, u, 1e-7, 3000);
-      if (!r.converged) throw RunError("lattice_calibration_cube: a relaxation did not converge");
-      (shear ? c.G_affine : c.M_affine)[a] = affine;
-      (shear ? c.G_relaxed : c.M_relaxed)[a] = r.energy / card;
-    }
-  return c;
-}
+constexpr double kE = 1e10, kD = 1e-3;
 
 std::string pct(double ratio) {
   char b[32];
@@ -90,16 +63,16 @@ int main(int argc, char** argv) {
     if (realizations < 1 || !(cells >= 3) || nus.empty())
       throw InputError("usage: lattice_calibration_cube [realizations >= 1] [cells >= 3] "
                        "[nu,nu,...]");
-    const double side = cells * kD;
     std::printf("calibration cube of %.0f d (d = 1 mm), energies over the card's; %% against the "
                 "card\n",
                 cells);
     for (const double nu : nus) {
-      std::vector<double> aff_mean, aff_z, rel_mean, rel_z, g_aff, g_rel, scene_z, scene_g;
+      std::vector<double> aff_mean, aff_z, rel_mean, rel_z, g_aff, g_rel, scene_z, scene_g,
+          matched_z, matched_g;
       for (int r = 1; r <= realizations; ++r) {
         const Mesh cube = calibration_cube_mesh(kD, default_cache_dir(), cells, r);
         const Lattice L = build_lattice(cube, {{"cube", 1000.0, kE, nu}}, AlphaMode::local);
-        const CubeModuli c = measure(L, nu, side);
+        const CubeModuli c = measure_cube_moduli(L, kE, nu, 2);
         const auto mean3 = [](const std::array<double, 3>& v) { return (v[0] + v[1] + v[2]) / 3; };
         double kappa = 0;
         for (int a = 0; a < 3; ++a)
@@ -112,16 +85,28 @@ int main(int argc, char** argv) {
         g_rel.push_back(mean3(c.G_relaxed));
         scene_z.push_back(c.M_relaxed[2] / kappa);
         scene_g.push_back(mean3(c.G_relaxed) / kappa);
+        const ModulusMatch match = match_card_moduli(
+            cells == kMatchCubeCells
+                ? cube
+                : calibration_cube_mesh(kD, default_cache_dir(), kMatchCubeCells, r),
+            nu, 2);
+        const BodyElastic matched{"cube", 1000.0, kE, nu, match.kn_factor, match.ks_factor};
+        const CubeModuli cm =
+            measure_cube_moduli(build_lattice(cube, {matched}, AlphaMode::local), kE, nu, 2);
+        matched_z.push_back(cm.M_relaxed[2]);
+        matched_g.push_back(cm.G_relaxed_mean());
         std::printf(
             "nu %.2f r%d (%zu particles): M affine x/y/z %s / %s / %s %%, relaxed %s / %s "
             "/ %s %%; G affine xy/yz/zx %s / %s / %s %%, relaxed %s / %s / %s %%; "
-            "kappa_M %.4f -> relaxed mode M_zz %s %%, G %s %%\n",
+            "kappa_M %.4f -> relaxed mode M_zz %s %%, G %s %%; matched mode (k_n x %.4f, "
+            "k_s x %.4f, %d Newton steps) M_zz %s %%, G %s %%\n",
             nu, r, L.particle_count(), pct(c.M_affine[0]).c_str(), pct(c.M_affine[1]).c_str(),
             pct(c.M_affine[2]).c_str(), pct(c.M_relaxed[0]).c_str(), pct(c.M_relaxed[1]).c_str(),
             pct(c.M_relaxed[2]).c_str(), pct(c.G_affine[0]).c_str(), pct(c.G_affine[1]).c_str(),
             pct(c.G_affine[2]).c_str(), pct(c.G_relaxed[0]).c_str(), pct(c.G_relaxed[1]).c_str(),
             pct(c.G_relaxed[2]).c_str(), kappa, pct(scene_z.back()).c_str(),
-            pct(scene_g.back()).c_str());
+            pct(scene_g.back()).c_str(), match.kn_factor, match.ks_factor, match.newton_steps,
+            pct(matched_z.back()).c_str(), pct(matched_g.back()).c_str());
       }
       std::printf("nu %.2f, %d realizations (mean +- 95 %% CI): M affine %s (z %s), relaxed %s "
                   "(z %s); G affine %s, relaxed %s\n",
@@ -130,6 +115,8 @@ int main(int argc, char** argv) {
                   stat_line(g_rel).c_str());
       std::printf("nu %.2f: `relaxed` mode (E / kappa_M): M_zz %s, G %s against the card\n", nu,
                   stat_line(scene_z).c_str(), stat_line(scene_g).c_str());
+      std::printf("nu %.2f: `matched` mode (k_n, k_s factors): M_zz %s, G %s against the card\n",
+                  nu, stat_line(matched_z).c_str(), stat_line(matched_g).c_str());
     }
     return 0;
   } catch (const std::exception& e) {

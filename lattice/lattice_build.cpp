@@ -222,8 +222,8 @@ Lattice build_lattice(const Mesh& mesh, const std::vector<BodyElastic>& bodies, 
       if (w == 0) continue;
       const double a = alpha == AlphaMode::global ? rep.body_alpha[body] : alpha_bond;
       const SpringStiffness k = spring_stiffness(bodies[body].E, bodies[body].nu, a);
-      B.kn[b] += w * k.kn;
-      B.ks[b] += w * k.ks;
+      B.kn[b] += w * (bodies[body].kn_factor * k.kn);
+      B.ks[b] += w * (bodies[body].ks_factor * k.ks);
     }
   }
 

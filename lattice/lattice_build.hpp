@@ -23,14 +23,17 @@
 
 namespace sb::lattice {
 
-// AlphaMode (lattice_settings.hpp): `relaxed` builds like `local`; the caller stiffens the
-// materials (relaxed_calibration.hpp).
+// AlphaMode (lattice_settings.hpp): `relaxed` and `matched` build like `local`; the caller
+// stiffens the materials (relaxed_calibration.hpp): `relaxed` through E, `matched` through the
+// two spring factors.
 
 struct BodyElastic {
   std::string name;
   double density = 0; // kg/m^3
   double E = 0;       // Pa
   double nu = 0;
+  double kn_factor = 1.0; // the body's normal springs k_n (Eq. 5) times this
+  double ks_factor = 1.0; // and its shear springs k_s (Eq. 6) times this
 };
 
 struct BuildReport {

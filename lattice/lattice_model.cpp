@@ -28,9 +28,11 @@ void LatticeModel::setup() {
     const auto& X = model.lattice.particles.position;
     for (std::size_t b = 0; b < B.size(); ++b)
       if (X[3 * B.i[b] + 2] >= region_->tied_z && X[3 * B.j[b] + 2] >= region_->tied_z) {
-        const double kappa = model.relaxation_kappa[static_cast<std::size_t>(B.body[b])];
-        B.kn[b] *= kappa;
-        B.ks[b] *= kappa;
+        const auto body = static_cast<std::size_t>(B.body[b]);
+        const double kappa = model.relaxation_kappa[body];
+        const auto [fn, fs] = model.spring_factors[body];
+        B.kn[b] *= kappa / fn;
+        B.ks[b] *= kappa / fs;
       }
     model.settings.single_pass_network = false; // the coupling hooks into the step
   }

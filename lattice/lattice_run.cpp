@@ -47,14 +47,22 @@ std::string describe_text(const Scene& scene, const std::filesystem::path& cache
                        por["bodies"].dump(), por["removed"].get<long>(),
                        por["mechanisms_removed"].get<long>(), por["indefinite_removed"].get<long>(),
                        por["detached_removed"].get<long>(), por["detached_clusters"].get<long>());
+  const bool matched = j["alpha_mode"] == "matched";
   for (const auto& b : j["bodies"]) {
     const auto& m = b["measured"];
     if (!m.contains("E_Pa")) continue;
+    // `matched` scales the springs so that the relaxed lattice has the card's M and G; the
+    // interior's bond virial measures the affine stiffness of those springs (above the card).
+    const std::string basis =
+        matched ? fmt::format(" (affine: springs k_n x {:.4f}, k_s x {:.4f}, matched relaxed)",
+                              b["spring_factors"]["kn"].get<double>(),
+                              b["spring_factors"]["ks"].get<double>())
+                : "";
     out += fmt::format(
-        "    {:<9} {:<10} E {:.2f} GPa (card {:.2f}, {:+.2f} %), nu {:.3f} (card {:.3f})\n",
+        "    {:<9} {:<10} E {:.2f} GPa (card {:.2f}, {:+.2f} %), nu {:.3f} (card {:.3f}){}\n",
         b["name"].get<std::string>(), b["law"].get<std::string>(), m["E_Pa"].get<double>() * 1e-9,
         b["card"]["E_Pa"].get<double>() * 1e-9, 100 * m["E_error"].get<double>(),
-        m["nu"].get<double>(), b["card"]["nu"].get<double>());
+        m["nu"].get<double>(), b["card"]["nu"].get<double>(), basis);
   }
   for (const auto& w : j["warnings"])
     out += fmt::format("  warning: {}\n", w.get<std::string>());

@@ -62,6 +62,25 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
       elastic[b].E /= kappa;
     }
   }
+  m.spring_factors.assign(elastic.size(), {1.0, 1.0});
+  if (alpha == AlphaMode::matched) {
+    // One match per Poisson ratio (the factors do not depend on E), on the realization's cube.
+    const Mesh cube =
+        calibration_cube_mesh(ls.particle_size, cache_dir, kMatchCubeCells, ls.realization);
+    std::vector<std::pair<double, ModulusMatch>> done;
+    for (std::size_t b = 0; b < elastic.size(); ++b) {
+      const auto it = std::find_if(done.begin(), done.end(),
+                                   [&](const auto& d) { return d.first == elastic[b].nu; });
+      const ModulusMatch match =
+          it != done.end()
+              ? it->second
+              : done.emplace_back(elastic[b].nu, match_card_moduli(cube, elastic[b].nu, threads))
+                    .second;
+      m.spring_factors[b] = {match.kn_factor, match.ks_factor};
+      elastic[b].kn_factor = match.kn_factor;
+      elastic[b].ks_factor = match.ks_factor;
+    }
+  }
   m.lattice = build_lattice(mesh, elastic, alpha, &m.build);
 
   // Porosity in the bodies the case names (the seed's pores are in the marble), by default in

@@ -32,7 +32,9 @@ struct SceneModel {
   double gauge_slab = 0; // m (bond_gauge.hpp)
   GaugeKind gauge_kind = GaugeKind::slab;
   std::vector<double> relaxation_kappa; // per lattice body: kappa_M ("relaxed" alpha; else 1)
-  std::vector<double> initial_velocity; // 3 per particle
+  std::vector<std::pair<double, double>> spring_factors; // per lattice body: k_n, k_s factors
+                                                         // ("matched" alpha; else 1, 1)
+  std::vector<double> initial_velocity;                  // 3 per particle
   SolverSettings settings;
 };
 

@@ -64,12 +64,16 @@ nlohmann::json describe_model(const Scene& scene, const SceneModel& m, int threa
     e["bonds"] = bonds;
     e["alpha_eq7_per_m"] = m.build.body_alpha[b];
     e["relaxation_kappa_M"] = m.relaxation_kappa[b];
+    e["spring_factors"] = {{"kn", m.spring_factors[b].first}, {"ks", m.spring_factors[b].second}};
     e["card"] = {{"E_Pa", body.elastic.E},
                  {"nu", body.elastic.nu},
                  {"M_Pa", constrained_modulus(body.elastic)},
                  {"c_L_m_per_s", longitudinal_wave_speed(body.elastic, body.material.density)}};
     if (me.particles > 0) {
-      e["measured"] = {{"basis", kappa == 1.0 ? "affine (bond virial)" : "affine x kappa_M"},
+      const bool matched = scene.lattice.alpha_mode == AlphaMode::matched;
+      e["measured"] = {{"basis", matched        ? "affine (bond virial) of the matched springs"
+                                 : kappa == 1.0 ? "affine (bond virial)"
+                                                : "affine x kappa_M"},
                        {"interior_particles", me.particles},
                        {"E_Pa", me.E},
                        {"nu", me.nu},

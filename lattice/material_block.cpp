@@ -54,6 +54,14 @@ MaterialBlock build_material_block(const Scene& scene, const Body& body,
     b.relaxation_kappa = measure_relaxation(cube, body.elastic.nu, threads).kappa_M;
     elastic.E /= b.relaxation_kappa;
   }
+  if (alpha == AlphaMode::matched) {
+    // Matched on the larger cube of the same realization (kMatchCubeCells), as the scenes are.
+    const Mesh match_cube =
+        calibration_cube_mesh(ls.particle_size, cache_dir, kMatchCubeCells, realization);
+    const ModulusMatch match = match_card_moduli(match_cube, body.elastic.nu, threads);
+    elastic.kn_factor = match.kn_factor;
+    elastic.ks_factor = match.ks_factor;
+  }
   b.lattice = build_lattice(cube, {elastic}, alpha);
   b.law = body.lattice_law.empty() ? "elastic" : body.lattice_law;
   b.parameters = resolve_law_parameters(body, b.law, b.lattice.mean_bond_length());

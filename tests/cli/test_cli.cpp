@@ -115,6 +115,26 @@ TEST(Cli, CheckReportsTheLatticeItWouldRun) {
   EXPECT_LT(std::abs(std::stod(r.out.substr(pct + 13))), 2.0) << r.out;
 }
 
+// lattice.alpha = "matched" (relaxed_calibration.hpp) scales each body's k_n and k_s by its own
+// factor; `check` names them beside the affine constants it measures, and the two factors differ
+// (one factor on E could not match M and G both: tests/lattice/test_modulus_match.cpp).
+TEST(Cli, MatchedAlphaScalesBothSpringFamiliesAndCheckSaysBy) {
+  const Result r = shockbench("check " + bar + " --set 'lattice.alpha=\"matched\"'");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("(matched alpha, conservative shear)"), std::string::npos) << r.out;
+  const auto at = r.out.find("(affine: springs k_n x ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const double kn = std::stod(r.out.substr(at + 23));
+  const auto ks_at = r.out.find("k_s x ", at);
+  ASSERT_NE(ks_at, std::string::npos) << r.out;
+  const double ks = std::stod(r.out.substr(ks_at + 6));
+  // Measured for the bar's bodies: k_n x 1.05-1.08, k_s x 0.82-1.22 (marble's above 1, the
+  // negative shear springs of nu > 1/4 below); beyond (0.5, 2) the match refuses.
+  EXPECT_GT(kn, 1.0) << r.out;
+  EXPECT_LT(kn, 1.2) << r.out;
+  EXPECT_GT(std::abs(ks / kn - 1), 0.1) << r.out;
+}
+
 // lattice.shear = "none" is a case value: the classic lattice of normal springs, whose Poisson
 // ratio is 1/4 whatever the card says. `check` says so per body with the P-wave modulus offset
 // (hand value for marble, E fixed: M(1/4) / M(0.2) = (0.75 / 0.625) / (0.8 / 0.72) = 1.08), and

@@ -18,9 +18,11 @@ void LatticeSettings::declare(Schema& s) {
                      "spacing ~0.95 d, both printed by `check`)",
                      "\"1 mm\""));
   s.declare("lattice.alpha", T::string, dim::none,
-            "lattice coefficient alpha3D: local (per particle), global (Eq. 7 per body) or "
+            "lattice coefficient alpha3D: local (per particle), global (Eq. 7 per body), "
             "relaxed (local, stiffened by the measured non-affine relaxation 1/kappa_M: the "
-            "mode whose ensemble mean converges to the card, README 'Lattice accuracy')",
+            "mode whose ensemble mean converges to the card, README 'Lattice accuracy') or "
+            "matched (local, k_n and k_s each scaled so that the calibration cube's relaxed M "
+            "and G are the card's, README 'Law pairs')",
             "\"relaxed\"")
       .choices = enum_choices<AlphaMode>();
   s.declare("lattice.gauge", T::string, dim::none,

@@ -24,10 +24,12 @@ template <> struct EnumNames<ShearForm> {
 
 /// The lattice coefficient alpha3D (lattice.alpha; lattice_build.hpp). `relaxed` builds like
 /// `local` and is then stiffened by the measured non-affine relaxation (relaxed_calibration.hpp).
-enum class AlphaMode { local, global, relaxed };
+enum class AlphaMode { local, global, relaxed, matched };
 template <> struct EnumNames<AlphaMode> {
-  static constexpr NamedValue<AlphaMode> values[] = {
-      {"local", AlphaMode::local}, {"global", AlphaMode::global}, {"relaxed", AlphaMode::relaxed}};
+  static constexpr NamedValue<AlphaMode> values[] = {{"local", AlphaMode::local},
+                                                     {"global", AlphaMode::global},
+                                                     {"relaxed", AlphaMode::relaxed},
+                                                     {"matched", AlphaMode::matched}};
 };
 
 /// The numerical stress gauge (lattice.gauge; bond_gauge.hpp).
