@@ -58,8 +58,14 @@ int main(int argc, char** argv) {
     const double cells = argc > 2 ? std::atof(argv[2]) : 10;
     std::vector<double> nus;
     std::stringstream list(argc > 3 ? argv[3] : "0.2,0.33");
-    for (std::string item; std::getline(list, item, ',');)
-      nus.push_back(std::stod(item));
+    for (std::string item; std::getline(list, item, ',');) {
+      char* end = nullptr;
+      const double nu = std::strtod(item.c_str(), &end);
+      if (item.empty() || *end != '\0' || !(nu > -1 && nu < 0.5))
+        throw InputError("lattice_calibration_cube: Poisson ratio '" + item + "' in '" +
+                         list.str() + "': expected numbers in (-1, 0.5), separated by commas");
+      nus.push_back(nu);
+    }
     if (realizations < 1 || !(cells >= 3) || nus.empty())
       throw InputError("usage: lattice_calibration_cube [realizations >= 1] [cells >= 3] "
                        "[nu,nu,...]");
@@ -73,18 +79,15 @@ int main(int argc, char** argv) {
         const Mesh cube = calibration_cube_mesh(kD, default_cache_dir(), cells, r);
         const Lattice L = build_lattice(cube, {{"cube", 1000.0, kE, nu}}, AlphaMode::local);
         const CubeModuli c = measure_cube_moduli(L, kE, nu, 2);
-        const auto mean3 = [](const std::array<double, 3>& v) { return (v[0] + v[1] + v[2]) / 3; };
-        double kappa = 0;
-        for (int a = 0; a < 3; ++a)
-          kappa += c.M_relaxed[a] / c.M_affine[a] / 3;
-        aff_mean.push_back(mean3(c.M_affine));
+        const double kappa = measure_relaxation(cube, nu, 2).kappa_M; // as the relaxed mode
+        aff_mean.push_back(c.M_affine_mean());
         aff_z.push_back(c.M_affine[2]);
-        rel_mean.push_back(mean3(c.M_relaxed));
+        rel_mean.push_back(c.M_relaxed_mean());
         rel_z.push_back(c.M_relaxed[2]);
-        g_aff.push_back(mean3(c.G_affine));
-        g_rel.push_back(mean3(c.G_relaxed));
+        g_aff.push_back(c.G_affine_mean());
+        g_rel.push_back(c.G_relaxed_mean());
         scene_z.push_back(c.M_relaxed[2] / kappa);
-        scene_g.push_back(mean3(c.G_relaxed) / kappa);
+        scene_g.push_back(c.G_relaxed_mean() / kappa);
         const ModulusMatch match = match_card_moduli(
             cells == kMatchCubeCells
                 ? cube

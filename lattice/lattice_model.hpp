@@ -22,8 +22,8 @@ namespace sb::lattice {
 /// energy (energy_weights.hpp), w(reference position) in [0, 1]. The particles at z >= tied_z
 /// move with the continuum's interpolated field (the coupling's ties), which leaves them no
 /// non-affine relaxation: the bonds between two of them get the affine calibration (the relaxed
-/// alpha's 1 / kappa_M taken back, lattice.alpha = "relaxed"), or the tied lattice is stiffer than
-/// the material by 1 / kappa_M (9 % for marble).
+/// alpha's 1 / kappa_M, or the matched alpha's two spring factors, taken back), or the tied
+/// lattice is stiffer than the material by 1 / kappa_M (9 % for marble).
 struct LatticeRegion {
   double z_max = 0;
   double tied_z = 0;

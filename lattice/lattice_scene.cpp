@@ -48,7 +48,8 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
   if (alpha == AlphaMode::relaxed) {
     // One calibration per Poisson ratio (kappa does not depend on E or density).
     // The cube is the same kind of lattice as the scene's: the same realization of its mesher.
-    const Mesh cube = calibration_cube_mesh(ls.particle_size, cache_dir, 10, ls.realization);
+    const Mesh cube =
+        calibration_cube_mesh(ls.particle_size, cache_dir, kRelaxCubeCells, ls.realization);
     std::vector<std::pair<double, double>> done; // (nu, kappa)
     for (std::size_t b = 0; b < elastic.size(); ++b) {
       double kappa = 0;
@@ -65,8 +66,6 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
   m.spring_factors.assign(elastic.size(), {1.0, 1.0});
   if (alpha == AlphaMode::matched) {
     // One match per Poisson ratio (the factors do not depend on E), on the realization's cube.
-    const Mesh cube =
-        calibration_cube_mesh(ls.particle_size, cache_dir, kMatchCubeCells, ls.realization);
     std::vector<std::pair<double, ModulusMatch>> done;
     for (std::size_t b = 0; b < elastic.size(); ++b) {
       const auto it = std::find_if(done.begin(), done.end(),
@@ -74,7 +73,9 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
       const ModulusMatch match =
           it != done.end()
               ? it->second
-              : done.emplace_back(elastic[b].nu, match_card_moduli(cube, elastic[b].nu, threads))
+              : done.emplace_back(elastic[b].nu,
+                                  match_card_moduli(ls.particle_size, cache_dir, ls.realization,
+                                                    elastic[b].nu, threads))
                     .second;
       m.spring_factors[b] = {match.kn_factor, match.ks_factor};
       elastic[b].kn_factor = match.kn_factor;

@@ -53,6 +53,7 @@ nlohmann::json describe_model(const Scene& scene, const SceneModel& m, int threa
       bonds += bb == static_cast<int>(b);
     // Affine constants of the lattice; with "relaxed" alpha the springs are stiffened by
     // 1 / kappa_M, so the affine figure is divided by it to compare the relaxed one with the card.
+    // With "matched" the figure is the affine one of the matched springs (their factors beside).
     MeasuredElasticity me = measured[b];
     const double kappa = m.relaxation_kappa[b];
     me.E *= kappa;

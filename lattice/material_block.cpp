@@ -48,7 +48,8 @@ MaterialBlock build_material_block(const Scene& scene, const Body& body,
   b.shear_form = ls.shear_form;
   const AlphaMode alpha = ls.alpha_mode;
   // The relaxed mode's calibration cube is this block: the same mesh, so the same kappa_M.
-  const Mesh cube = calibration_cube_mesh(ls.particle_size, cache_dir, 10, realization);
+  const Mesh cube =
+      calibration_cube_mesh(ls.particle_size, cache_dir, kRelaxCubeCells, realization);
   BodyElastic elastic{"cube", body.material.density, body.elastic.E, body.elastic.nu};
   if (alpha == AlphaMode::relaxed) {
     b.relaxation_kappa = measure_relaxation(cube, body.elastic.nu, threads).kappa_M;
@@ -56,9 +57,8 @@ MaterialBlock build_material_block(const Scene& scene, const Body& body,
   }
   if (alpha == AlphaMode::matched) {
     // Matched on the larger cube of the same realization (kMatchCubeCells), as the scenes are.
-    const Mesh match_cube =
-        calibration_cube_mesh(ls.particle_size, cache_dir, kMatchCubeCells, realization);
-    const ModulusMatch match = match_card_moduli(match_cube, body.elastic.nu, threads);
+    const ModulusMatch match =
+        match_card_moduli(ls.particle_size, cache_dir, realization, body.elastic.nu, threads);
     elastic.kn_factor = match.kn_factor;
     elastic.ks_factor = match.ks_factor;
   }

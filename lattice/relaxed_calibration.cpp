@@ -6,6 +6,7 @@
 #include "workbench/base/error.hpp"
 #include "workbench/geometry/geometry.hpp"
 #include "workbench/output/atomic_file.hpp"
+#include "workbench/physics/hugoniot_stiffening.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -65,40 +66,10 @@ Mesh calibration_cube_mesh(double d, const std::filesystem::path& cache_dir, dou
                        realization);
 }
 
-RelaxationCalibration measure_relaxation(const Mesh& cube, double nu, int threads) {
-  // E and density only scale energies; the ratio depends on the geometry and nu alone.
-  const Lattice L = build_lattice(cube, {{"cube", 1000.0, 1e10, nu}}, AlphaMode::local);
-  RelaxationCalibration c;
-  c.particles = L.particle_count();
-  ElasticOperator K(L, ShearForm::conservative, threads);
-  const std::size_t n = L.particle_count();
-  double lo = 1e300, hi = -1e300, sum = 0;
-  for (int axis = 0; axis < 3; ++axis) {
-    std::vector<double> u(3 * n, 0.0);
-    for (std::size_t p = 0; p < n; ++p)
-      u[3 * p + axis] = 1e-4 * L.particles.position[3 * p + axis];
-    const double affine = elastic_energy(K, u);
-    const RelaxationResult r = relax_free_particles(K, L.particles.on_surface, u, 1e-7, 3000);
-    if (!r.converged)
-      throw RunError(fmt::format("lattice relaxed alpha: the calibration cube (nu = {}) did not "
-                                 "reach equilibrium ({} iterations, residual {:.2e}); its "
-                                 "stiffness may be indefinite (nu too close to 0.4)",
-                                 nu, r.iterations, r.residual));
-    c.cg_iterations += r.iterations;
-    const double kappa = r.energy / affine;
-    lo = std::min(lo, kappa);
-    hi = std::max(hi, kappa);
-    sum += kappa;
-  }
-  c.kappa_M = sum / 3;
-  c.spread = hi - lo;
-  return c;
-}
-
 namespace {
 
-// The six affine fields of the match: uniaxial strain e along axis a (a = 0, 1, 2) and simple
-// shear u_a = e X_(a+1) (a = 3, 4, 5 for the planes xy, yz, zx).
+// The six affine fields of the calibrations: uniaxial strain e along axis a (a = 0, 1, 2) and
+// simple shear u_a = e X_(a+1) (a = 3, 4, 5 for the planes xy, yz, zx).
 std::vector<double> affine_field(const Lattice& L, int k, double e) {
   const std::size_t n = L.particle_count();
   const int a = k % 3, j = k < 3 ? a : (a + 1) % 3;
@@ -121,8 +92,8 @@ double bounding_box_volume(const Lattice& L) {
 // The card's energies of the two paths at strain e over the cube's volume V: uniaxial strain,
 // simple shear.
 std::array<double, 2> card_energies(double E, double nu, double e, double V) {
-  const double lambda = E * nu / ((1 + nu) * (1 - 2 * nu)), mu = E / (2 * (1 + nu));
-  return {0.5 * (lambda + 2 * mu) * e * e * V, 0.5 * mu * e * e * V};
+  const LameConstants l = LameConstants::from_young(E, nu);
+  return {0.5 * (l.lambda + 2 * l.mu) * e * e * V, 0.5 * l.mu * e * e * V};
 }
 
 Lattice with_factors(const Lattice& base, double fn, double fs) {
@@ -135,6 +106,33 @@ Lattice with_factors(const Lattice& base, double fn, double fs) {
 }
 
 } // namespace
+
+RelaxationCalibration measure_relaxation(const Mesh& cube, double nu, int threads) {
+  // E and density only scale energies; the ratio depends on the geometry and nu alone.
+  const Lattice L = build_lattice(cube, {{"cube", 1000.0, 1e10, nu}}, AlphaMode::local);
+  RelaxationCalibration c;
+  c.particles = L.particle_count();
+  ElasticOperator K(L, ShearForm::conservative, threads);
+  double lo = 1e300, hi = -1e300, sum = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    std::vector<double> u = affine_field(L, axis, 1e-4);
+    const double affine = elastic_energy(K, u);
+    const RelaxationResult r = relax_free_particles(K, L.particles.on_surface, u, 1e-7, 3000);
+    if (!r.converged)
+      throw RunError(fmt::format("lattice relaxed alpha: the calibration cube (nu = {}) did not "
+                                 "reach equilibrium ({} iterations, residual {:.2e}); its "
+                                 "stiffness may be indefinite (nu too close to 0.4)",
+                                 nu, r.iterations, r.residual));
+    c.cg_iterations += r.iterations;
+    const double kappa = r.energy / affine;
+    lo = std::min(lo, kappa);
+    hi = std::max(hi, kappa);
+    sum += kappa;
+  }
+  c.kappa_M = sum / 3;
+  c.spread = hi - lo;
+  return c;
+}
 
 CubeModuli measure_cube_moduli(const Lattice& L, double E, double nu, int threads) {
   const double e = 1e-4;
@@ -211,6 +209,12 @@ ModulusMatch match_card_moduli(const Mesh& cube, double nu, int threads) {
   throw RunError(fmt::format("lattice matched alpha: the calibration cube (nu = {}) did not match "
                              "the card in 8 Newton steps (M {:+.2e}, G {:+.2e})",
                              nu, m.M_error, m.G_error));
+}
+
+ModulusMatch match_card_moduli(double d, const std::filesystem::path& cache_dir, long realization,
+                               double nu, int threads) {
+  return match_card_moduli(calibration_cube_mesh(d, cache_dir, kMatchCubeCells, realization), nu,
+                           threads);
 }
 
 } // namespace sb::lattice

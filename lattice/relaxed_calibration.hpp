@@ -25,6 +25,9 @@ struct RelaxationCalibration {
   int cg_iterations = 0; // total over the three solves
 };
 
+/// Side of the relaxed mode's calibration cube, in d.
+constexpr double kRelaxCubeCells = 10;
+
 /// The calibration cube (side `cells` x d) meshed like the scenes (Delaunay tets of size d),
 /// through the workbench's generate_mesh; its .geo is written into cache_dir (or the system's
 /// temporary folder when cache_dir is empty). `realization` as in generate_mesh.
@@ -39,8 +42,11 @@ RelaxationCalibration measure_relaxation(const Mesh& cube, double nu, int thread
 /// for the affine field and relaxed with the surface held (V from the particles' bounding box).
 struct CubeModuli {
   std::array<double, 3> M_affine{}, M_relaxed{}, G_affine{}, G_relaxed{};
-  double M_relaxed_mean() const { return (M_relaxed[0] + M_relaxed[1] + M_relaxed[2]) / 3; }
-  double G_relaxed_mean() const { return (G_relaxed[0] + G_relaxed[1] + G_relaxed[2]) / 3; }
+  static double mean(const std::array<double, 3>& v) { return (v[0] + v[1] + v[2]) / 3; }
+  double M_affine_mean() const { return mean(M_affine); }
+  double M_relaxed_mean() const { return mean(M_relaxed); }
+  double G_affine_mean() const { return mean(G_affine); }
+  double G_relaxed_mean() const { return mean(G_relaxed); }
 };
 CubeModuli measure_cube_moduli(const Lattice& cube, double E, double nu, int threads = 1);
 
@@ -72,5 +78,8 @@ struct ModulusMatch {
 /// The two factors for a lattice of the cube with Poisson ratio nu. Throws RunError when the
 /// match does not converge or a factor leaves (0.5, 2) (the springs would be far from Eq. 5-6).
 ModulusMatch match_card_moduli(const Mesh& cube, double nu, int threads = 1);
+/// The same on the kMatchCubeCells cube of particle size d and that realization of the mesher.
+ModulusMatch match_card_moduli(double d, const std::filesystem::path& cache_dir, long realization,
+                               double nu, int threads = 1);
 
 } // namespace sb::lattice

@@ -133,6 +133,14 @@ TEST(Cli, MatchedAlphaScalesBothSpringFamiliesAndCheckSaysBy) {
   EXPECT_GT(kn, 1.0) << r.out;
   EXPECT_LT(kn, 1.2) << r.out;
   EXPECT_GT(std::abs(ks / kn - 1), 0.1) << r.out;
+  // The paper's pair-applied shear has no energy to match: refused in one line.
+  const Result paper = shockbench(
+      "check " + bar + " --set 'lattice.alpha=\"matched\"' --set 'lattice.shear=\"paper\"'");
+  EXPECT_NE(paper.code, 0);
+  EXPECT_NE(paper.out.find("key 'lattice.alpha': \"matched\" fits the energies of the "
+                           "conservative shear springs"),
+            std::string::npos)
+      << paper.out;
 }
 
 // lattice.shear = "none" is a case value: the classic lattice of normal springs, whose Poisson

@@ -185,9 +185,10 @@ TEST(RockLaw, ShearBreaksDissipateWhatTheSpringsHeldAlsoWhenUpdatedInPlace) {
   // directions' shear springs break one group after another. The energy balance of the path,
   // int sigma : d eps (trapezoidal, 600 increments) = stored + dissipated, holds for the update
   // with a separate new state (as the material driver calls it) and for the update in place
-  // (&old == &updated, as the time loop calls it). Tolerance: the trapezoidal rule's error over
-  // the breaks' jumps, one increment's work each (at most 21 jumps of 5e-5 strain at < 1 GPa of
-  // a 3 % path: ~1e-3 of the work).
+  // (&old == &updated, as the time loop calls it). Tolerance: the trapezoidal rule misses at most
+  // half an increment's work at each stress drop, and the drops add up to at most the peak stress:
+  // 1/2 x 0.45 GPa x 5e-5 over the path's 7.2 MJ/m^3 = 1.6e-3 (measured +1.3e-4). Without the
+  // in-place fix the shear springs' 6 % of the work went missing.
   sb::Body b = body("marble", "rock", "quasi_static");
   b.material.law_constants["lattice.us_star"] = 1e-5;
   LawContext ctx;
@@ -195,7 +196,7 @@ TEST(RockLaw, ShearBreaksDissipateWhatTheSpringsHeldAlsoWhenUpdatedInPlace) {
   const auto law = RockLaw::from_body(b, ctx);
   const auto run = [&](bool in_place) {
     RockLaw::State st;
-    double work = 0, prev_s = 0;
+    double work = 0, prev_s = 0, peak = 0;
     const int n = 600;
     for (int k = 1; k <= n; ++k) {
       Tensor2 g;
@@ -210,11 +211,15 @@ TEST(RockLaw, ShearBreaksDissipateWhatTheSpringsHeldAlsoWhenUpdatedInPlace) {
       }
       work += 0.5 * (s[0][2] + prev_s) * (0.03 / n); // sigma_xz d gamma = sigma : d eps
       prev_s = s[0][2];
+      peak = std::max(peak, std::abs(s[0][2]));
     }
     Tensor2 g;
     g[0][2] = 0.03;
     const LawEnergy e = law.energy(g, st);
     EXPECT_GT(e.dissipated, 0.03 * work) << in_place; // the breaks did happen
+    std::printf("[rock shear breaks, in place %d] work %.6g J/m^3, stored + dissipated %+.2e of "
+                "it, dissipated %.3f of it, peak stress %.4g Pa\n",
+                in_place, work, (e.stored + e.dissipated) / work - 1, e.dissipated / work, peak);
     EXPECT_NEAR(e.stored + e.dissipated, work, 2e-3 * work) << in_place;
     return e.dissipated;
   };

@@ -22,7 +22,7 @@ void LatticeSettings::declare(Schema& s) {
             "relaxed (local, stiffened by the measured non-affine relaxation 1/kappa_M: the "
             "mode whose ensemble mean converges to the card, README 'Lattice accuracy') or "
             "matched (local, k_n and k_s each scaled so that the calibration cube's relaxed M "
-            "and G are the card's, README 'Law pairs')",
+            "and G are the card's, README 'Material-point driver')",
             "\"relaxed\"")
       .choices = enum_choices<AlphaMode>();
   s.declare("lattice.gauge", T::string, dim::none,
@@ -73,6 +73,12 @@ LatticeSettings LatticeSettings::parse(const ParameterTable& t,
   L.alpha_mode = enum_value<AlphaMode>(t.string("lattice.alpha"));
   L.shear_form = enum_value<ShearForm>(t.string("lattice.shear"));
   L.gauge_kind = enum_value<GaugeKind>(t.string("lattice.gauge"));
+  // The match fits the conservative form's energies; the paper's pair-applied shear has none.
+  if (L.alpha_mode == AlphaMode::matched && L.shear_form == ShearForm::paper)
+    throw InputError(fmt::format("{}: key 'lattice.alpha': \"matched\" fits the energies of the "
+                                 "conservative shear springs, and lattice.shear = \"paper\" has "
+                                 "none (expected lattice.alpha = \"relaxed\" with it)",
+                                 t.file_label()));
   L.dt_safety = t.number("lattice.dt_safety");
   L.porosity = t.number("lattice.porosity");
   L.seed = t.integer("lattice.seed");

@@ -22,8 +22,9 @@ template <> struct EnumNames<ShearForm> {
                                                      {"none", ShearForm::none}};
 };
 
-/// The lattice coefficient alpha3D (lattice.alpha; lattice_build.hpp). `relaxed` builds like
-/// `local` and is then stiffened by the measured non-affine relaxation (relaxed_calibration.hpp).
+/// The lattice coefficient alpha3D (lattice.alpha; lattice_build.hpp). `relaxed` and `matched`
+/// build like `local`; `relaxed` is then stiffened by the measured non-affine relaxation, `matched`
+/// scales k_n and k_s so that the relaxed M and G are the card's (relaxed_calibration.hpp).
 enum class AlphaMode { local, global, relaxed, matched };
 template <> struct EnumNames<AlphaMode> {
   static constexpr NamedValue<AlphaMode> values[] = {{"local", AlphaMode::local},
