@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <map>
 #include <stdexcept>
 
 namespace sb::lattice {
@@ -44,42 +45,31 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
     elastic.push_back({b.name, b.material.density, b.elastic.E, nu});
     m.scene_body.push_back(s);
   }
+  // The calibrations, one per Poisson ratio (neither depends on E or density), each on cubes of
+  // the scene's realization of its mesher, so the same kind of lattice as the scene's.
   m.relaxation_kappa.assign(elastic.size(), 1.0);
+  m.spring_factors.assign(elastic.size(), {1.0, 1.0});
   if (alpha == AlphaMode::relaxed) {
-    // One calibration per Poisson ratio (kappa does not depend on E or density).
-    // The cube is the same kind of lattice as the scene's: the same realization of its mesher.
     const Mesh cube =
         calibration_cube_mesh(ls.particle_size, cache_dir, kRelaxCubeCells, ls.realization);
-    std::vector<std::pair<double, double>> done; // (nu, kappa)
+    std::map<double, double> kappa_of_nu;
     for (std::size_t b = 0; b < elastic.size(); ++b) {
-      double kappa = 0;
-      for (const auto& [nu, k] : done)
-        if (nu == elastic[b].nu) kappa = k;
-      if (kappa == 0) {
-        kappa = measure_relaxation(cube, elastic[b].nu, threads).kappa_M;
-        done.emplace_back(elastic[b].nu, kappa);
-      }
-      m.relaxation_kappa[b] = kappa;
-      elastic[b].E /= kappa;
+      const auto [it, fresh] = kappa_of_nu.try_emplace(elastic[b].nu, 0.0);
+      if (fresh) it->second = measure_relaxation(cube, elastic[b].nu, threads).kappa_M;
+      m.relaxation_kappa[b] = it->second;
+      elastic[b].E /= it->second;
     }
   }
-  m.spring_factors.assign(elastic.size(), {1.0, 1.0});
   if (alpha == AlphaMode::matched) {
-    // One match per Poisson ratio (the factors do not depend on E), on the realization's cube.
-    std::vector<std::pair<double, ModulusMatch>> done;
+    std::map<double, ModulusMatch> match_of_nu;
     for (std::size_t b = 0; b < elastic.size(); ++b) {
-      const auto it = std::find_if(done.begin(), done.end(),
-                                   [&](const auto& d) { return d.first == elastic[b].nu; });
-      const ModulusMatch match =
-          it != done.end()
-              ? it->second
-              : done.emplace_back(elastic[b].nu,
-                                  match_card_moduli(ls.particle_size, cache_dir, ls.realization,
-                                                    elastic[b].nu, threads))
-                    .second;
-      m.spring_factors[b] = {match.kn_factor, match.ks_factor};
-      elastic[b].kn_factor = match.kn_factor;
-      elastic[b].ks_factor = match.ks_factor;
+      const auto [it, fresh] = match_of_nu.try_emplace(elastic[b].nu);
+      if (fresh)
+        it->second =
+            match_card_moduli(ls.particle_size, cache_dir, ls.realization, elastic[b].nu, threads);
+      m.spring_factors[b] = {it->second.kn_factor, it->second.ks_factor};
+      elastic[b].kn_factor = it->second.kn_factor;
+      elastic[b].ks_factor = it->second.ks_factor;
     }
   }
   m.lattice = build_lattice(mesh, elastic, alpha, &m.build);
