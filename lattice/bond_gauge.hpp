@@ -52,6 +52,8 @@ public:
   std::size_t size() const { return names_.size(); }
   const std::vector<std::string>& names() const { return names_; }
   std::size_t bonds_cut(std::size_t g) const { return row_[g + 1] - row_[g]; }
+  /// The bonds the gauges read (of every gauge, a bond once per gauge that cuts it).
+  const std::vector<int>& bonds() const { return bond_; }
 
   /// Gauge stresses (Pa, compression positive) for the current bond forces.
   void evaluate(const Lattice& lattice, const BondForces& forces, std::vector<double>& out) const;

@@ -31,13 +31,25 @@ namespace sb::lattice {
 
 /// Per-bond results of a sweep: normal force f_n (tension > 0) and shear force f_s = k_s s
 /// (3 per bond), both as acting on the bond's first particle i.
-/// Stored packed, 4 per bond (f_n, f_s), in bond order as the sweep writes them (the gauges read
-/// them).
+/// Stored packed, 4 per recorded bond (f_n, f_s): every bond in bond order (resize), or only the
+/// bonds record() names (a run's gauges: the sweep then stores 32 bytes per step for those alone,
+/// not for every bond, and holds 4 bytes per bond for the map).
 struct BondForces {
   std::vector<double> packed;
-  void resize(std::size_t bonds) { packed.assign(4 * bonds, 0.0); }
-  double fn(std::size_t b) const { return packed[4 * b]; }
-  const double* fs(std::size_t b) const { return &packed[4 * b + 1]; }
+  std::vector<int> slot; // per bond its row in packed, -1 not recorded; empty: every bond, row b
+  void resize(std::size_t bonds) {
+    slot.clear();
+    packed.assign(4 * bonds, 0.0);
+  }
+  void record(std::size_t bonds, const std::vector<int>& which);
+  /// True when the rows are laid out for a lattice of `bonds` bonds.
+  bool sized_for(std::size_t bonds) const {
+    return slot.empty() ? packed.size() == 4 * bonds : slot.size() == bonds;
+  }
+  /// The row of bond b; throws std::logic_error for a bond that is not recorded.
+  std::size_t row(std::size_t b) const;
+  double fn(std::size_t b) const { return packed[4 * row(b)]; }
+  const double* fs(std::size_t b) const { return &packed[4 * row(b) + 1]; }
 };
 
 struct BondSweepInput {
@@ -303,6 +315,7 @@ private:
     const int* bj = B.j.data();
     const double* ks = B.ks.data();
     double* f = out.bonds->packed.data();
+    const int* slot = out.bonds->slot.empty() ? nullptr : out.bonds->slot.data();
     double* F = out.force;
     double* H = out.hstress;
     const unsigned char* near = nullptr;
@@ -344,8 +357,7 @@ private:
         if constexpr (guard)
           if (!was_yielded && Law::yielded(st)) tally.newly_yielded.push_back(static_cast<int>(b));
         const double* n = B.normal(b);
-        double* fb = f + 4 * b;
-        fb[0] = fn;
+        double fb[4] = {fn, 0, 0, 0};
         double Fb[3] = {fn * n[0], fn * n[1], fn * n[2]};
         if constexpr (with_shear) {
           const double kk = r.shear_factor * ks[b];
@@ -371,6 +383,9 @@ private:
             }
           }
         }
+        if (const long row = slot ? slot[b] : b; row >= 0)
+          for (int c = 0; c < 4; ++c)
+            f[4 * row + c] = fb[c];
         double* Fj = F + 3 * j;
         for (int a = 0; a < 3; ++a) {
           Fi[a] += Fb[a];

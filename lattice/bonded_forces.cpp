@@ -3,14 +3,34 @@
 #include "lattice/strain_sweep.hpp"
 
 #include <algorithm>
+#include <fmt/format.h>
+#include <stdexcept>
 
 namespace sb::lattice {
+
+void BondForces::record(std::size_t bonds, const std::vector<int>& which) {
+  slot.assign(bonds, -1);
+  int rows = 0;
+  for (int b : which) {
+    if (b < 0 || static_cast<std::size_t>(b) >= bonds)
+      throw std::logic_error(fmt::format("BondForces::record: bond {} of {}", b, bonds));
+    if (slot[b] < 0) slot[b] = rows++;
+  }
+  packed.assign(4 * static_cast<std::size_t>(rows), 0.0);
+}
+
+std::size_t BondForces::row(std::size_t b) const {
+  if (slot.empty()) return b;
+  if (b >= slot.size() || slot[b] < 0)
+    throw std::logic_error(fmt::format("BondForces: the forces of bond {} are not recorded", b));
+  return static_cast<std::size_t>(slot[b]);
+}
 
 BondedWork::BondedWork(const Lattice& L, ShearForm form) {
   const std::size_t n = L.particle_count();
   if (form != ShearForm::none) strain.assign(6 * n, 0.0);
   if (form == ShearForm::conservative) hstress.assign(6 * n, 0.0);
-  forces.resize(L.bond_count());
+  // (the per-bond force rows are laid out by the first sweep, or by BondForces::record before)
 }
 
 void sweep_bonds(const Lattice& L, ShearForm form, const std::vector<BondGroup*>& groups,
@@ -19,7 +39,7 @@ void sweep_bonds(const Lattice& L, ShearForm form, const std::vector<BondGroup*>
   const std::size_t n = L.particle_count();
   if (work.partition.threads() != nt || work.partition.first.back() != static_cast<int>(n))
     work.partition = ThreadPartition::balanced(L.bonds, n, nt);
-  if (work.forces.packed.size() != 4 * L.bond_count()) work.forces.resize(L.bond_count());
+  if (!work.forces.sized_for(L.bond_count())) work.forces.resize(L.bond_count());
   in.bonds = &L.bonds;
   in.strain = nullptr;
   BondTargets out;

@@ -3,6 +3,8 @@
 #include "lattice/bonded_forces.hpp"
 #include "lattice/law_elastic.hpp"
 
+#include <utility>
+
 namespace sb::lattice {
 
 SymTensor bond_virial_stress(const Lattice& L, const BondForces& f,
@@ -53,7 +55,7 @@ BondForces affine_bond_forces(const Lattice& L, const std::array<double, 9>& G, 
   in.u = u.data();
   in.threads = threads;
   sweep_bonds(L, ShearForm::conservative, {&all}, in, work);
-  return work.forces;
+  return std::move(work.forces); // (a copy would hold every bond's forces twice)
 }
 
 namespace {

@@ -15,29 +15,47 @@ namespace sb::lattice {
 
 namespace {
 
-struct EdgeEntry {
-  int a, b; // particles, a < b
-  int tet;  // the tet that holds this edge (its body and volume are looked up: 12 bytes, not 24)
+// The tets around each particle (CSR, each row in ascending tet order): the edges and faces are
+// walked from their smallest vertex, so no list of all 6 edges and 4 faces per tet is ever held
+// (that list and its sort were the build's peak memory: about 1 KB per particle).
+struct TetsAroundParticles {
+  std::vector<int> row; // particle p's tets: tet[row[p]] .. tet[row[p+1]-1]
+  std::vector<int> tet;
 };
 
-// Sorts v by (first(x), then `less` within equal first), first(x) in [0, n): a counting sort by
-// the first key (linear), then a stable sort of each bucket (a few dozen entries). Several
-// million entries in ~a tenth of the time std::sort takes; the order of entries that compare
-// equal is the input order.
-template <class T, class First, class Less>
-void sort_by_first(std::vector<T>& v, std::size_t n, First first, Less less) {
-  std::vector<std::size_t> start(n + 1, 0);
-  for (const T& x : v)
-    ++start[first(x) + 1];
-  for (std::size_t k = 0; k < n; ++k)
-    start[k + 1] += start[k];
-  std::vector<T> out(v.size());
-  std::vector<std::size_t> next(start.begin(), start.end() - 1);
-  for (const T& x : v)
-    out[next[first(x)]++] = x;
-  for (std::size_t k = 0; k < n; ++k)
-    std::stable_sort(out.begin() + start[k], out.begin() + start[k + 1], less);
-  v = std::move(out);
+TetsAroundParticles tets_around(const std::vector<int>& tet_particles, std::size_t n) {
+  TetsAroundParticles T;
+  T.row.assign(n + 1, 0);
+  for (int p : tet_particles)
+    ++T.row[p + 1];
+  for (std::size_t p = 0; p < n; ++p)
+    T.row[p + 1] += T.row[p];
+  T.tet.resize(tet_particles.size());
+  std::vector<int> fill(T.row.begin(), T.row.end() - 1);
+  for (std::size_t q = 0; q < tet_particles.size(); ++q)
+    T.tet[fill[tet_particles[q]]++] = static_cast<int>(q / 4);
+  return T;
+}
+
+// Calls edge(j, tets) for every mesh edge (a, j) with j > a, in ascending j, with the tets that
+// hold it in ascending order (`near` is scratch: (j, tet) pairs).
+template <class Edge>
+void for_each_edge_from(int a, const TetsAroundParticles& T, const std::vector<int>& tet_particles,
+                        std::vector<std::pair<int, int>>& near, Edge edge) {
+  near.clear();
+  for (int q = T.row[a]; q < T.row[a + 1]; ++q) {
+    const int c = T.tet[q];
+    for (int k = 0; k < 4; ++k)
+      if (tet_particles[4 * c + k] > a) near.emplace_back(tet_particles[4 * c + k], c);
+  }
+  std::sort(near.begin(), near.end());
+  for (std::size_t e = 0; e < near.size();) {
+    std::size_t f = e;
+    while (f < near.size() && near[f].first == near[e].first)
+      ++f;
+    edge(near[e].first, near.begin() + e, near.begin() + f);
+    e = f;
+  }
 }
 
 } // namespace
@@ -79,151 +97,158 @@ Lattice build_lattice(const Mesh& mesh, const std::vector<BodyElastic>& bodies, 
   std::vector<double> body_share(n * nbody, 0.0); // nodal volume per body
   rep.body_volume.assign(nbody, 0.0);
 
-  std::vector<double> tet_volume_of(ntet); // |volume| of each tet, for the edges' shares
-  std::vector<EdgeEntry> edges;
-  edges.reserve(6 * ntet);
-  std::vector<std::array<int, 4>> tet_faces; // sorted face vertices + the opposite vertex
-  tet_faces.reserve(4 * ntet);
-  for (std::size_t c = 0; c < ntet; ++c) {
-    const int body = mesh.cell_body[c];
-    if (body < 0 || body >= nbody)
-      throw InputError(fmt::format("lattice: cell {} has body index {} (of {})", c, body, nbody));
-    int v[4];
-    for (int k = 0; k < 4; ++k)
-      v[k] = particle_of[mesh.cells[4 * c + k]];
-    double vol = tet_volume(mesh.nodes[mesh.cells[4 * c]], mesh.nodes[mesh.cells[4 * c + 1]],
-                            mesh.nodes[mesh.cells[4 * c + 2]], mesh.nodes[mesh.cells[4 * c + 3]]);
-    if (vol < 0) ++rep.inverted_tets;
-    vol = std::abs(vol);
-    tet_volume_of[c] = vol;
-    if (!(vol > 0))
-      throw InputError(fmt::format("lattice: tetrahedron {} of body '{}' has zero volume", c,
-                                   bodies[body].name));
-    rep.body_volume[body] += vol;
-    for (int k = 0; k < 4; ++k) {
-      P.volume[v[k]] += vol / 4.0;
-      P.mass[v[k]] += bodies[body].density * vol / 4.0;
-      body_share[static_cast<std::size_t>(v[k]) * nbody + body] += vol / 4.0;
-    }
-    for (int a = 0; a < 4; ++a)
-      for (int b = a + 1; b < 4; ++b)
-        edges.push_back({std::min(v[a], v[b]), std::max(v[a], v[b]), static_cast<int>(c)});
-    for (int skip = 0; skip < 4; ++skip) {
-      std::array<int, 4> f;
-      int m = 0;
+  // The build's scratch (the tets as particles, their volumes, the tets around each particle) is
+  // released before the topology's sweeps.
+  {
+    std::vector<double> tet_volume_of(ntet); // |volume| of each tet, for the edges' shares
+    std::vector<int> tet_particles(4 * ntet);
+    for (std::size_t c = 0; c < ntet; ++c) {
+      const int body = mesh.cell_body[c];
+      if (body < 0 || body >= nbody)
+        throw InputError(fmt::format("lattice: cell {} has body index {} (of {})", c, body, nbody));
+      int* v = &tet_particles[4 * c];
       for (int k = 0; k < 4; ++k)
-        if (k != skip) f[m++] = v[k];
-      std::sort(f.begin(), f.begin() + 3);
-      f[3] = v[skip];
-      tet_faces.push_back(f);
+        v[k] = particle_of[mesh.cells[4 * c + k]];
+      double vol = tet_volume(mesh.nodes[mesh.cells[4 * c]], mesh.nodes[mesh.cells[4 * c + 1]],
+                              mesh.nodes[mesh.cells[4 * c + 2]], mesh.nodes[mesh.cells[4 * c + 3]]);
+      if (vol < 0) ++rep.inverted_tets;
+      vol = std::abs(vol);
+      tet_volume_of[c] = vol;
+      if (!(vol > 0))
+        throw InputError(fmt::format("lattice: tetrahedron {} of body '{}' has zero volume", c,
+                                     bodies[body].name));
+      rep.body_volume[body] += vol;
+      for (int k = 0; k < 4; ++k) {
+        P.volume[v[k]] += vol / 4.0;
+        P.mass[v[k]] += bodies[body].density * vol / 4.0;
+        body_share[static_cast<std::size_t>(v[k]) * nbody + body] += vol / 4.0;
+      }
     }
-  }
-  P.body.assign(n, 0);
-  for (std::size_t p = 0; p < n; ++p) {
-    int best = 0;
-    for (int b = 1; b < nbody; ++b)
-      if (body_share[p * nbody + b] > body_share[p * nbody + best]) best = b;
-    P.body[p] = best;
-  }
-
-  // Boundary faces (held by one tet), normal pointing away from the tet's fourth vertex.
-  sort_by_first(
-      tet_faces, n, [](const std::array<int, 4>& f) { return f[0]; },
-      [](const std::array<int, 4>& x, const std::array<int, 4>& y) { return x < y; });
-  for (std::size_t q = 0; q < tet_faces.size(); ++q) {
-    const auto& f = tet_faces[q];
-    const auto same = [&](std::size_t r) {
-      return r < tet_faces.size() && tet_faces[r][0] == f[0] && tet_faces[r][1] == f[1] &&
-             tet_faces[r][2] == f[2];
-    };
-    if ((q > 0 && same(q - 1)) || same(q + 1)) continue; // interior face: held by two tets
-    const double* x0 = &P.position[3 * f[0]];
-    const double* x1 = &P.position[3 * f[1]];
-    const double* x2 = &P.position[3 * f[2]];
-    const double* xo = &P.position[3 * f[3]];
-    const double e1[3] = {x1[0] - x0[0], x1[1] - x0[1], x1[2] - x0[2]};
-    const double e2[3] = {x2[0] - x0[0], x2[1] - x0[1], x2[2] - x0[2]};
-    double nrm[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-                     e1[0] * e2[1] - e1[1] * e2[0]};
-    const double len = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
-    const double side =
-        nrm[0] * (xo[0] - x0[0]) + nrm[1] * (xo[1] - x0[1]) + nrm[2] * (xo[2] - x0[2]);
-    const double s = (side > 0 ? -1.0 : 1.0) / len;
-    // Vertex order such that (b - a) x (c - a) points outward, like the normal.
-    const int order[3] = {f[0], side > 0 ? f[2] : f[1], side > 0 ? f[1] : f[2]};
-    L.boundary.vertex.insert(L.boundary.vertex.end(), order, order + 3);
-    for (int a = 0; a < 3; ++a)
-      L.boundary.normal.push_back(nrm[a] * s);
-  }
-  // The faces are done with: released before the edges' sort copies them (the build's peak
-  // memory is that sort: 2 x 6 entries per tet).
-  std::vector<std::array<int, 4>>().swap(tet_faces);
-
-  // Unique edges with the volume each body contributes to them.
-  sort_by_first(
-      edges, n, [](const EdgeEntry& e) { return e.a; },
-      [](const EdgeEntry& x, const EdgeEntry& y) { return x.b < y.b; });
-  Bonds& B = L.bonds;
-  std::vector<double> edge_share; // nbody per bond
-  std::vector<double> share(nbody);
-  B.i.reserve(edges.size() / 4); // ~7 tets share an edge: a generous start
-  for (std::size_t e = 0; e < edges.size();) {
-    std::size_t f = e;
-    std::fill(share.begin(), share.end(), 0.0);
-    while (f < edges.size() && edges[f].a == edges[e].a && edges[f].b == edges[e].b) {
-      share[mesh.cell_body[edges[f].tet]] += tet_volume_of[edges[f].tet];
-      ++f;
+    std::vector<int>().swap(particle_of);
+    P.body.assign(n, 0);
+    for (std::size_t p = 0; p < n; ++p) {
+      int best = 0;
+      for (int b = 1; b < nbody; ++b)
+        if (body_share[p * nbody + b] > body_share[p * nbody + best]) best = b;
+      P.body[p] = best;
     }
-    const int i = edges[e].a, j = edges[e].b;
-    double d[3], l2 = 0;
-    for (int a = 0; a < 3; ++a) {
-      d[a] = P.position[3 * j + a] - P.position[3 * i + a];
-      l2 += d[a] * d[a];
+    std::vector<double>().swap(body_share);
+    const TetsAroundParticles T = tets_around(tet_particles, n);
+
+    // Boundary faces (held by one tet), each found from its smallest vertex a: the faces of a's
+    // tets that start at a, as (second, third, opposite vertex), sorted; a face listed once is on
+    // the boundary. Normal pointing away from the tet's fourth vertex.
+    std::vector<std::array<int, 3>> faces;
+    for (int a = 0; a < static_cast<int>(n); ++a) {
+      faces.clear();
+      for (int q = T.row[a]; q < T.row[a + 1]; ++q) {
+        const int* v = &tet_particles[4 * T.tet[q]];
+        // The three faces through a: a is the smallest vertex of the one opposite v[skip] when
+        // the other two are both above it.
+        for (int skip = 0; skip < 4; ++skip) {
+          if (v[skip] == a) continue;
+          int other[2], m = 0;
+          for (int k = 0; k < 4; ++k)
+            if (k != skip && v[k] != a) other[m++] = v[k];
+          if (other[0] > a && other[1] > a)
+            faces.push_back({std::min(other[0], other[1]), std::max(other[0], other[1]), v[skip]});
+        }
+      }
+      std::sort(faces.begin(), faces.end());
+      for (std::size_t q = 0; q < faces.size(); ++q) {
+        const auto same = [&](std::size_t r) {
+          return r < faces.size() && faces[r][0] == faces[q][0] && faces[r][1] == faces[q][1];
+        };
+        if ((q > 0 && same(q - 1)) || same(q + 1)) continue; // interior face: held by two tets
+        const int f[4] = {a, faces[q][0], faces[q][1], faces[q][2]};
+        const double* x0 = &P.position[3 * f[0]];
+        const double* x1 = &P.position[3 * f[1]];
+        const double* x2 = &P.position[3 * f[2]];
+        const double* xo = &P.position[3 * f[3]];
+        const double e1[3] = {x1[0] - x0[0], x1[1] - x0[1], x1[2] - x0[2]};
+        const double e2[3] = {x2[0] - x0[0], x2[1] - x0[1], x2[2] - x0[2]};
+        double nrm[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                         e1[0] * e2[1] - e1[1] * e2[0]};
+        const double len = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+        const double side =
+            nrm[0] * (xo[0] - x0[0]) + nrm[1] * (xo[1] - x0[1]) + nrm[2] * (xo[2] - x0[2]);
+        const double s = (side > 0 ? -1.0 : 1.0) / len;
+        // Vertex order such that (b - a) x (c - a) points outward, like the normal.
+        const int order[3] = {f[0], side > 0 ? f[2] : f[1], side > 0 ? f[1] : f[2]};
+        L.boundary.vertex.insert(L.boundary.vertex.end(), order, order + 3);
+        for (int c = 0; c < 3; ++c)
+          L.boundary.normal.push_back(nrm[c] * s);
+      }
     }
-    const double l = std::sqrt(l2);
-    B.i.push_back(i);
-    B.j.push_back(j);
-    for (int a = 0; a < 3; ++a)
-      B.geometry.push_back(d[a] / l);
-    B.geometry.push_back(l);
-    B.body.push_back(
-        static_cast<int>(std::max_element(share.begin(), share.end()) - share.begin()));
-    double total = 0;
-    for (double s : share)
-      total += s;
-    for (double s : share)
-      edge_share.push_back(s / total);
-    e = f;
-  }
-  const std::size_t nb = B.size();
 
-  // Lattice coefficients: local per particle, global (Eq. 7) per body.
-  std::vector<double> alpha_particle(n, 0.0);
-  std::vector<double> body_l2(nbody, 0.0);
-  for (std::size_t b = 0; b < nb; ++b) {
-    const double l2 = B.length(b) * B.length(b);
-    alpha_particle[B.i[b]] += 0.5 * l2;
-    alpha_particle[B.j[b]] += 0.5 * l2;
-    body_l2[B.body[b]] += l2;
-  }
-  for (std::size_t p = 0; p < n; ++p)
-    alpha_particle[p] /= P.volume[p];
-  rep.body_alpha.assign(nbody, 0.0);
-  for (int b = 0; b < nbody; ++b)
-    rep.body_alpha[b] =
-        rep.body_volume[b] > 0 ? lattice_coefficient(body_l2[b], rep.body_volume[b]) : 0.0;
+    // Unique edges (bonds, a < j) with the volume each body contributes to them. A bond inside
+    // one body takes that body's springs; the shares of a bond between bodies are kept for its
+    // mix (few: the interfaces' edges).
+    std::vector<std::pair<int, int>> near;
+    std::vector<double> share(nbody);
+    std::vector<double> alpha_particle(n, 0.0); // lattice coefficients: local per particle,
+    std::vector<double> body_l2(nbody, 0.0);    // global (Eq. 7) per body
+    std::vector<std::size_t> mixed_bond;
+    std::vector<double> mixed_share; // nbody per mixed bond, fractions of the bond's volume
+    Bonds& B = L.bonds;
+    for (int a = 0; a < static_cast<int>(n); ++a)
+      for_each_edge_from(a, T, tet_particles, near, [&](int j, auto first, auto last) {
+        std::fill(share.begin(), share.end(), 0.0);
+        for (auto t = first; t != last; ++t)
+          share[mesh.cell_body[t->second]] += tet_volume_of[t->second];
+        const int body =
+            static_cast<int>(std::max_element(share.begin(), share.end()) - share.begin());
+        if (std::count(share.begin(), share.end(), 0.0) != nbody - 1) {
+          double total = 0;
+          for (double s : share)
+            total += s;
+          mixed_bond.push_back(B.i.size());
+          for (double s : share)
+            mixed_share.push_back(s / total);
+        }
+        double d[3], l2 = 0;
+        for (int c = 0; c < 3; ++c) {
+          d[c] = P.position[3 * j + c] - P.position[3 * a + c];
+          l2 += d[c] * d[c];
+        }
+        const double l = std::sqrt(l2);
+        B.i.push_back(a);
+        B.j.push_back(j);
+        for (int c = 0; c < 3; ++c)
+          B.geometry.push_back(d[c] / l);
+        B.geometry.push_back(l);
+        B.body.push_back(body);
+        alpha_particle[a] += 0.5 * l * l;
+        alpha_particle[j] += 0.5 * l * l;
+        body_l2[body] += l * l;
+      });
+    const std::size_t nb = B.size();
+    for (std::size_t p = 0; p < n; ++p)
+      alpha_particle[p] /= P.volume[p];
+    rep.body_alpha.assign(nbody, 0.0);
+    for (int b = 0; b < nbody; ++b)
+      rep.body_alpha[b] =
+          rep.body_volume[b] > 0 ? lattice_coefficient(body_l2[b], rep.body_volume[b]) : 0.0;
 
-  B.kn.assign(nb, 0.0);
-  B.ks.assign(nb, 0.0);
-  for (std::size_t b = 0; b < nb; ++b) {
-    const double alpha_bond = 0.5 * (alpha_particle[B.i[b]] + alpha_particle[B.j[b]]);
-    for (int body = 0; body < nbody; ++body) {
-      const double w = edge_share[b * nbody + body];
-      if (w == 0) continue;
-      const double a = alpha == AlphaMode::global ? rep.body_alpha[body] : alpha_bond;
-      const SpringStiffness k = spring_stiffness(bodies[body].E, bodies[body].nu, a);
-      B.kn[b] += w * (bodies[body].kn_factor * k.kn);
-      B.ks[b] += w * (bodies[body].ks_factor * k.ks);
+    B.kn.assign(nb, 0.0);
+    B.ks.assign(nb, 0.0);
+    std::vector<double> own(nbody);
+    for (std::size_t b = 0, mixed = 0; b < nb; ++b) {
+      const double* w = own.data();
+      if (mixed < mixed_bond.size() && mixed_bond[mixed] == b) {
+        w = &mixed_share[nbody * mixed++];
+      } else {
+        std::fill(own.begin(), own.end(), 0.0);
+        own[B.body[b]] = 1.0;
+      }
+      const double alpha_bond = 0.5 * (alpha_particle[B.i[b]] + alpha_particle[B.j[b]]);
+      for (int body = 0; body < nbody; ++body) {
+        if (w[body] == 0) continue;
+        const double al = alpha == AlphaMode::global ? rep.body_alpha[body] : alpha_bond;
+        const SpringStiffness k = spring_stiffness(bodies[body].E, bodies[body].nu, al);
+        B.kn[b] += w[body] * (bodies[body].kn_factor * k.kn);
+        B.ks[b] += w[body] * (bodies[body].ks_factor * k.ks);
+      }
     }
   }
 

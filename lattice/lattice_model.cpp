@@ -42,6 +42,7 @@ void LatticeModel::setup() {
   initial_velocity_ = std::move(model.initial_velocity);
   solver_ = std::make_unique<Solver>(std::move(model.lattice), std::move(groups),
                                      std::move(model.rollers), model.settings);
+  solver_->record_bond_forces(gauges_->bonds()); // nothing else of the run reads bond forces
   snapshots_.emplace(out_dir_);
   warnings_ = run_length_warnings(scene_, *solver_);
   setup_seconds_ = seconds_since(t0);

@@ -112,9 +112,13 @@ BondSweepInput Solver::sweep_input() const {
   return in;
 }
 
+void Solver::record_bond_forces(const std::vector<int>& bonds) {
+  work_.forces.record(lattice_.bond_count(), bonds);
+  bond_forces_step_ = -1;
+}
+
 const BondForces& Solver::bond_forces() const {
   if (fused_ && bond_forces_step_ != step_) {
-    if (work_.forces.packed.empty()) work_.forces.resize(lattice_.bond_count());
     // Linear, stateless laws: a sweep changes nothing but the forces.
     sweep_bonds(lattice_, settings_.shear_form, group_ptrs_, sweep_input(), work_);
     bond_forces_step_ = step_;

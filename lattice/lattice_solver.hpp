@@ -94,8 +94,12 @@ public:
   const Lattice& lattice() const { return lattice_; }
   const std::vector<std::unique_ptr<BondGroup>>& groups() const { return groups_; }
   /// f_n, f_s of every bond at the current step (computed here on demand when the fused
-  /// linear-spring pass skipped the per-bond sweep).
+  /// linear-spring pass skipped the per-bond sweep), or of the bonds record_bond_forces named.
   const BondForces& bond_forces() const;
+  /// From now on the sweeps store the per-bond forces of `bonds` only (a run's gauge bonds;
+  /// bond_forces() then throws std::logic_error for any other bond). Call before start() so the
+  /// every-bond rows are never allocated.
+  void record_bond_forces(const std::vector<int>& bonds);
   /// True when every law is linear, the shear form is none and there are no dashpots: one fused
   /// force pass per step.
   bool fused_linear_springs() const { return fused_; }
