@@ -101,8 +101,8 @@ int main(int argc, char** argv) {
       const double dofs = solver->dof_handler().n_dofs();
       std::printf("degree %d, %s, h = %g mm: %u cells, %.0f DoFs\n", degree,
                   elastic ? "elastic" : "scene laws (eos_j2, rock, elastic; viscosity on)",
-                  coarse ? 2.0 : h_mm,
-                  solver->dof_handler().get_triangulation().n_active_cells(), dofs);
+                  coarse ? 2.0 : h_mm, solver->dof_handler().get_triangulation().n_active_cells(),
+                  dofs);
       Row mf{time_per_call([&] { solver->internal_force(u, v, f, opt); }),
              double(solver->memory_bytes())};
       print("matrix-free", mf, dofs);

@@ -79,7 +79,7 @@ LatticeBytes lattice_bytes(const Lattice& L) {
   return {bytes(P.position) + bytes(P.mass) + bytes(P.volume) + bytes(P.body) + bytes(P.component) +
               bytes(P.mesh_node) + bytes(P.on_surface),
           bytes(B.i) + bytes(B.j) + bytes(B.kn) + bytes(B.ks) + bytes(B.body) + bytes(B.geometry),
-          bytes(A.row) + bytes(A.neighbour) + bytes(A.bond) + bytes(A.reverse),
+          bytes(A.row) + bytes(A.neighbour) + bytes(A.bond),
           bytes(L.stencil.grad) + bytes(L.stencil.grad_reverse) + bytes(L.stencil.grad_sum) +
               bytes(L.stencil.rank_deficient),
           bytes(L.boundary.vertex) + bytes(L.boundary.normal)};

@@ -45,9 +45,8 @@ constexpr int kNeighbourPrefetch = 8;
 /// Bonded neighbours of every particle in CSR form (each bond appears twice, once per end).
 struct Adjacency {
   std::vector<int> row;       // entries of particle p: row[p] .. row[p+1]-1
-  std::vector<int> neighbour; // the other particle
+  std::vector<int> neighbour; // the other particle (each row sorted by it)
   std::vector<int> bond;      // bond index
-  std::vector<int> reverse;   // the entry (neighbour -> p)
 };
 
 /// Least-squares local strain of each particle (multi-body shear spring, Eq. 3):

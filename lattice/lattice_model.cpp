@@ -61,6 +61,7 @@ void LatticeModel::setup() {
 
 void LatticeModel::start(const StepOutputs&) {
   solver_->start(initial_velocity_);
+  std::vector<double>().swap(initial_velocity_); // 24 bytes per particle, not needed again
 }
 
 void LatticeModel::step(const StepOutputs&) {

@@ -146,14 +146,6 @@ void finalize_topology(Lattice& L) {
       A.bond[q] = entries[q - r0].second;
     }
   }
-  A.reverse.assign(2 * nb, -1);
-  for (std::size_t p = 0; p < n; ++p)
-    for (int q = A.row[p]; q < A.row[p + 1]; ++q) {
-      const int k = A.neighbour[q];
-      const auto first = A.neighbour.begin() + A.row[k], last = A.neighbour.begin() + A.row[k + 1];
-      A.reverse[q] = static_cast<int>(std::lower_bound(first, last, static_cast<int>(p)) -
-                                      A.neighbour.begin());
-    }
 
   // Connected components of the bond graph.
   std::vector<int> parent(n);

@@ -56,11 +56,18 @@ StrainStencil build_strain_stencil(const Particles& particles, const Adjacency& 
     }
   }
   // The reverse gradients stored next to the forward ones: the conservative shear force needs
-  // g_kp at particle p, and fetching it through adjacency.reverse misses the cache.
+  // g_kp at particle p, and fetching it from the entry (k -> p) would miss the cache. That entry
+  // is found in k's row, sorted by neighbour (a search here, not a stored index per entry).
   s.grad_reverse.resize(s.grad.size());
-  for (std::size_t q = 0; q < adjacency.neighbour.size(); ++q)
-    for (int a = 0; a < 3; ++a)
-      s.grad_reverse[3 * q + a] = s.grad[3 * adjacency.reverse[q] + a];
+  const auto& nbr = adjacency.neighbour;
+  for (std::size_t p = 0; p < n; ++p)
+    for (int q = adjacency.row[p]; q < adjacency.row[p + 1]; ++q) {
+      const int k = nbr[q];
+      const auto first = nbr.begin() + adjacency.row[k], last = nbr.begin() + adjacency.row[k + 1];
+      const std::size_t back = std::lower_bound(first, last, static_cast<int>(p)) - nbr.begin();
+      for (int a = 0; a < 3; ++a)
+        s.grad_reverse[3 * q + a] = s.grad[3 * back + a];
+    }
   return s;
 }
 
