@@ -102,6 +102,9 @@ Run run_ours(const Lattice& L, const std::vector<std::string>& laws,
              const SolverSettings& s, const std::vector<double>& v0, long steps, double* dt,
              double* ke) {
   Solver solver(L, make_bond_groups(L, laws, params), rollers, s);
+  // As a run does: the sweeps store the per-bond forces of the gauges' bonds alone (a few
+  // hundred of the headline's 634 000; none here).
+  solver.record_bond_forces({});
   solver.start(v0);
   const double t0 = now();
   for (long k = 0; k < steps; ++k)

@@ -68,8 +68,8 @@ Solver::Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
 
 double Solver::dt_in_flush_contact() const {
   if (!(settings_.contact && contact_.enabled())) return dt_;
-  const TimeStepBound b =
-      time_step_bound(bonded_bound_, contact_.flush_bound(), lattice_.particles.mass);
+  const TimeStepBound b = time_step_bound(bonded_bound_, contact_.flush_bound(),
+                                          contact_.surface_index(), lattice_.particles.mass);
   return std::min(dt_, stable_step(b));
 }
 
@@ -78,7 +78,8 @@ double Solver::stable_step(const TimeStepBound& b) const {
 }
 
 void Solver::update_time_step() {
-  bound_ = time_step_bound(bonded_bound_, contact_.stiffness_bound(), lattice_.particles.mass);
+  bound_ = time_step_bound(bonded_bound_, contact_.stiffness_bound(), contact_.surface_index(),
+                           lattice_.particles.mass);
   dt_ = std::min(dt_, stable_step(bound_));
 }
 
@@ -255,6 +256,7 @@ std::size_t Solver::state_bytes() const {
                                                        &work_.force};
   for (const auto* v : all)
     b += v->capacity() * sizeof(double);
+  b += work_.forces.slot.capacity() * sizeof(int);
   return b + (network_ ? network_->bytes() : 0);
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numeric>
 
 namespace sb::lattice {
 namespace {
@@ -116,11 +117,23 @@ std::vector<double> bonded_stiffness_bound(const Lattice& L, ShearForm form,
 
 TimeStepBound time_step_bound(const std::vector<double>& bonded, const std::vector<double>& extra,
                               const std::vector<double>& mass) {
+  std::vector<int> index;
+  if (!extra.empty()) {
+    index.resize(mass.size());
+    std::iota(index.begin(), index.end(), 0);
+  }
+  return time_step_bound(bonded, extra, index, mass);
+}
+
+TimeStepBound time_step_bound(const std::vector<double>& bonded, const std::vector<double>& extra,
+                              const std::vector<int>& extra_index,
+                              const std::vector<double>& mass) {
   TimeStepBound t;
   double worst = 0;
   for (std::size_t p = 0; p < mass.size(); ++p)
     for (int a = 0; a < 3; ++a) {
-      const double r = (bonded[3 * p + a] + (extra.empty() ? 0.0 : extra[3 * p + a])) / mass[p];
+      const int e = extra_index.empty() ? -1 : extra_index[p];
+      const double r = (bonded[3 * p + a] + (e < 0 ? 0.0 : extra[3 * e + a])) / mass[p];
       if (r > worst) {
         worst = r;
         t.critical_particle = static_cast<int>(p);

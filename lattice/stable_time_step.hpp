@@ -38,6 +38,10 @@ struct TimeStepBound {
 /// max over rows of (bonded[r] + extra[r]) / m_p, 3 rows per particle (extra may be empty).
 TimeStepBound time_step_bound(const std::vector<double>& bonded, const std::vector<double>& extra,
                               const std::vector<double>& mass);
+/// The same with extra on some particles only: particle p's rows are extra[3 extra_index[p] ..]
+/// (none where extra_index[p] < 0), as SurfaceContact keeps them.
+TimeStepBound time_step_bound(const std::vector<double>& bonded, const std::vector<double>& extra,
+                              const std::vector<int>& extra_index, const std::vector<double>& mass);
 
 /// gamma_max, 1/s: the largest Gershgorin row sum of M^-1 C for bond dashpots c (N s/m, one per
 /// bond): 2 c_b |n_a| |n|_1 per bond end, as the normal springs' rows. 0 without dashpots.

@@ -107,7 +107,14 @@ SurfaceContact::SurfaceContact(const Lattice& L, double factor) : L_(L), factor_
   }
   // Each surface particle's own normal stiffness: how stiffly its bonds hold it to its body along
   // its outward normal n_p, sum over its bonds of k_n (n_b . n_p)^2.
-  normal_k_.assign(n, 0.0);
+  // The vertices of the boundary faces (every slave among them), numbered in particle order.
+  surface_index_.assign(n, -1);
+  for (int v : L.boundary.vertex)
+    surface_index_[v] = 0;
+  int surface = 0;
+  for (int& i : surface_index_)
+    if (i == 0) i = surface++;
+  normal_k_.assign(surface, 0.0);
   for (std::size_t s = 0; s < slave_.size(); ++s) {
     const int p = slave_[s];
     const double* np = &slave_normal_[3 * s];
@@ -115,7 +122,7 @@ SurfaceContact::SurfaceContact(const Lattice& L, double factor) : L_(L), factor_
       const int b = L.adjacency.bond[q];
       const double* nb = L.bonds.normal(static_cast<std::size_t>(b));
       const double c = nb[0] * np[0] + nb[1] * np[1] + nb[2] * np[2];
-      normal_k_[p] += L.bonds.kn[b] * c * c;
+      normal_k_[surface_index_[p]] += L.bonds.kn[b] * c * c;
     }
   }
   std::sort(components.begin(), components.end());
@@ -130,25 +137,27 @@ SurfaceContact::SurfaceContact(const Lattice& L, double factor) : L_(L), factor_
   last_face_.assign(slave_.size(), -1);
   hits_.assign(slave_.size(), Hit{});
   cand_row_.assign(slave_.size() + 1, 0);
-  bound_.assign(3 * n, 0.0);
+  bound_.assign(3 * static_cast<std::size_t>(surface), 0.0);
 }
 
 double SurfaceContact::pair_stiffness(std::size_t s, int f) const {
   const int* v = &L_.boundary.vertex[3 * f];
-  const double k_face = (normal_k_[v[0]] + normal_k_[v[1]] + normal_k_[v[2]]) / 3.0;
-  return 0.5 * factor_ * std::min(normal_k_[slave_[s]], k_face);
+  const auto K = [&](int p) { return normal_k_[surface_index_[p]]; };
+  const double k_face = (K(v[0]) + K(v[1]) + K(v[2])) / 3.0;
+  return 0.5 * factor_ * std::min(K(slave_[s]), k_face);
 }
 
 std::vector<double> SurfaceContact::flush_bound() const {
-  std::vector<double> rows(3 * L_.particle_count(), 0.0);
+  std::vector<double> rows(bound_.size(), 0.0);
   if (!enabled_) return rows;
   for (std::size_t s = 0; s < slave_.size(); ++s) {
     const double* n = &slave_normal_[3 * s];
-    const double k = factor_ * normal_k_[slave_[s]]; // slave and vertex: twice one pair's k
+    const int i = surface_index_[slave_[s]];
+    const double k = factor_ * normal_k_[i]; // slave and vertex: twice one pair's k
     const double n1 =
         std::min(std::sqrt(3.0), std::abs(n[0]) + std::abs(n[1]) + std::abs(n[2]) + 0.3);
     for (int a = 0; a < 3; ++a)
-      rows[3 * slave_[s] + a] += 2.0 * k * std::min(1.0, std::abs(n[a]) + 0.15) * n1;
+      rows[3 * i + a] += 2.0 * k * std::min(1.0, std::abs(n[a]) + 0.15) * n1;
   }
   return rows;
 }
@@ -236,7 +245,7 @@ bool SurfaceContact::update(const double* u, bool force, int threads) {
       cand_face_.insert(cand_face_.end(), scan.faces.begin() + f0,
                         scan.faces.begin() + scan.face_end[k]);
       f0 = scan.face_end[k];
-      const int p = slave_[s];
+      const int p = surface_index_[slave_[s]];
       for (int a = 0; a < 3; ++a)
         bound_[3 * p + a] += scan.rows[3 * k + a];
       for (; v0 < scan.vertex_end[k]; ++v0)
@@ -285,7 +294,7 @@ double SurfaceContact::scan_faces(const double* u, long f0, long f1, double grow
 
 void SurfaceContact::scan_slaves(const double* u, std::size_t s0, std::size_t s1,
                                  SlaveScan& scan) const {
-  const std::size_t n = L_.particle_count();
+  const std::size_t n = normal_k_.size(); // surface particles
   if (scan.mark.size() != n) {
     scan.mark.assign(n, -1);
     scan.scratch_rows.assign(3 * n, 0.0);
@@ -374,7 +383,7 @@ bool SurfaceContact::add_to_bound(std::size_t s, int f, const double* x, const d
     slave_rows[a2] = std::max(slave_rows[a2], rows[a2]);
   }
   for (int v = 0; v < 3; ++v) {
-    const int q = L_.boundary.vertex[3 * f + v];
+    const int q = surface_index_[L_.boundary.vertex[3 * f + v]];
     const double wmax = std::min(1.0, std::max(0.0, w[v]) + reach[v] + kBarycentricTol);
     if (scan.mark[q] != static_cast<int>(s)) {
       scan.mark[q] = static_cast<int>(s);

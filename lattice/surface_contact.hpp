@@ -48,12 +48,16 @@ public:
   std::size_t add_forces(const double* u, double* force, int threads = 1);
   /// Penalty energy of the active contacts, J.
   double energy(const double* u) const;
-  /// Gershgorin row sums of the contact stiffness, 3 rows per particle, N/m, valid until the
-  /// next rebuild (each slave touches at most one face at a time; see add_to_bound).
+  /// Gershgorin row sums of the contact stiffness, N/m, 3 rows per surface particle (indexed by
+  /// surface_index()), valid until the next rebuild (each slave touches at most one face at a
+  /// time; see add_to_bound).
   const std::vector<double>& stiffness_bound() const { return bound_; }
+  /// Per particle its row block in the bounds (-1: not on the surface, no contact rows). The
+  /// contact's per-particle scratch is kept for the surface alone (a few per cent of a lattice).
+  const std::vector<int>& surface_index() const { return surface_index_; }
 
-  /// Row sums (3 per particle, N/m) of the contact when every surface particle is in contact at
-  /// once, as slave and as a face vertex (twice one pair's stiffness): what the contact adds to
+  /// Row sums (N/m, as stiffness_bound) of the contact when every surface particle is in contact
+  /// at once, as slave and as a face vertex (twice one pair's stiffness): what the contact adds to
   /// the stable-step bound once the bodies meet, for the step estimate before a run.
   std::vector<double> flush_bound() const;
 
@@ -75,10 +79,10 @@ private:
   /// candidate faces, its own bound rows and the rows it gives the face vertices it may touch.
   struct SlaveScan {
     std::vector<int> faces, face_end;      // candidates; end of each slave's run
-    std::vector<int> vertex, vertex_end;   // touched vertices; end of each slave's run
+    std::vector<int> vertex, vertex_end;   // touched vertices (surface index); end of each run
     std::vector<double> vertex_rows, rows; // 3 per touched vertex; 3 per slave
-    std::vector<double> scratch_rows;      // 3 per particle: one slave's rows per vertex
-    std::vector<int> mark;                 // per particle: the slave that last touched it
+    std::vector<double> scratch_rows;      // 3 per surface particle: one slave's rows per vertex
+    std::vector<int> mark;                 // per surface particle: the slave that last touched it
     std::vector<std::pair<std::uint64_t, int>> cells; // this thread's faces for the cell list
   };
   /// Does the box [lo, hi] meet the (grown) box of a component other than `own`?
@@ -105,6 +109,7 @@ private:
   std::vector<int> slave_;       // surface particles
   std::vector<double> slave_normal_; // outward, 3 per slave
   std::vector<int> face_component_;
+  std::vector<int> surface_index_; // per particle, -1 off the surface
   std::vector<double> normal_k_;   // per surface particle: sum k_n (n_b . n_p)^2 of its bonds
   std::vector<double> u_at_build_; // 3 per slave
   // Candidate list, CSR over slaves.
@@ -113,7 +118,7 @@ private:
   std::vector<std::pair<std::uint64_t, int>> cells_;
   std::vector<double> box_lo_, box_hi_;   // grown face bounding boxes, 3 per face
   std::vector<double> comp_lo_, comp_hi_; // grown bounding boxes of the components
-  std::vector<double> bound_;             // 3 rows per particle
+  std::vector<double> bound_;             // 3 rows per surface particle
   std::vector<SlaveScan> scans_;          // one per thread of the last rebuild
   std::size_t rebuilds_ = 0;
   double cell_size_ = 0;
