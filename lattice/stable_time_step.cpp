@@ -100,18 +100,30 @@ void add_bond_rows(const Lattice& L, ShearForm form, const std::vector<double>& 
 std::vector<double> bonded_stiffness_bound(const Lattice& L, ShearForm form,
                                            const std::vector<double>& tangent_factor, int threads) {
   // Fixed chunks of bonds, each into its own rows, summed in chunk order: the same bound for
-  // any thread count.
+  // any thread count. The chunks run in waves of one per thread, so only that many partial row
+  // sets are held at a time (not one per chunk).
   constexpr int chunks = 8;
+  const int nt = std::min(chunks, std::max(1, threads));
   const std::size_t n3 = 3 * L.particle_count(), nb = L.bond_count();
-  std::vector<double> partial(chunks * n3, 0.0);
-#pragma omp parallel for num_threads(std::max(1, threads)) schedule(dynamic, 1)
-  for (int c = 0; c < chunks; ++c)
-    add_bond_rows(L, form, tangent_factor, nb * c / chunks, nb * (c + 1) / chunks,
-                  partial.data() + n3 * c);
-  std::vector<double> rows(partial.begin(), partial.begin() + n3);
-  for (int c = 1; c < chunks; ++c)
-    for (std::size_t r = 0; r < n3; ++r)
-      rows[r] += partial[n3 * c + r];
+  std::vector<double> rows(n3, 0.0), partial(static_cast<std::size_t>(nt) * n3);
+  for (int wave = 0; wave < chunks; wave += nt) {
+    const int in_wave = std::min(nt, chunks - wave);
+    std::fill(partial.begin(), partial.end(), 0.0);
+#pragma omp parallel for num_threads(nt) schedule(static, 1)
+    for (int k = 0; k < in_wave; ++k) {
+      const int c = wave + k;
+      add_bond_rows(L, form, tangent_factor, nb * c / chunks, nb * (c + 1) / chunks,
+                    partial.data() + n3 * k);
+    }
+    for (int k = 0; k < in_wave; ++k) {
+      const double* p = partial.data() + n3 * k;
+      if (wave + k == 0)
+        std::copy(p, p + n3, rows.begin());
+      else
+        for (std::size_t r = 0; r < n3; ++r)
+          rows[r] += p[r];
+    }
+  }
   return rows;
 }
 
