@@ -22,6 +22,7 @@
 #include <deal.II/matrix_free/fe_evaluation.h>
 #include <deal.II/matrix_free/matrix_free.h>
 
+#include <cstdint>
 #include <thread>
 #include <vector>
 
@@ -80,28 +81,38 @@ public:
     } else {
       u.update_ghost_values();
       thread_dst_.resize(n_threads - 1);
-      f = 0;
-      f.zero_out_ghost_values();
+      f.zero_out_ghost_values(); // (the ghost state; the entries are zeroed below)
+      for (auto& d : thread_dst_) {
+        if (d.size() != f.size()) mf_.initialize_dof_vector(d);
+        d.zero_out_ghost_values();
+      }
+      // Locally owned and ghost entries: what the cells write and the copies' sum reads.
+      const unsigned int n_local = f.locally_owned_size() + f.get_partitioner()->n_ghost_indices();
+      const auto destination = [&](unsigned int t) { return t == 0 ? &f : &thread_dst_[t - 1]; };
       std::vector<std::thread> pool;
-      for (unsigned int t = 0; t < n_threads; ++t) {
-        Vector* dst = &f;
-        if (t > 0) {
-          dst = &thread_dst_[t - 1];
-          if (dst->size() != f.size()) mf_.initialize_dof_vector(*dst);
-          *dst = 0;
-          dst->zero_out_ghost_values();
-        }
-        pool.emplace_back([this, dst, &u, t, n_threads, n_batches] {
+      for (unsigned int t = 0; t < n_threads; ++t)
+        pool.emplace_back([this, dst = destination(t), &u, t, n_threads, n_batches, n_local] {
+          for (unsigned int i = 0; i < n_local; ++i) // each thread zeroes its own copy
+            dst->local_element(i) = 0;
           for (unsigned int first = t * kChunk; first < n_batches; first += n_threads * kChunk)
             cell_range(mf_, *dst, u, {first, std::min(n_batches, first + kChunk)});
         });
-      }
       for (auto& th : pool)
         th.join();
-      const unsigned int n_local = f.locally_owned_size() + f.get_partitioner()->n_ghost_indices();
-      for (const auto& d : thread_dst_)
-        for (unsigned int i = 0; i < n_local; ++i)
-          f.local_element(i) += d.local_element(i);
+      // The copies summed into f by the threads, each over its own range of entries (per entry
+      // in copy order, as one thread would).
+      pool.clear();
+      for (unsigned int t = 0; t < n_threads; ++t)
+        pool.emplace_back([this, &f, t, n_threads, n_local] {
+          const unsigned int i0 = static_cast<unsigned int>(std::uint64_t(n_local) * t / n_threads),
+                             i1 = static_cast<unsigned int>(std::uint64_t(n_local) * (t + 1) /
+                                                            n_threads);
+          for (const auto& d : thread_dst_)
+            for (unsigned int i = i0; i < i1; ++i)
+              f.local_element(i) += d.local_element(i);
+        });
+      for (auto& th : pool)
+        th.join();
       f.compress(dealii::VectorOperation::add);
       u.zero_out_ghost_values();
     }
