@@ -33,19 +33,30 @@ namespace sb::lattice {
 /// (3 per bond), both as acting on the bond's first particle i.
 /// Stored packed, 4 per recorded bond (f_n, f_s): every bond in bond order (resize), or only the
 /// bonds record() names (a run's gauges: the sweep then stores 32 bytes per step for those alone,
-/// not for every bond, and holds 4 bytes per bond for the map).
+/// not for every bond, and holds 4 bytes per bond for the map; none: no map at all).
 struct BondForces {
   std::vector<double> packed;
-  std::vector<int> slot; // per bond its row in packed, -1 not recorded; empty: every bond, row b
+  std::vector<int> slot; // with `every` false: per bond its row, -1 not recorded (empty: none)
+  bool every = true;     // every bond recorded, bond b in row b
   void resize(std::size_t bonds) {
+    every = true;
     slot.clear();
     packed.assign(4 * bonds, 0.0);
   }
   void record(std::size_t bonds, const std::vector<int>& which);
   /// True when the rows are laid out for a lattice of `bonds` bonds.
   bool sized_for(std::size_t bonds) const {
-    return slot.empty() ? packed.size() == 4 * bonds : slot.size() == bonds;
+    return every ? packed.size() == 4 * bonds : slot.empty() || slot.size() == bonds;
   }
+  /// Bond -> row in packed, -1 when not recorded; a copy a sweep keeps in registers.
+  struct RowMap {
+    bool every;
+    const int* slot; // null: none recorded
+    long operator()(std::size_t b) const {
+      return every ? static_cast<long>(b) : slot ? slot[b] : -1;
+    }
+  };
+  RowMap row_map() const { return {every, slot.empty() ? nullptr : slot.data()}; }
   /// The row of bond b; throws std::logic_error for a bond that is not recorded.
   std::size_t row(std::size_t b) const;
   double fn(std::size_t b) const { return packed[4 * row(b)]; }
@@ -69,7 +80,7 @@ struct BondSweepInput {
   double* dashpot_rate = nullptr; // w of the previous update, per bond (in and out)
 };
 
-/// Where a sweep puts its results: every bond's f_n, f_s, and the particle sums it adds to.
+/// Where a sweep puts its results: the recorded bonds' f_n, f_s, and the particle sums it adds to.
 ///  - force[3p..] += the bonded force: +-f_n n for both shear forms and none, and +-f_s too for
 ///    `paper` (the seed's reading of Eq. 4: +f_s on i, -f_s on j);
 ///  - hstress[6p..] += H_p = 1/2 sum_{b at p} T_b, T_b = l sym(f_s (x) n), for `conservative`
@@ -315,7 +326,7 @@ private:
     const int* bj = B.j.data();
     const double* ks = B.ks.data();
     double* f = out.bonds->packed.data();
-    const int* slot = out.bonds->slot.empty() ? nullptr : out.bonds->slot.data();
+    const BondForces::RowMap row_of = out.bonds->row_map();
     double* F = out.force;
     double* H = out.hstress;
     const unsigned char* near = nullptr;
@@ -383,7 +394,7 @@ private:
             }
           }
         }
-        if (const long row = slot ? slot[b] : b; row >= 0)
+        if (const long row = row_of(b); row >= 0)
           for (int c = 0; c < 4; ++c)
             f[4 * row + c] = fb[c];
         double* Fj = F + 3 * j;

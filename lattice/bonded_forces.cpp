@@ -9,7 +9,9 @@
 namespace sb::lattice {
 
 void BondForces::record(std::size_t bonds, const std::vector<int>& which) {
-  slot.assign(bonds, -1);
+  every = false;
+  slot.clear();
+  if (!which.empty()) slot.assign(bonds, -1);
   int rows = 0;
   for (int b : which) {
     if (b < 0 || static_cast<std::size_t>(b) >= bonds)
@@ -20,10 +22,10 @@ void BondForces::record(std::size_t bonds, const std::vector<int>& which) {
 }
 
 std::size_t BondForces::row(std::size_t b) const {
-  if (slot.empty()) return b;
-  if (b >= slot.size() || slot[b] < 0)
+  const long r = b < slot.size() || every ? row_map()(b) : -1;
+  if (r < 0)
     throw std::logic_error(fmt::format("BondForces: the forces of bond {} are not recorded", b));
-  return static_cast<std::size_t>(slot[b]);
+  return static_cast<std::size_t>(r);
 }
 
 BondedWork::BondedWork(const Lattice& L, ShearForm form) {

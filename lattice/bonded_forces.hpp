@@ -20,7 +20,7 @@ struct BondedWork {
   std::vector<double> strain;  // 6 per particle (shear springs only)
   std::vector<double> hstress; // 6 per particle (conservative shear only)
   std::vector<double> force;   // 3 per particle: sweep_bonds' particle sums (not kept by it)
-  BondForces forces;           // f_n, f_s per bond
+  BondForces forces;           // f_n, f_s of the recorded bonds (every bond unless told)
   ThreadPartition partition;   // made for the threads of the last call
   BondedWork() = default;
   BondedWork(const Lattice& lattice, ShearForm form);

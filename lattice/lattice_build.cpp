@@ -191,6 +191,11 @@ Lattice build_lattice(const Mesh& mesh, const std::vector<BodyElastic>& bodies, 
     std::vector<std::size_t> mixed_bond;
     std::vector<double> mixed_share; // nbody per mixed bond, fractions of the bond's volume
     Bonds& B = L.bonds;
+    const std::size_t expected = ntet + ntet / 4; // a Delaunay mesh has about 1.2 edges per tet
+    B.i.reserve(expected);
+    B.j.reserve(expected);
+    B.geometry.reserve(4 * expected);
+    B.body.reserve(expected);
     for (int a = 0; a < static_cast<int>(n); ++a)
       for_each_edge_from(a, T, tet_particles, near, [&](int j, auto first, auto last) {
         std::fill(share.begin(), share.end(), 0.0);

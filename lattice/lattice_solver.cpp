@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <fmt/format.h>
+#include <stdexcept>
 
 namespace sb::lattice {
 
@@ -69,7 +70,7 @@ Solver::Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
 double Solver::dt_in_flush_contact() const {
   if (!(settings_.contact && contact_.enabled())) return dt_;
   const TimeStepBound b = time_step_bound(bonded_bound_, contact_.flush_bound(),
-                                          contact_.surface_index(), lattice_.particles.mass);
+                                          contact_.surface_row(), lattice_.particles.mass);
   return std::min(dt_, stable_step(b));
 }
 
@@ -78,7 +79,7 @@ double Solver::stable_step(const TimeStepBound& b) const {
 }
 
 void Solver::update_time_step() {
-  bound_ = time_step_bound(bonded_bound_, contact_.stiffness_bound(), contact_.surface_index(),
+  bound_ = time_step_bound(bonded_bound_, contact_.stiffness_bound(), contact_.surface_row(),
                            lattice_.particles.mass);
   dt_ = std::min(dt_, stable_step(bound_));
 }
@@ -114,6 +115,8 @@ BondSweepInput Solver::sweep_input() const {
 }
 
 void Solver::record_bond_forces(const std::vector<int>& bonds) {
+  if (started_)
+    throw std::logic_error("Solver::record_bond_forces after start(): the rows would be empty");
   work_.forces.record(lattice_.bond_count(), bonds);
   bond_forces_step_ = -1;
 }
@@ -143,6 +146,7 @@ void Solver::compute_forces() {
 }
 
 void Solver::start(const std::vector<double>& velocity) {
+  started_ = true;
   if (velocity.size() != v_.size())
     throw InputError(fmt::format("lattice: initial velocity has {} values for {} particles",
                                  velocity.size(), lattice_.particle_count()));

@@ -98,7 +98,7 @@ public:
   const BondForces& bond_forces() const;
   /// From now on the sweeps store the per-bond forces of `bonds` only (a run's gauge bonds;
   /// bond_forces() then throws std::logic_error for any other bond). Call before start() so the
-  /// every-bond rows are never allocated.
+  /// every-bond rows are never allocated (after start() it throws std::logic_error).
   void record_bond_forces(const std::vector<int>& bonds);
   /// True when every law is linear, the shear form is none and there are no dashpots: one fused
   /// force pass per step.
@@ -149,6 +149,7 @@ private:
   mutable BondedWork work_;            // strains, H, per-bond forces (mutable: bond_forces())
   mutable long bond_forces_step_ = -1; // step work_.forces belongs to (fused pass only)
   bool fused_ = false;
+  bool started_ = false;              // start() was called
   std::vector<double> thread_forces_; // the fused pass's partial forces of threads 1..
   std::vector<double> bonded_bound_;
   TimeStepBound bound_;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numeric>
 
 namespace sb::lattice {
 namespace {
@@ -127,25 +126,17 @@ std::vector<double> bonded_stiffness_bound(const Lattice& L, ShearForm form,
   return rows;
 }
 
-TimeStepBound time_step_bound(const std::vector<double>& bonded, const std::vector<double>& extra,
-                              const std::vector<double>& mass) {
-  std::vector<int> index;
-  if (!extra.empty()) {
-    index.resize(mass.size());
-    std::iota(index.begin(), index.end(), 0);
-  }
-  return time_step_bound(bonded, extra, index, mass);
-}
+namespace {
 
-TimeStepBound time_step_bound(const std::vector<double>& bonded, const std::vector<double>& extra,
-                              const std::vector<int>& extra_index,
-                              const std::vector<double>& mass) {
+// max over rows of (bonded[r] + extra(p, a)) / m_p.
+template <class Extra>
+TimeStepBound bound_with(const std::vector<double>& bonded, const std::vector<double>& mass,
+                         Extra extra) {
   TimeStepBound t;
   double worst = 0;
   for (std::size_t p = 0; p < mass.size(); ++p)
     for (int a = 0; a < 3; ++a) {
-      const int e = extra_index.empty() ? -1 : extra_index[p];
-      const double r = (bonded[3 * p + a] + (e < 0 ? 0.0 : extra[3 * e + a])) / mass[p];
+      const double r = (bonded[3 * p + a] + extra(p, a)) / mass[p];
       if (r > worst) {
         worst = r;
         t.critical_particle = static_cast<int>(p);
@@ -154,6 +145,23 @@ TimeStepBound time_step_bound(const std::vector<double>& bonded, const std::vect
   t.omega_max = std::sqrt(worst);
   t.dt_critical = worst > 0 ? 2.0 / t.omega_max : 0.0;
   return t;
+}
+
+} // namespace
+
+TimeStepBound time_step_bound(const std::vector<double>& bonded, const std::vector<double>& extra,
+                              const std::vector<double>& mass) {
+  return bound_with(bonded, mass,
+                    [&](std::size_t p, int a) { return extra.empty() ? 0.0 : extra[3 * p + a]; });
+}
+
+TimeStepBound time_step_bound(const std::vector<double>& bonded, const std::vector<double>& extra,
+                              const std::vector<int>& extra_index,
+                              const std::vector<double>& mass) {
+  return bound_with(bonded, mass, [&](std::size_t p, int a) {
+    const int e = extra_index.empty() ? -1 : extra_index[p];
+    return e < 0 ? 0.0 : extra[3 * static_cast<std::size_t>(e) + a];
+  });
 }
 
 double damping_rate_bound(const Lattice& L, const std::vector<double>& dashpot) {

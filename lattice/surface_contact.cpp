@@ -105,15 +105,15 @@ SurfaceContact::SurfaceContact(const Lattice& L, double factor) : L_(L), factor_
       slave_normal_.push_back(pn[3 * p + a] / len);
     components.push_back(L.particles.component[p]);
   }
+  // The vertices of the boundary faces (every slave among them), numbered in particle order.
+  surface_row_.assign(n, -1);
+  for (int v : L.boundary.vertex)
+    surface_row_[v] = 0;
+  int surface = 0;
+  for (int& i : surface_row_)
+    if (i == 0) i = surface++;
   // Each surface particle's own normal stiffness: how stiffly its bonds hold it to its body along
   // its outward normal n_p, sum over its bonds of k_n (n_b . n_p)^2.
-  // The vertices of the boundary faces (every slave among them), numbered in particle order.
-  surface_index_.assign(n, -1);
-  for (int v : L.boundary.vertex)
-    surface_index_[v] = 0;
-  int surface = 0;
-  for (int& i : surface_index_)
-    if (i == 0) i = surface++;
   normal_k_.assign(surface, 0.0);
   for (std::size_t s = 0; s < slave_.size(); ++s) {
     const int p = slave_[s];
@@ -122,7 +122,7 @@ SurfaceContact::SurfaceContact(const Lattice& L, double factor) : L_(L), factor_
       const int b = L.adjacency.bond[q];
       const double* nb = L.bonds.normal(static_cast<std::size_t>(b));
       const double c = nb[0] * np[0] + nb[1] * np[1] + nb[2] * np[2];
-      normal_k_[surface_index_[p]] += L.bonds.kn[b] * c * c;
+      normal_k_[surface_row_[p]] += L.bonds.kn[b] * c * c;
     }
   }
   std::sort(components.begin(), components.end());
@@ -142,7 +142,7 @@ SurfaceContact::SurfaceContact(const Lattice& L, double factor) : L_(L), factor_
 
 double SurfaceContact::pair_stiffness(std::size_t s, int f) const {
   const int* v = &L_.boundary.vertex[3 * f];
-  const auto K = [&](int p) { return normal_k_[surface_index_[p]]; };
+  const auto K = [&](int p) { return normal_k_[surface_row_[p]]; };
   const double k_face = (K(v[0]) + K(v[1]) + K(v[2])) / 3.0;
   return 0.5 * factor_ * std::min(K(slave_[s]), k_face);
 }
@@ -152,7 +152,7 @@ std::vector<double> SurfaceContact::flush_bound() const {
   if (!enabled_) return rows;
   for (std::size_t s = 0; s < slave_.size(); ++s) {
     const double* n = &slave_normal_[3 * s];
-    const int i = surface_index_[slave_[s]];
+    const int i = surface_row_[slave_[s]];
     const double k = factor_ * normal_k_[i]; // slave and vertex: twice one pair's k
     const double n1 =
         std::min(std::sqrt(3.0), std::abs(n[0]) + std::abs(n[1]) + std::abs(n[2]) + 0.3);
@@ -245,9 +245,9 @@ bool SurfaceContact::update(const double* u, bool force, int threads) {
       cand_face_.insert(cand_face_.end(), scan.faces.begin() + f0,
                         scan.faces.begin() + scan.face_end[k]);
       f0 = scan.face_end[k];
-      const int p = surface_index_[slave_[s]];
+      const int i = surface_row_[slave_[s]];
       for (int a = 0; a < 3; ++a)
-        bound_[3 * p + a] += scan.rows[3 * k + a];
+        bound_[3 * i + a] += scan.rows[3 * k + a];
       for (; v0 < scan.vertex_end[k]; ++v0)
         for (int a = 0; a < 3; ++a)
           bound_[3 * scan.vertex[v0] + a] += scan.vertex_rows[3 * v0 + a];
@@ -383,7 +383,7 @@ bool SurfaceContact::add_to_bound(std::size_t s, int f, const double* x, const d
     slave_rows[a2] = std::max(slave_rows[a2], rows[a2]);
   }
   for (int v = 0; v < 3; ++v) {
-    const int q = surface_index_[L_.boundary.vertex[3 * f + v]];
+    const int q = surface_row_[L_.boundary.vertex[3 * f + v]];
     const double wmax = std::min(1.0, std::max(0.0, w[v]) + reach[v] + kBarycentricTol);
     if (scan.mark[q] != static_cast<int>(s)) {
       scan.mark[q] = static_cast<int>(s);

@@ -49,12 +49,12 @@ public:
   /// Penalty energy of the active contacts, J.
   double energy(const double* u) const;
   /// Gershgorin row sums of the contact stiffness, N/m, 3 rows per surface particle (indexed by
-  /// surface_index()), valid until the next rebuild (each slave touches at most one face at a
+  /// surface_row()), valid until the next rebuild (each slave touches at most one face at a
   /// time; see add_to_bound).
   const std::vector<double>& stiffness_bound() const { return bound_; }
   /// Per particle its row block in the bounds (-1: not on the surface, no contact rows). The
   /// contact's per-particle scratch is kept for the surface alone (a few per cent of a lattice).
-  const std::vector<int>& surface_index() const { return surface_index_; }
+  const std::vector<int>& surface_row() const { return surface_row_; }
 
   /// Row sums (N/m, as stiffness_bound) of the contact when every surface particle is in contact
   /// at once, as slave and as a face vertex (twice one pair's stiffness): what the contact adds to
@@ -109,7 +109,7 @@ private:
   std::vector<int> slave_;       // surface particles
   std::vector<double> slave_normal_; // outward, 3 per slave
   std::vector<int> face_component_;
-  std::vector<int> surface_index_; // per particle, -1 off the surface
+  std::vector<int> surface_row_;   // per particle, -1 off the surface
   std::vector<double> normal_k_;   // per surface particle: sum k_n (n_b . n_p)^2 of its bonds
   std::vector<double> u_at_build_; // 3 per slave
   // Candidate list, CSR over slaves.

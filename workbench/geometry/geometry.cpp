@@ -19,6 +19,7 @@
 #include <mutex>
 #include <sstream>
 #include <unordered_map>
+#include <utility>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -402,7 +403,7 @@ Mesh generate_mesh(const std::filesystem::path& geo,
              number_text(kRealizationAmplitude) + "\n";
     cache_file = cache_dir /
                  (geo.stem().string() + "-" + kind_name(kind) + "-" + fnv1a_hex(key) + ".sbmesh");
-    if (auto cached = read_mesh_cache(cache_file)) return *cached;
+    if (auto cached = read_mesh_cache(cache_file)) return std::move(*cached);
   }
   Mesh mesh;
   try {
