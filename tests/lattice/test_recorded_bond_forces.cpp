@@ -92,6 +92,7 @@ TEST(RecordedBondForces, AFewRecordedBondsGetTheForcesEveryBondRecordingGives) {
 
 TEST(RecordedBondForces, ABondNotRecordedIsRefused) {
   BondForces f;
+  EXPECT_THROW(f.fn(0), std::logic_error); // no sweep has laid out the rows yet
   f.record(10, {2, 4});
   EXPECT_NO_THROW(f.fn(4));
   EXPECT_THROW(f.fn(3), std::logic_error);
