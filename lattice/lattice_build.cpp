@@ -37,8 +37,8 @@ TetsAroundParticles tets_around(const std::vector<int>& tet_particles, std::size
   return T;
 }
 
-// Calls edge(j, tets) for every mesh edge (a, j) with j > a, in ascending j, with the tets that
-// hold it in ascending order (`near` is scratch: (j, tet) pairs).
+// Calls edge(j, first, last) for every mesh edge (a, j) with j > a, in ascending j; [first, last)
+// are its (j, tet) pairs, the tets that hold it in ascending order (`near` is their scratch).
 template <class Edge>
 void for_each_edge_from(int a, const TetsAroundParticles& T, const std::vector<int>& tet_particles,
                         std::vector<std::pair<int, int>>& near, Edge edge) {
