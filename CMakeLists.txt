@@ -141,6 +141,7 @@ set(SB_BENCH_SHORT_ARGS
     "continuum_matrix_free@${PROJECT_BINARY_DIR}@4"
     "coupling_reflection@short"
     "lattice_calibration_cube@1"
+    "lattice_bond_strain_spread@1@6"
     "coupled_vs_lattice@--case@${PROJECT_SOURCE_DIR}/cases/verification/confined_bar_coupled.toml@--realizations@1"
     "lattice_convergence@2@--realizations@2@--threads@2"
     "lattice_shear_forms@300"

@@ -37,6 +37,10 @@ std::string describe_text(const Scene& scene, const std::filesystem::path& cache
                      j["mean_bond_length_m"].get<double>() * 1e3,
                      j["mean_nearest_spacing_m"].get<double>() * 1e3,
                      j["particle_size_m"].get<double>() * 1e3);
+  if (j["thresholds"] == "strain")
+    out += fmt::format("    deformation thresholds per bond: the card's u* x l / {:.3f} mm "
+                       "(lattice.thresholds = \"strain\": every bond at the same strain)\n",
+                       j["mean_bond_length_m"].get<double>() * 1e3);
   const auto& por = j["porosity"];
   if (por["requested"].get<double>() > 0)
     out += fmt::format("    porosity {:.4f} achieved (requested {:.4f}) in {}: {} particles drawn, "

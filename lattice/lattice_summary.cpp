@@ -21,6 +21,7 @@ nlohmann::json describe_model(const Scene& scene, const SceneModel& m, int threa
   j["particle_size_m"] = scene.lattice.particle_size;
   j["realization"] = scene.lattice.realization;
   j["alpha_mode"] = enum_name(scene.lattice.alpha_mode);
+  j["thresholds"] = enum_name(scene.lattice.thresholds);
   j["shear_form"] = enum_name(scene.lattice.shear_form);
   j["bonded_components"] =
       L.particle_count()
@@ -90,15 +91,21 @@ nlohmann::json describe_model(const Scene& scene, const SceneModel& m, int threa
     const auto finite_or_null = [](double v) {
       return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
     };
-    e["law_parameters"] = {{"un_star_m", finite_or_null(p.un_star)},
-                           {"us_star_m", finite_or_null(p.us_star)},
-                           {"uc1_m", finite_or_null(p.uc1)},
-                           {"uc2_m", finite_or_null(p.uc2)},
-                           {"beta_c1", p.beta_c1},
-                           {"beta_c2", p.beta_c2},
-                           {"lambda_dp", p.lambda_dp},
-                           {"v_ref_m_per_s", finite_or_null(p.v_ref)},
-                           {"rate_alpha", p.rate_alpha}};
+    e["law_parameters"] = {
+        {"un_star_m", finite_or_null(p.un_star)},
+        {"us_star_m", finite_or_null(p.us_star)},
+        {"uc1_m", finite_or_null(p.uc1)},
+        {"uc2_m", finite_or_null(p.uc2)},
+        {"beta_c1", p.beta_c1},
+        {"beta_c2", p.beta_c2},
+        {"lambda_dp", p.lambda_dp},
+        {"v_ref_m_per_s", finite_or_null(p.v_ref)},
+        {"rate_alpha", p.rate_alpha},
+        // lattice.thresholds = "strain": the length the u* above are at
+        // (a bond of length l has them times l / this); null: every bond
+        {"thresholds_at_length_m", p.threshold_per_length > 0
+                                       ? nlohmann::json(1.0 / p.threshold_per_length)
+                                       : nlohmann::json(nullptr)}};
     bodies.push_back(e);
   }
   j["bodies"] = bodies;

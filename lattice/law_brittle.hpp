@@ -1,7 +1,7 @@
 // Brittle springs (Eq. 2 and 4): the bond breaks for good when its normal deformation reaches
-// u_n* (tension) or its shear deformation |s| reaches u_s*; a broken bond is a zero-strength
-// contact (compression only, no shear). The elastic energy the bond held beyond what the contact
-// keeps is counted as dissipated at the break.
+// u_n* (tension) or its shear deformation |s| reaches u_s* (both times threshold_scale); a broken
+// bond is a zero-strength contact (compression only, no shear). The elastic energy the bond held
+// beyond what the contact keeps is counted as dissipated at the break.
 #pragma once
 
 #include "lattice/law_parameters.hpp"
@@ -21,7 +21,7 @@ struct BrittleLaw {
 
   static SpringResponse respond(const LawParameters& p, State& st, const BondDeformation& d) {
     SpringResponse r;
-    if (!st.broken && (d.delta >= p.un_star || d.shear2 >= p.us_star * p.us_star)) {
+    if (!st.broken && bond_breaks(p, d)) {
       st.broken = 1;
       r.dissipated = stored_intact(d) - broken_bond_energy(d.delta, d.kn);
     }

@@ -103,7 +103,8 @@ inline bool hydro_yielded(const HydroHistory& h) {
   return (hydro_force(delta, kn, p.lambda_dp, h.damage, h.plastic) < 0 ? rec : 0.0) + stiff;
 }
 
-/// One update of a hydro-compressive bond with yield deformations uc1, uc2 (static or dynamic).
+/// One update of a hydro-compressive bond with yield deformations uc1, uc2 (static or dynamic,
+/// threshold_scale included).
 /// A bond broken in tension or shear becomes a zero-strength contact that keeps its compressive
 /// history: f_n = min(Eq. 19, 0), no shear (a plastically shortened copper bond must not snap
 /// back to its original length as a contact).
@@ -114,7 +115,7 @@ inline bool hydro_yielded(const HydroHistory& h) {
   const double lam = p.lambda_dp;
   const double stored_before = hydro_bond_energy(p, h, h.delta_prev, d.kn, d.length);
   const bool shear_off_before = negative_shear_off(h, d);
-  if (!h.broken && (d.delta >= p.un_star || d.shear2 >= p.us_star * p.us_star)) {
+  if (!h.broken && bond_breaks(p, d)) {
     // Break: the shear spring's energy goes (the normal part through the work balance below).
     h.broken = 1;
     if (!shear_off_before) r.dissipated += 0.5 * d.ks * d.shear2;
@@ -198,7 +199,8 @@ struct HydroLaw {
 
   [[gnu::always_inline]] static SpringResponse respond(const LawParameters& p, State& st,
                                                        const BondDeformation& d) {
-    return hydro_update(p, p.uc1, p.uc2, st, d);
+    const double scale = threshold_scale(p, d.length);
+    return hydro_update(p, p.uc1 * scale, p.uc2 * scale, st, d);
   }
   static double stored_energy(const LawParameters& p, const State& st, const BondDeformation& d) {
     return hydro_stored_energy(p, st, d);

@@ -6,7 +6,9 @@
 //   u_c1,dyn = u_c1 alpha v / v_ref,  u_c2,dyn = u_c2 alpha v / v_ref   if alpha v > v_ref
 //   u_c1,dyn = u_c1,                  u_c2,dyn = u_c2                   else   (Eq. 21-22)
 // (Eq. 22 prints v_ref^0 in the numerator; it is read as the same v_ref as in Eq. 21.)
-// When the spring unloads below 0.99 u_c1 the average restarts on the next loading.
+// When the spring unloads below 0.99 u_c1 the average restarts on the next loading. With
+// lattice.thresholds = "strain" u_c1, u_c2 and v_ref are the bond's (times threshold_scale), so the
+// factor depends on the strain rate alone, as the continuum's rock_rate has it.
 #pragma once
 
 #include "lattice/law_hydro.hpp"
@@ -45,7 +47,9 @@ struct HydroRateLaw {
 
   [[gnu::always_inline]] static SpringResponse respond(const LawParameters& p, State& st,
                                                        const BondDeformation& d) {
-    const double c = -d.delta, c_prev = -st.delta_prev, threshold = 0.99 * p.uc1;
+    const double scale = threshold_scale(p, d.length);
+    const double uc1 = p.uc1 * scale, uc2 = p.uc2 * scale, v_ref = p.v_ref * scale;
+    const double c = -d.delta, c_prev = -st.delta_prev, threshold = 0.99 * uc1;
     double factor = 1.0;
     if (c >= threshold) {
       if (!st.rate_active) {
@@ -56,11 +60,11 @@ struct HydroRateLaw {
         st.rate_active = 1;
       }
       const double elapsed = d.time - st.rate_start;
-      if (elapsed > 0) factor = rate_factor((c - threshold) / elapsed, p.v_ref, p.rate_alpha);
+      if (elapsed > 0) factor = rate_factor((c - threshold) / elapsed, v_ref, p.rate_alpha);
     } else {
       st.rate_active = 0;
     }
-    return hydro_update(p, p.uc1 * factor, p.uc2 * factor, st, d);
+    return hydro_update(p, uc1 * factor, uc2 * factor, st, d);
   }
   static double stored_energy(const LawParameters& p, const State& st, const BondDeformation& d) {
     return hydro_stored_energy(p, st, d);

@@ -3,7 +3,9 @@
 // u* = sigma d / E (d = mean bond length; DESIGN.md "Material cards"), else "never".
 #pragma once
 
+#include "lattice/spring_response.hpp"
 #include "workbench/input/dlsm_card_keys.hpp"
+#include "workbench/input/lattice_settings.hpp"
 #include "workbench/input/parameters.hpp"
 #include "workbench/input/scene.hpp"
 
@@ -28,7 +30,23 @@ struct LawParameters {
   double rate_alpha = 0.0; // Eq. 21-22: rate coefficient alpha
   // Hugoniot stiffening of the hydro springs (lattice.hugoniot_stress; none: the seed's law).
   std::shared_ptr<const HugoniotStiffening> stiffening;
+  // lattice.thresholds = "strain": 1 / l_mean, so that a bond of length l carries every
+  // deformation above (u*, u_c, v_ref) times l / l_mean; 0: "displacement", the seed's.
+  double threshold_per_length = 0.0;
 };
+
+/// The factor on a bond's deformation thresholds (lattice.thresholds): l / l_mean, or exactly 1
+/// for the seed's displacements (so that those runs are bit for bit what they were).
+[[gnu::always_inline]] inline double threshold_scale(const LawParameters& p, double length) {
+  return p.threshold_per_length > 0 ? length * p.threshold_per_length : 1.0;
+}
+
+/// Eq. 2 and 4: the bond breaks when its normal deformation reaches u_n* (tension) or its shear
+/// deformation |s| reaches u_s*, both times threshold_scale.
+[[gnu::always_inline]] inline bool bond_breaks(const LawParameters& p, const BondDeformation& d) {
+  const double scale = threshold_scale(p, d.length), us = p.us_star * scale;
+  return d.delta >= p.un_star * scale || d.shear2 >= us * us;
+}
 
 /// Where a law's card parameter comes from, for its messages: "bodies.B (card F): lattice law
 /// 'L' needs lattice.KEY".
@@ -46,8 +64,10 @@ std::string known_laws(); // "elastic, brittle, hydro, hydro_rate"
 /// Resolves the parameters `law` needs for `body` by the law's own from_card(). Throws
 /// InputError (naming the body, the card and the missing key) when the law needs a parameter the
 /// card gives neither raw nor as a strength (hydro: uc1 or strength.compressive; hydro_rate: also
-/// v_ref and alpha), or for an unknown law.
+/// v_ref and alpha), or for an unknown law. With `strain` thresholds every deformation threshold
+/// of a bond scales with its length over mean_bond_length (threshold_scale).
 LawParameters resolve_law_parameters(const Body& body, const std::string& law,
-                                     double mean_bond_length);
+                                     double mean_bond_length,
+                                     ThresholdMode thresholds = ThresholdMode::displacement);
 
 } // namespace sb::lattice

@@ -17,8 +17,11 @@ std::string known_laws() {
   return LatticeLaws::known_list();
 }
 
-LawParameters resolve_law_parameters(const Body& body, const std::string& law, double d) {
-  return LatticeLaws::from_card(law, body, d);
+LawParameters resolve_law_parameters(const Body& body, const std::string& law, double d,
+                                     ThresholdMode thresholds) {
+  LawParameters p = LatticeLaws::from_card(law, body, d);
+  if (thresholds == ThresholdMode::strain) p.threshold_per_length = 1.0 / d;
+  return p;
 }
 
 std::unique_ptr<BondGroup> make_bond_group(const std::string& law, std::size_t begin,

@@ -143,6 +143,28 @@ TEST(Cli, MatchedAlphaScalesBothSpringFamiliesAndCheckSaysBy) {
       << paper.out;
 }
 
+// lattice.thresholds = "strain" scales every bond's deformation thresholds by l / l_mean: `check`
+// says so with the lattice's own mean bond length (the one it prints above, which the laws use),
+// and summary-side the law parameters carry that length; a value that is not a choice is refused
+// in one line naming the key and the choices.
+TEST(Cli, StrainThresholdsAreNamedByCheckAndABadValueIsRefused) {
+  const Result plain = shockbench("check " + bar);
+  ASSERT_EQ(plain.code, 0) << plain.out;
+  EXPECT_EQ(plain.out.find("deformation thresholds per bond"), std::string::npos) << plain.out;
+  const Result r = shockbench("check " + bar + " --set 'lattice.thresholds=\"strain\"'");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto mean = r.out.find("mean bond length ");
+  const auto line = r.out.find("deformation thresholds per bond: the card's u* x l / ");
+  ASSERT_NE(mean, std::string::npos) << r.out;
+  ASSERT_NE(line, std::string::npos) << r.out;
+  EXPECT_EQ(r.out.substr(mean + 17, 5), r.out.substr(line + 53, 5)) << r.out;
+  const Result bad = shockbench("check " + bar + " --set 'lattice.thresholds=\"length\"'");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.out.find("lattice.thresholds"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("\"displacement\""), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("\"strain\""), std::string::npos) << bad.out;
+}
+
 // lattice.shear = "none" is a case value: the classic lattice of normal springs, whose Poisson
 // ratio is 1/4 whatever the card says. `check` says so per body with the P-wave modulus offset
 // (hand value for marble, E fixed: M(1/4) / M(0.2) = (0.75 / 0.625) / (0.8 / 0.72) = 1.08), and

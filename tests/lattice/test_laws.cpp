@@ -128,18 +128,22 @@ TEST(HydroLaw, DissipationOfALoopIsTheEnclosedArea) {
 // Eq. 20-22: constant-rate compression c = r t passes 0.99 u_c1 at t0 = 0.99 u_c1 / r, so the
 // average rate is r exactly, and the first yield moves to u_c1 alpha r / v_ref when
 // alpha r > v_ref. Two rates: one below the threshold (static yield), one above.
-double yield_point(double rate) {
+// (per_length, length: lattice.thresholds = "strain" with 1 / l_mean, and the bond's length.)
+double yield_point(double rate, double per_length = 0.0, double length = 1e-3) {
   LawParameters p = hydro(1.0);
   p.beta_c1 = 0.0; // flat after yield: the yield is where the force stops growing
   p.uc2 = 1.0;
   p.v_ref = 0.255;
   p.rate_alpha = 0.43;
+  p.threshold_per_length = per_length;
   HydroHistory h;
   const double dt = 1e-11;
   double last = 0;
   for (int i = 1; i < 2000000; ++i) {
     const double t = i * dt, c = rate * t;
-    const double f = -HydroRateLaw::respond(p, h, at(-c, 0.0, t, dt)).fn;
+    BondDeformation d = at(-c, 0.0, t, dt);
+    d.length = length;
+    const double f = -HydroRateLaw::respond(p, h, d).fn;
     if (f < k * c * (1 - 1e-9)) return last; // left the elastic line at the previous step
     last = c;
   }
@@ -154,6 +158,48 @@ TEST(HydroRateLaw, YieldMovesWithTheAverageRateAsEq21Predicts) {
   EXPECT_NEAR(yield_point(fast) / (uc1 * alpha * fast / v_ref), 1.0, 1e-3);
   EXPECT_NEAR(rate_factor(fast, v_ref, alpha), alpha * fast / v_ref, 1e-12);
   EXPECT_EQ(rate_factor(slow, v_ref, alpha), 1.0);
+}
+
+// lattice.thresholds = "strain": a bond of length l carries every threshold times l / l_mean, so
+// a bond twice the mean length yields and breaks at twice the deformation, and the rate law's
+// factor depends on the strain rate (a bond twice as long, loaded twice as fast, has the same
+// factor); with the seed's displacement thresholds the length plays no part.
+TEST(StrainThresholds, ABondTwiceTheMeanLengthYieldsAndBreaksAtTwiceTheDeformation) {
+  const double l_mean = 1e-3, per_length = 1.0 / l_mean, uc1 = 1e-6, v_ref = 0.255, alpha = 0.43;
+  const auto bond = [&](double delta, double length) {
+    BondDeformation d = at(delta);
+    d.length = length;
+    return d;
+  };
+  LawParameters p;
+  p.un_star = 1e-6;
+  p.threshold_per_length = per_length;
+  BrittleLaw::State a, b;
+  EXPECT_EQ(BrittleLaw::respond(p, a, bond(1.9e-6, 2 * l_mean)).shear_factor, 1.0);
+  EXPECT_EQ(BrittleLaw::respond(p, a, bond(2.0e-6, 2 * l_mean)).shear_factor, 0.0);
+  EXPECT_EQ(BrittleLaw::respond(p, b, bond(1.0e-6, l_mean)).shear_factor, 0.0);
+  // The shear break too: u_s* = 1 um on the long bond breaks at |s| = 2 um, not before.
+  p.us_star = 1e-6;
+  BondDeformation sheared = bond(0.0, 2 * l_mean);
+  sheared.shear2 = 1.9e-6 * 1.9e-6;
+  EXPECT_FALSE(bond_breaks(p, sheared));
+  sheared.shear2 = 2.0e-6 * 2.0e-6;
+  EXPECT_TRUE(bond_breaks(p, sheared));
+  LawParameters h = hydro(1.0);
+  h.threshold_per_length = per_length;
+  HydroHistory s;
+  // Below 2 u_c1 the long bond is elastic; at 4 u_c1 it is on the envelope of 2 u_c1, 2 u_c2.
+  EXPECT_NEAR(HydroLaw::respond(h, s, bond(-1.9e-6, 2 * l_mean)).fn, -k * 1.9e-6, tight);
+  EXPECT_NEAR(HydroLaw::respond(h, s, bond(-4e-6, 2 * l_mean)).fn,
+              -hydro_envelope(4e-6, k, 2 * h.uc1, 2 * h.uc2, h.beta_c1, h.beta_c2), tight);
+  // Rate law: static and dynamic yield twice as far on the long bond loaded twice as fast.
+  const double slow = 0.3, fast = 3.0;
+  EXPECT_NEAR(yield_point(2 * slow, per_length, 2 * l_mean) / (2 * uc1), 1.0, 1e-3);
+  EXPECT_NEAR(yield_point(2 * fast, per_length, 2 * l_mean) / (2 * uc1 * alpha * fast / v_ref), 1.0,
+              1e-3);
+  // Displacement thresholds (the default): the same yield whatever the length.
+  EXPECT_NEAR(yield_point(fast, 0.0, 2 * l_mean) / (uc1 * alpha * fast / v_ref), 1.0, 1e-3);
+  EXPECT_EQ(threshold_scale(LawParameters{}, 2 * l_mean), 1.0);
 }
 
 // The Hugoniot stiffening is elastic: a bond of length l = 1 mm loaded to 12 % compression and back
@@ -183,9 +229,10 @@ TEST(HydroLaw, HugoniotStiffeningIsElasticAndDissipatesNothing) {
     dissipated_plain += rp.dissipated;
     dissipated_stiff += rs.dissipated;
     EXPECT_NEAR(rs.fn - rp.fn, -k * l * stiff.stiffening->force(c / l), 1e-9 * k * l);
-    if (i == n)
+    if (i == n) {
       EXPECT_NEAR(HydroLaw::stored_energy(stiff, b, d) - HydroLaw::stored_energy(plain, a, d),
                   k * l * l * stiff.stiffening->energy(0.12), 1e-12);
+    }
   }
   EXPECT_GT(stiff.stiffening->force(0.12), 0.1); // the stiffening did act (G(0.12) ~ 0.18)
   EXPECT_NEAR(dissipated_stiff, dissipated_plain, 1e-9 * dissipated_plain);

@@ -25,6 +25,14 @@ void LatticeSettings::declare(Schema& s) {
             "and G are the card's, README 'Material-point driver')",
             "\"relaxed\"")
       .choices = enum_choices<AlphaMode>();
+  s.declare("lattice.thresholds", T::string, dim::none,
+            "what the bond laws' yield and break deformations (u_c1, u_c2, u_n*, u_s*, and the "
+            "rate law's v_ref) refer to: displacement (the seed's: the same for every bond of a "
+            "body) or strain (scaled by l / l_mean, the bond's length over the lattice's mean: "
+            "every bond yields at the same strain, as the continuum's spring bundle does; README "
+            "'Material-point driver')",
+            "\"displacement\"")
+      .choices = enum_choices<ThresholdMode>();
   s.declare("lattice.gauge", T::string, dim::none,
             "stress gauge: slab (Eq. 8 averaged over the planes within d of the gauge plane), "
             "plane (the literal Eq. 8) or virial (particle virial of the slab's particles)",
@@ -73,6 +81,7 @@ LatticeSettings LatticeSettings::parse(const ParameterTable& t,
   L.alpha_mode = enum_value<AlphaMode>(t.string("lattice.alpha"));
   L.shear_form = enum_value<ShearForm>(t.string("lattice.shear"));
   L.gauge_kind = enum_value<GaugeKind>(t.string("lattice.gauge"));
+  L.thresholds = enum_value<ThresholdMode>(t.string("lattice.thresholds"));
   // The match fits the conservative form's energies; the paper's pair-applied shear has none.
   if (L.alpha_mode == AlphaMode::matched && L.shear_form == ShearForm::paper)
     throw InputError(fmt::format("{}: key 'lattice.alpha': \"matched\" fits the energies of the "

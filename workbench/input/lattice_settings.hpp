@@ -33,6 +33,16 @@ template <> struct EnumNames<AlphaMode> {
                                                      {"matched", AlphaMode::matched}};
 };
 
+/// What a bond's yield and break deformations refer to (lattice.thresholds; law_parameters.hpp).
+/// `displacement`: the seed's, every bond of a body yields and breaks at the card's u* whatever its
+/// length; `strain`: a bond of length l at u* l / l_mean, so every bond at the strain u* / l_mean,
+/// as the continuum's spring bundle (one bond length) has them.
+enum class ThresholdMode { displacement, strain };
+template <> struct EnumNames<ThresholdMode> {
+  static constexpr NamedValue<ThresholdMode> values[] = {
+      {"displacement", ThresholdMode::displacement}, {"strain", ThresholdMode::strain}};
+};
+
 /// The numerical stress gauge (lattice.gauge; bond_gauge.hpp).
 enum class GaugeKind { slab, plane, virial };
 template <> struct EnumNames<GaugeKind> {
@@ -45,6 +55,7 @@ struct LatticeSettings {
   AlphaMode alpha_mode = AlphaMode::relaxed;
   ShearForm shear_form = ShearForm::conservative;
   GaugeKind gauge_kind = GaugeKind::slab;
+  ThresholdMode thresholds = ThresholdMode::displacement;
   double dt_safety = 0.5;
   double porosity = 0.0;
   long seed = 1;        // porosity's random draws
