@@ -25,6 +25,7 @@ struct MaterialOptions {
   double strain = 0.01; // peak path strain
   double rate = 1e4;    // 1/s
   int steps_per_leg = 200;
+  double block_cells = 10; // the lattice block's side in particle sizes (MaterialDrive's default)
 };
 
 /// Makes `out` a folder one can write into (creating it), or throws InputError naming the path

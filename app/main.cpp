@@ -104,6 +104,13 @@ int main(int argc, char** argv) {
   material->add_option("--steps", mat.steps_per_leg, "increments per leg (load, unload)")
       ->default_val(200)
       ->check(positive_count);
+  material
+      ->add_option("--block", mat.block_cells,
+                   "side of the lattice block in particle sizes: 10 (the relaxed calibration's "
+                   "cube, whose held surface and few cells leave it +1-3 % stiff) or more (16: "
+                   "the matched calibration's cube, about 4x the particles)")
+      ->capture_default_str()
+      ->check(CLI::Range(6.0, 40.0));
   material->add_option("--out", o.out, "output folder")->required();
   material->add_option("--threads", o.threads, "threads")->check(positive_count);
   material

@@ -49,10 +49,11 @@ std::string csv_of(const std::vector<MaterialCurve>& curves) {
 
 } // namespace
 
-MaterialStudy run_material_study(const Scene& scene, const Body& body, StrainPathKind kind,
-                                 double peak_strain, double rate, int steps_per_leg,
-                                 long realizations, int threads,
-                                 const std::filesystem::path& cache_dir) {
+MaterialStudy run_material_study(const Scene& scene, const Body& body, const MaterialDrive& drive,
+                                 int threads, const std::filesystem::path& cache_dir) {
+  const StrainPathKind kind = drive.kind;
+  const double peak_strain = drive.peak_strain, rate = drive.rate;
+  const int steps_per_leg = drive.steps_per_leg;
   const StrainSchedule schedule = strain_schedule(peak_strain, rate, steps_per_leg);
   MaterialStudy study;
   study.kind = kind;
@@ -64,11 +65,11 @@ MaterialStudy run_material_study(const Scene& scene, const Body& body, StrainPat
          continuum::drive_material_point(body, continuum::law_context(scene), kind, schedule), 0});
     study.curves.back().wall_s = std::chrono::duration<double>(clock::now() - t0).count();
   }
-  for (long r = 0; r < realizations; ++r) {
+  for (long r = 0; r < drive.realizations; ++r) {
     const auto t0 = clock::now();
     const long realization = scene.lattice.realization + r;
-    lattice::MaterialBlock block =
-        lattice::build_material_block(scene, body, cache_dir, realization, threads);
+    lattice::MaterialBlock block = lattice::build_material_block(
+        scene, body, cache_dir, realization, drive.block_cells, threads);
     lattice::BlockDriveReport rep;
     MaterialCurve c{"lattice", block.law, realization,
                     lattice::drive_material_block(block, kind, schedule, threads, &rep), 0};
@@ -87,7 +88,8 @@ MaterialStudy run_material_study(const Scene& scene, const Body& body, StrainPat
   j = {{"case", scene.case_file.string()}, {"body", body.name},
        {"material", body.material.name},   {"path", strain_path_name(kind)},
        {"peak_strain", peak_strain},       {"strain_rate_per_s", rate},
-       {"steps_per_leg", steps_per_leg},   {"warnings", study.warnings}};
+       {"steps_per_leg", steps_per_leg},   {"block_cells", drive.block_cells},
+       {"warnings", study.warnings}};
   const MaterialCurve* reference = nullptr;
   for (const auto& c : study.curves)
     if (c.method == "continuum") reference = &c;
@@ -183,7 +185,8 @@ int material(const Options& o, const MaterialOptions& m) {
   const StrainPathKind kind = parse_strain_path(m.path);
   strain_schedule(m.strain, m.rate, m.steps_per_leg); // bad values stop before any block is built
   const MaterialStudy study = run_material_study(
-      scene, body, kind, m.strain, m.rate, m.steps_per_leg, o.realizations, o.threads, o.cache_dir);
+      scene, body, {kind, m.strain, m.rate, m.steps_per_leg, o.realizations, m.block_cells},
+      o.threads, o.cache_dir);
   for (const auto& w : study.warnings)
     fmt::print(stderr, "shockbench: warning: {}\n", w);
   write_material_study(o.out, body, study);
@@ -212,8 +215,12 @@ nlohmann::json compare_material_points(const Scene& s, const Options& o) {
     // Beyond the strain of the impact stress in this body, at a shock front's rate.
     const double strain =
         impact_stress > 0 ? 1.5 * impact_stress / constrained_modulus(b.elastic) : 0.01;
-    const MaterialStudy st = run_material_study(s, b, StrainPathKind::uniaxial_strain, strain, 1e5,
-                                                40, o.realizations, o.threads, o.cache_dir);
+    MaterialDrive drive;
+    drive.peak_strain = strain;
+    drive.rate = 1e5;
+    drive.steps_per_leg = 40;
+    drive.realizations = o.realizations;
+    const MaterialStudy st = run_material_study(s, b, drive, o.threads, o.cache_dir);
     write_material_study(o.out / "material" / b.name, b, st);
     out[b.name] = st.figures;
     out[b.name]["plot"] = "material/" + b.name + "/material.png";

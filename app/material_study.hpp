@@ -2,6 +2,7 @@
 // `shockbench material` prints and `compare` puts in its report for each inelastic body.
 #pragma once
 
+#include "lattice/relaxed_calibration.hpp"
 #include "workbench/input/scene.hpp"
 #include "workbench/run/material_path.hpp"
 
@@ -27,11 +28,20 @@ struct MaterialStudy {
   std::vector<std::string> warnings;
 };
 
-/// The continuum curve and one lattice curve per realization (lattice.realization, +1, ...).
-MaterialStudy run_material_study(const Scene& scene, const Body& body, StrainPathKind kind,
-                                 double peak_strain, double rate, int steps_per_leg,
-                                 long realizations, int threads,
-                                 const std::filesystem::path& cache_dir);
+/// What one study drives: the path, its peak strain and rate, the increments per leg, the
+/// lattice blocks (realizations lattice.realization, +1, ...) and their side in particle sizes.
+struct MaterialDrive {
+  StrainPathKind kind = StrainPathKind::uniaxial_strain;
+  double peak_strain = 0.01;
+  double rate = 1e4; // 1/s
+  int steps_per_leg = 200;
+  long realizations = 1;
+  double block_cells = lattice::kRelaxCubeCells; // the relaxed calibration's cube
+};
+
+/// The continuum curve and one lattice curve per realization.
+MaterialStudy run_material_study(const Scene& scene, const Body& body, const MaterialDrive& drive,
+                                 int threads, const std::filesystem::path& cache_dir);
 
 /// dir/material.csv, dir/material.json, dir/material.{png,svg}.
 void write_material_study(const std::filesystem::path& dir, const Body& body,

@@ -41,18 +41,24 @@ StressVoigt reaction_stress(const Lattice& L, const std::vector<unsigned char>& 
 
 MaterialBlock build_material_block(const Scene& scene, const Body& body,
                                    const std::filesystem::path& cache_dir, long realization,
-                                   int threads) {
+                                   double cells, int threads) {
   const LatticeSettings& ls = scene.lattice;
   MaterialBlock b;
   b.realization = realization;
   b.shear_form = ls.shear_form;
   const AlphaMode alpha = ls.alpha_mode;
-  // The relaxed mode's calibration cube is this block: the same mesh, so the same kappa_M.
-  const Mesh cube =
-      calibration_cube_mesh(ls.particle_size, cache_dir, kRelaxCubeCells, realization);
+  // At the default side the relaxed mode's calibration cube is this block: the same mesh, so the
+  // same kappa_M.
+  const Mesh cube = calibration_cube_mesh(ls.particle_size, cache_dir, cells, realization);
   BodyElastic elastic{"cube", body.material.density, body.elastic.E, body.elastic.nu};
   if (alpha == AlphaMode::relaxed) {
-    b.relaxation_kappa = measure_relaxation(cube, body.elastic.nu, threads).kappa_M;
+    b.relaxation_kappa =
+        measure_relaxation(
+            cells == kRelaxCubeCells
+                ? cube
+                : calibration_cube_mesh(ls.particle_size, cache_dir, kRelaxCubeCells, realization),
+            body.elastic.nu, threads)
+            .kappa_M;
     elastic.E /= b.relaxation_kappa;
   }
   if (alpha == AlphaMode::matched) {

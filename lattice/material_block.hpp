@@ -1,4 +1,5 @@
-// The lattice half of the material-point driver: a cube of one body's lattice (side 10 d, the
+// The lattice half of the material-point driver: a cube of one body's lattice (side 10 d or as
+// asked, the
 // same mesher, particle size, realization, alpha mode and spring calibration as the scene's
 // lattice) driven along a homogeneous strain path (workbench/run/material_path.hpp).
 //
@@ -42,10 +43,12 @@ struct MaterialBlock {
 };
 
 /// The block of `body` for `scene`'s lattice settings (lattice.realization replaced by
-/// `realization`). Throws InputError for an unknown law or a missing law parameter.
+/// `realization`), a cube of side `cells` x d (calibrated as the scene is: `relaxed` on the
+/// kRelaxCubeCells cube, `matched` on the kMatchCubeCells cube of that realization, whatever the
+/// block's side). Throws InputError for an unknown law or a missing law parameter.
 MaterialBlock build_material_block(const Scene& scene, const Body& body,
                                    const std::filesystem::path& cache_dir, long realization,
-                                   int threads);
+                                   double cells, int threads);
 
 /// Mean stress of a block in equilibrium from the forces `force` (the bonded force on every
 /// particle) at the held particles (header comment).

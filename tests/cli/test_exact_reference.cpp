@@ -109,8 +109,8 @@ TEST(MaterialCommand, WritesBothMethodsCurvesAndRefusesBadInputOnOneLine) {
 // 8 % uniaxial strain (beyond u_c1 and u_c2) and back. Measured: 2.0 - 3.3 % of the peak on
 // uniaxial strain, 3.0 - 5.3 % on shear (4 blocks) (README "Material-point driver"); the blocks'
 // own elastic error (+3 % on M at d = 1 mm) is part of it. 5 % is the bound asserted; the
-// hydrostatic path (16 %, the spread of the lattice's bond lengths that one threshold per direction
-// does not carry) is reported, not asserted.
+// hydrostatic path (16 %: the relaxed lattice's bond strains spread by sd 0.34 around the affine
+// one, bench/lattice_bond_strain_spread, which a bundle does not carry) is reported, not asserted.
 TEST(MaterialCommand, HydroAndRockCurvesOfOneCardAgreeOnUniaxialStrainAndShear) {
   for (const char* path : {"uniaxial_strain", "shear"}) {
     const fs::path out = fresh_dir(std::string("pair_") + path);
@@ -127,6 +127,33 @@ TEST(MaterialCommand, HydroAndRockCurvesOfOneCardAgreeOnUniaxialStrainAndShear) 
     EXPECT_GT(j["curves"][0]["final_damage"].get<double>(), 0.0) << path;
     EXPECT_GT(j["curves"][1]["final_damage"].get<double>(), 0.0) << path;
   }
+}
+
+// `--block N`: the lattice block's side in particle sizes. With lattice.alpha = "matched" (k_n,
+// k_s fitted on the 16 d cube of each realization) a 24 d block, a larger mesh than the one the
+// factors were fitted on, measures marble's elastic M against the closed form M = E (1 - nu) /
+// ((1 + nu)(1 - 2 nu)) that the continuum's curve is (asserted to 1e-9 above): measured 0.15 /
+// 0.97 % for blocks r1 / r2 (README), within the carry-over of the factors to another mesh
+// (tests/lattice/test_modulus_match.cpp: up to 1 % on M); 2 % asserted. A side below 6 d has no
+// interior to speak of: refused on one line.
+TEST(MaterialCommand, ALargerBlockWithMatchedSpringsPairsTheElasticLaws) {
+  const fs::path out = fresh_dir("material_block");
+  const Result r = shockbench("material " + headline +
+                              " --body marble1 --strain 0.001 --steps 10 --realizations 2 "
+                              "--block 24 --threads 2 --set 'bodies.marble1.law=\"elastic\"' "
+                              "--set 'lattice.alpha=\"matched\"' --out " +
+                              out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = read_json(out / "material.json");
+  EXPECT_EQ(j["block_cells"].get<double>(), 24.0);
+  ASSERT_EQ(j["curves"].size(), 3u);
+  for (int c = 1; c <= 2; ++c)
+    EXPECT_LT(j["curves"][c]["difference_from_continuum"].get<double>(), 0.02) << r.out;
+  const Result bad =
+      shockbench("material " + headline + " --body marble1 --block 3 --out " + out.string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("--block"), std::string::npos) << bad.out;
+  EXPECT_EQ(std::count(bad.out.begin(), bad.out.end(), '\n'), 1) << bad.out;
 }
 
 // The Hugoniot stiffening (lattice.hugoniot_stress) in both methods from one card key: marble to

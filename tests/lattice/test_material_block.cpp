@@ -3,6 +3,7 @@
 // (the relaxed elastic energy), against Hooke with the card's constants (the lattice's own
 // accuracy), and a damaging law's secant unloading.
 #include "lattice/material_block.hpp"
+#include "lattice/relaxed_calibration.hpp"
 #include "lattice/static_relaxation.hpp"
 #include "workbench/input/material.hpp"
 
@@ -31,7 +32,7 @@ const std::filesystem::path kCache = std::filesystem::path(SB_BINARY_DIR) / "tes
 
 TEST(MaterialBlock, ReactionStressIsTheRelaxedEnergyModulusAndUnloadsToZero) {
   const Scene s = scene_with("marble", "elastic");
-  MaterialBlock block = build_material_block(s, s.bodies[0], kCache, 1, 1);
+  MaterialBlock block = build_material_block(s, s.bodies[0], kCache, 1, kRelaxCubeCells, 1);
   const double e = 1e-3;
   const auto c =
       drive_material_block(block, StrainPathKind::uniaxial_strain, strain_schedule(e, 1e4, 10), 1);
@@ -67,7 +68,7 @@ TEST(MaterialBlock, ElasticBlocksAgreeWithHookeWithinTheLatticesAccuracy) {
   const double mu = el.E / (2 * (1 + el.nu));
   double M = 0, G = 0;
   for (long r = 1; r <= 3; ++r) {
-    MaterialBlock block = build_material_block(s, s.bodies[0], kCache, r, 1);
+    MaterialBlock block = build_material_block(s, s.bodies[0], kCache, r, kRelaxCubeCells, 1);
     const auto uni = drive_material_block(block, StrainPathKind::uniaxial_strain,
                                           strain_schedule(1e-3, 1e4, 1), 1);
     const auto shear =
@@ -86,7 +87,7 @@ TEST(MaterialBlock, HydroMarbleYieldsBelowTheElasticLineAndUnloadsAlongTheSecant
   // and a damaged spring unloads along its secant, so the block returns to zero stress at zero
   // strain (closed form of Eq. 19 with lambda = 1: f = (1 - D) k delta).
   const Scene s = scene_with("marble", "hydro");
-  MaterialBlock block = build_material_block(s, s.bodies[0], kCache, 1, 1);
+  MaterialBlock block = build_material_block(s, s.bodies[0], kCache, 1, kRelaxCubeCells, 1);
   const auto c = drive_material_block(block, StrainPathKind::uniaxial_strain,
                                       strain_schedule(0.08, 1e4, 40), 1);
   const double M0 = -c[1].stress[2] / c[1].strain; // elastic slope of the first increment
