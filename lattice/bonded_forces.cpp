@@ -23,8 +23,7 @@ void BondForces::record(std::size_t bonds, const std::vector<int>& which) {
 
 std::size_t BondForces::row(std::size_t b) const {
   // (every bond: rows exist once a sweep laid them out; before that, none)
-  const long r = every ? (4 * b < packed.size() ? static_cast<long>(b) : -1)
-                       : (b < slot.size() ? row_map()(b) : -1);
+  const long r = b < (every ? packed.size() / 4 : slot.size()) ? row_map()(b) : -1;
   if (r < 0)
     throw std::logic_error(fmt::format("BondForces: the forces of bond {} are not recorded", b));
   return static_cast<std::size_t>(r);

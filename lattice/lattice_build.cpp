@@ -4,6 +4,7 @@
 #include "lattice/morton_order.hpp"
 #include "lattice/spring_stiffness.hpp"
 #include "workbench/base/error.hpp"
+#include "workbench/base/vec3.hpp"
 #include "workbench/geometry/geometry.hpp"
 
 #include <algorithm>
@@ -55,6 +56,148 @@ void for_each_edge_from(int a, const TetsAroundParticles& T, const std::vector<i
       ++f;
     edge(near[e].first, near.begin() + e, near.begin() + f);
     e = f;
+  }
+}
+
+// Boundary faces (held by one tet), each found from its smallest vertex a: the faces of a's tets
+// that start at a, as (second, third, opposite vertex), sorted; a face listed once is on the
+// boundary. Vertex order and normal such that (b - a) x (c - a) points away from the tet's fourth
+// vertex.
+void add_boundary_faces(const TetsAroundParticles& T, const std::vector<int>& tet_particles,
+                        const std::vector<double>& position, BoundaryFaces& boundary) {
+  std::vector<std::array<int, 3>> faces;
+  const int n = static_cast<int>(T.row.size()) - 1;
+  for (int a = 0; a < n; ++a) {
+    faces.clear();
+    for (int q = T.row[a]; q < T.row[a + 1]; ++q) {
+      const int* v = &tet_particles[4 * T.tet[q]];
+      // The three faces through a: a is the smallest vertex of the one opposite v[skip] when the
+      // other two are both above it.
+      for (int skip = 0; skip < 4; ++skip) {
+        if (v[skip] == a) continue;
+        int other[2], m = 0;
+        for (int k = 0; k < 4; ++k)
+          if (k != skip && v[k] != a) other[m++] = v[k];
+        if (other[0] > a && other[1] > a)
+          faces.push_back({std::min(other[0], other[1]), std::max(other[0], other[1]), v[skip]});
+      }
+    }
+    std::sort(faces.begin(), faces.end());
+    for (std::size_t q = 0; q < faces.size(); ++q) {
+      const auto same = [&](std::size_t r) {
+        return r < faces.size() && faces[r][0] == faces[q][0] && faces[r][1] == faces[q][1];
+      };
+      if ((q > 0 && same(q - 1)) || same(q + 1)) continue; // interior face: held by two tets
+      const int f[4] = {a, faces[q][0], faces[q][1], faces[q][2]};
+      const double* x0 = &position[3 * f[0]];
+      const double* x1 = &position[3 * f[1]];
+      const double* x2 = &position[3 * f[2]];
+      const double* xo = &position[3 * f[3]];
+      const double e1[3] = {x1[0] - x0[0], x1[1] - x0[1], x1[2] - x0[2]};
+      const double e2[3] = {x2[0] - x0[0], x2[1] - x0[1], x2[2] - x0[2]};
+      double nrm[3];
+      cross3(e1, e2, nrm);
+      const double len = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+      const double side =
+          nrm[0] * (xo[0] - x0[0]) + nrm[1] * (xo[1] - x0[1]) + nrm[2] * (xo[2] - x0[2]);
+      const double s = (side > 0 ? -1.0 : 1.0) / len;
+      const int order[3] = {f[0], side > 0 ? f[2] : f[1], side > 0 ? f[1] : f[2]};
+      boundary.vertex.insert(boundary.vertex.end(), order, order + 3);
+      for (int c = 0; c < 3; ++c)
+        boundary.normal.push_back(nrm[c] * s);
+    }
+  }
+}
+
+// What the edge walk gives beside the bonds: the lattice coefficients' sums (Eq. 5-7) and the
+// volume shares of the bonds between bodies.
+struct EdgeBonds {
+  std::vector<double> alpha_particle; // local alpha: sum of l^2 / 2 over the bonds, / volume
+  std::vector<double> body_l2;        // global alpha (Eq. 7): sum of l^2 over each body's bonds
+  std::vector<std::size_t> mixed_bond;
+  std::vector<double> mixed_share; // nbody per mixed bond, fractions of the bond's volume
+};
+
+// Unique edges (bonds, a < j) with the volume each body contributes to them. A bond inside one
+// body takes that body's springs; the shares of a bond between bodies are kept for its mix (few:
+// the interfaces' edges).
+EdgeBonds add_bonds_from_edges(const TetsAroundParticles& T, const std::vector<int>& tet_particles,
+                               const std::vector<double>& tet_volume,
+                               const std::vector<int>& cell_body, int nbody, const Particles& P,
+                               Bonds& B) {
+  const std::size_t n = P.mesh_node.size();
+  EdgeBonds e;
+  e.alpha_particle.assign(n, 0.0);
+  e.body_l2.assign(nbody, 0.0);
+  std::vector<std::pair<int, int>> near;
+  std::vector<double> share(nbody);
+  const std::size_t ntet = tet_volume.size();
+  const std::size_t expected = ntet + ntet / 4; // a Delaunay mesh has about 1.2 edges per tet
+  B.i.reserve(expected);
+  B.j.reserve(expected);
+  B.geometry.reserve(4 * expected);
+  B.body.reserve(expected);
+  for (int a = 0; a < static_cast<int>(n); ++a)
+    for_each_edge_from(a, T, tet_particles, near, [&](int j, auto first, auto last) {
+      std::fill(share.begin(), share.end(), 0.0);
+      for (auto t = first; t != last; ++t)
+        share[cell_body[t->second]] += tet_volume[t->second];
+      const int body =
+          static_cast<int>(std::max_element(share.begin(), share.end()) - share.begin());
+      if (std::count(share.begin(), share.end(), 0.0) != nbody - 1) {
+        double total = 0;
+        for (double s : share)
+          total += s;
+        e.mixed_bond.push_back(B.i.size());
+        for (double s : share)
+          e.mixed_share.push_back(s / total);
+      }
+      double d[3], l2 = 0;
+      for (int c = 0; c < 3; ++c) {
+        d[c] = P.position[3 * j + c] - P.position[3 * a + c];
+        l2 += d[c] * d[c];
+      }
+      const double l = std::sqrt(l2);
+      B.i.push_back(a);
+      B.j.push_back(j);
+      for (int c = 0; c < 3; ++c)
+        B.geometry.push_back(d[c] / l);
+      B.geometry.push_back(l);
+      B.body.push_back(body);
+      e.alpha_particle[a] += 0.5 * l * l;
+      e.alpha_particle[j] += 0.5 * l * l;
+      e.body_l2[body] += l * l;
+    });
+  for (std::size_t p = 0; p < n; ++p)
+    e.alpha_particle[p] /= P.volume[p];
+  return e;
+}
+
+// Eq. 5-6: each bond's k_n and k_s from its body's card and alpha (local: the mean of its two
+// particles'; global: its body's), a bond between bodies the share-weighted mix of theirs.
+void assign_spring_stiffness(const EdgeBonds& e, const std::vector<BodyElastic>& bodies,
+                             AlphaMode alpha, const std::vector<double>& body_alpha, Bonds& B) {
+  const int nbody = static_cast<int>(bodies.size());
+  const std::size_t nb = B.size();
+  B.kn.assign(nb, 0.0);
+  B.ks.assign(nb, 0.0);
+  std::vector<double> own(nbody);
+  for (std::size_t b = 0, mixed = 0; b < nb; ++b) {
+    const double* w = own.data();
+    if (mixed < e.mixed_bond.size() && e.mixed_bond[mixed] == b) {
+      w = &e.mixed_share[nbody * mixed++];
+    } else {
+      std::fill(own.begin(), own.end(), 0.0);
+      own[B.body[b]] = 1.0;
+    }
+    const double alpha_bond = 0.5 * (e.alpha_particle[B.i[b]] + e.alpha_particle[B.j[b]]);
+    for (int body = 0; body < nbody; ++body) {
+      if (w[body] == 0) continue;
+      const double al = alpha == AlphaMode::global ? body_alpha[body] : alpha_bond;
+      const SpringStiffness k = spring_stiffness(bodies[body].E, bodies[body].nu, al);
+      B.kn[b] += w[body] * (bodies[body].kn_factor * k.kn);
+      B.ks[b] += w[body] * (bodies[body].ks_factor * k.ks);
+    }
   }
 }
 
@@ -135,126 +278,15 @@ Lattice build_lattice(const Mesh& mesh, const std::vector<BodyElastic>& bodies, 
     std::vector<double>().swap(body_share);
     const TetsAroundParticles T = tets_around(tet_particles, n);
 
-    // Boundary faces (held by one tet), each found from its smallest vertex a: the faces of a's
-    // tets that start at a, as (second, third, opposite vertex), sorted; a face listed once is on
-    // the boundary. Normal pointing away from the tet's fourth vertex.
-    std::vector<std::array<int, 3>> faces;
-    for (int a = 0; a < static_cast<int>(n); ++a) {
-      faces.clear();
-      for (int q = T.row[a]; q < T.row[a + 1]; ++q) {
-        const int* v = &tet_particles[4 * T.tet[q]];
-        // The three faces through a: a is the smallest vertex of the one opposite v[skip] when
-        // the other two are both above it.
-        for (int skip = 0; skip < 4; ++skip) {
-          if (v[skip] == a) continue;
-          int other[2], m = 0;
-          for (int k = 0; k < 4; ++k)
-            if (k != skip && v[k] != a) other[m++] = v[k];
-          if (other[0] > a && other[1] > a)
-            faces.push_back({std::min(other[0], other[1]), std::max(other[0], other[1]), v[skip]});
-        }
-      }
-      std::sort(faces.begin(), faces.end());
-      for (std::size_t q = 0; q < faces.size(); ++q) {
-        const auto same = [&](std::size_t r) {
-          return r < faces.size() && faces[r][0] == faces[q][0] && faces[r][1] == faces[q][1];
-        };
-        if ((q > 0 && same(q - 1)) || same(q + 1)) continue; // interior face: held by two tets
-        const int f[4] = {a, faces[q][0], faces[q][1], faces[q][2]};
-        const double* x0 = &P.position[3 * f[0]];
-        const double* x1 = &P.position[3 * f[1]];
-        const double* x2 = &P.position[3 * f[2]];
-        const double* xo = &P.position[3 * f[3]];
-        const double e1[3] = {x1[0] - x0[0], x1[1] - x0[1], x1[2] - x0[2]};
-        const double e2[3] = {x2[0] - x0[0], x2[1] - x0[1], x2[2] - x0[2]};
-        double nrm[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-                         e1[0] * e2[1] - e1[1] * e2[0]};
-        const double len = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
-        const double side =
-            nrm[0] * (xo[0] - x0[0]) + nrm[1] * (xo[1] - x0[1]) + nrm[2] * (xo[2] - x0[2]);
-        const double s = (side > 0 ? -1.0 : 1.0) / len;
-        // Vertex order such that (b - a) x (c - a) points outward, like the normal.
-        const int order[3] = {f[0], side > 0 ? f[2] : f[1], side > 0 ? f[1] : f[2]};
-        L.boundary.vertex.insert(L.boundary.vertex.end(), order, order + 3);
-        for (int c = 0; c < 3; ++c)
-          L.boundary.normal.push_back(nrm[c] * s);
-      }
-    }
+    add_boundary_faces(T, tet_particles, P.position, L.boundary);
 
-    // Unique edges (bonds, a < j) with the volume each body contributes to them. A bond inside
-    // one body takes that body's springs; the shares of a bond between bodies are kept for its
-    // mix (few: the interfaces' edges).
-    std::vector<std::pair<int, int>> near;
-    std::vector<double> share(nbody);
-    std::vector<double> alpha_particle(n, 0.0); // lattice coefficients: local per particle,
-    std::vector<double> body_l2(nbody, 0.0);    // global (Eq. 7) per body
-    std::vector<std::size_t> mixed_bond;
-    std::vector<double> mixed_share; // nbody per mixed bond, fractions of the bond's volume
-    Bonds& B = L.bonds;
-    const std::size_t expected = ntet + ntet / 4; // a Delaunay mesh has about 1.2 edges per tet
-    B.i.reserve(expected);
-    B.j.reserve(expected);
-    B.geometry.reserve(4 * expected);
-    B.body.reserve(expected);
-    for (int a = 0; a < static_cast<int>(n); ++a)
-      for_each_edge_from(a, T, tet_particles, near, [&](int j, auto first, auto last) {
-        std::fill(share.begin(), share.end(), 0.0);
-        for (auto t = first; t != last; ++t)
-          share[mesh.cell_body[t->second]] += tet_volume_of[t->second];
-        const int body =
-            static_cast<int>(std::max_element(share.begin(), share.end()) - share.begin());
-        if (std::count(share.begin(), share.end(), 0.0) != nbody - 1) {
-          double total = 0;
-          for (double s : share)
-            total += s;
-          mixed_bond.push_back(B.i.size());
-          for (double s : share)
-            mixed_share.push_back(s / total);
-        }
-        double d[3], l2 = 0;
-        for (int c = 0; c < 3; ++c) {
-          d[c] = P.position[3 * j + c] - P.position[3 * a + c];
-          l2 += d[c] * d[c];
-        }
-        const double l = std::sqrt(l2);
-        B.i.push_back(a);
-        B.j.push_back(j);
-        for (int c = 0; c < 3; ++c)
-          B.geometry.push_back(d[c] / l);
-        B.geometry.push_back(l);
-        B.body.push_back(body);
-        alpha_particle[a] += 0.5 * l * l;
-        alpha_particle[j] += 0.5 * l * l;
-        body_l2[body] += l * l;
-      });
-    const std::size_t nb = B.size();
-    for (std::size_t p = 0; p < n; ++p)
-      alpha_particle[p] /= P.volume[p];
+    const EdgeBonds edges =
+        add_bonds_from_edges(T, tet_particles, tet_volume_of, mesh.cell_body, nbody, P, L.bonds);
     rep.body_alpha.assign(nbody, 0.0);
     for (int b = 0; b < nbody; ++b)
       rep.body_alpha[b] =
-          rep.body_volume[b] > 0 ? lattice_coefficient(body_l2[b], rep.body_volume[b]) : 0.0;
-
-    B.kn.assign(nb, 0.0);
-    B.ks.assign(nb, 0.0);
-    std::vector<double> own(nbody);
-    for (std::size_t b = 0, mixed = 0; b < nb; ++b) {
-      const double* w = own.data();
-      if (mixed < mixed_bond.size() && mixed_bond[mixed] == b) {
-        w = &mixed_share[nbody * mixed++];
-      } else {
-        std::fill(own.begin(), own.end(), 0.0);
-        own[B.body[b]] = 1.0;
-      }
-      const double alpha_bond = 0.5 * (alpha_particle[B.i[b]] + alpha_particle[B.j[b]]);
-      for (int body = 0; body < nbody; ++body) {
-        if (w[body] == 0) continue;
-        const double al = alpha == AlphaMode::global ? rep.body_alpha[body] : alpha_bond;
-        const SpringStiffness k = spring_stiffness(bodies[body].E, bodies[body].nu, al);
-        B.kn[b] += w[body] * (bodies[body].kn_factor * k.kn);
-        B.ks[b] += w[body] * (bodies[body].ks_factor * k.ks);
-      }
-    }
+          rep.body_volume[b] > 0 ? lattice_coefficient(edges.body_l2[b], rep.body_volume[b]) : 0.0;
+    assign_spring_stiffness(edges, bodies, alpha, rep.body_alpha, L.bonds);
   }
 
   permute_particles(L, morton_order(P.position));

@@ -60,7 +60,7 @@ Solver::Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
     network_ = std::make_unique<LinearSpringNetwork>(lattice_);
     lattice_.adjacency = Adjacency{}; // nothing after this point walks the CSR rows
   }
-  bound_ = time_step_bound(bonded_bound_, {}, lattice_.particles.mass);
+  bound_ = time_step_bound(bonded_bound_, lattice_.particles.mass);
   dt_ = dt_prev_ = dt_initial_ = stable_step(bound_);
   if (!(dt_ > 0))
     throw InputError(fmt::format("lattice: no positive time step (dt_safety = {}, bound {} s)",

@@ -149,10 +149,8 @@ TimeStepBound bound_with(const std::vector<double>& bonded, const std::vector<do
 
 } // namespace
 
-TimeStepBound time_step_bound(const std::vector<double>& bonded, const std::vector<double>& extra,
-                              const std::vector<double>& mass) {
-  return bound_with(bonded, mass,
-                    [&](std::size_t p, int a) { return extra.empty() ? 0.0 : extra[3 * p + a]; });
+TimeStepBound time_step_bound(const std::vector<double>& bonded, const std::vector<double>& mass) {
+  return bound_with(bonded, mass, [](std::size_t, int) { return 0.0; });
 }
 
 TimeStepBound time_step_bound(const std::vector<double>& bonded, const std::vector<double>& extra,

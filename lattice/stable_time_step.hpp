@@ -35,11 +35,11 @@ struct TimeStepBound {
   int critical_particle = -1;
 };
 
-/// max over rows of (bonded[r] + extra[r]) / m_p, 3 rows per particle (extra may be empty).
-TimeStepBound time_step_bound(const std::vector<double>& bonded, const std::vector<double>& extra,
-                              const std::vector<double>& mass);
-/// The same with extra on some particles only: particle p's rows are extra[3 extra_index[p] ..]
-/// (none where extra_index[p] < 0), as SurfaceContact keeps them.
+/// max over rows of bonded[r] / m_p, 3 rows per particle.
+TimeStepBound time_step_bound(const std::vector<double>& bonded, const std::vector<double>& mass);
+/// max over rows of (bonded[r] + extra rows) / m_p with extra on some particles only: particle p's
+/// rows are extra[3 extra_index[p] ..] (none where extra_index[p] < 0 or the index is empty), as
+/// SurfaceContact keeps them.
 TimeStepBound time_step_bound(const std::vector<double>& bonded, const std::vector<double>& extra,
                               const std::vector<int>& extra_index, const std::vector<double>& mass);
 

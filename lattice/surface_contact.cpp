@@ -1,5 +1,7 @@
 #include "lattice/surface_contact.hpp"
 
+#include "workbench/base/vec3.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -45,9 +47,7 @@ bool face_frame(const Lattice& L, const double* u, const int* vertex, const doub
   }
   const double* e1 = F.e1;
   const double* e2 = F.e2;
-  F.n[0] = e1[1] * e2[2] - e1[2] * e2[1];
-  F.n[1] = e1[2] * e2[0] - e1[0] * e2[2];
-  F.n[2] = e1[0] * e2[1] - e1[1] * e2[0];
+  cross3(e1, e2, F.n);
   F.area2 = std::sqrt(F.n[0] * F.n[0] + F.n[1] * F.n[1] + F.n[2] * F.n[2]);
   if (!(F.area2 > 0)) return false;
   for (double& v : F.n)
@@ -85,9 +85,7 @@ SurfaceContact::SurfaceContact(const Lattice& L, double factor) : L_(L), factor_
       e1[a] = X[3 * v[1] + a] - X[3 * v[0] + a];
       e2[a] = X[3 * v[2] + a] - X[3 * v[0] + a];
     }
-    c[0] = e1[1] * e2[2] - e1[2] * e2[1];
-    c[1] = e1[2] * e2[0] - e1[0] * e2[2];
-    c[2] = e1[0] * e2[1] - e1[1] * e2[0];
+    cross3(e1, e2, c);
     const double area2 = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
     for (int k = 0; k < 3; ++k)
       for (int a = 0; a < 3; ++a)

@@ -76,8 +76,8 @@ TEST(TimeStepBound, BoundsTheHighestFrequency) {
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (A + A.transpose()),
                                                        Eigen::EigenvaluesOnly);
     const double omega = std::sqrt(eig.eigenvalues().maxCoeff());
-    const auto bound = time_step_bound(bonded_stiffness_bound(L, ShearForm::conservative, {}), {},
-                                       L.particles.mass);
+    const auto bound =
+        time_step_bound(bonded_stiffness_bound(L, ShearForm::conservative, {}), L.particles.mass);
     std::printf("[time step nu=%.2f] omega_max %.4g rad/s, Gershgorin bound %.4g rad/s (x%.2f)\n",
                 nu, omega, bound.omega_max, bound.omega_max / omega);
     EXPECT_GE(bound.omega_max, omega);

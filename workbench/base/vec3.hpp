@@ -1,4 +1,5 @@
-// Small vector algebra on Vec3 (mesh.hpp), shared by the mesh measures and the realizations.
+// Small vector algebra on Vec3 (mesh.hpp), shared by the mesh measures and the realizations, and
+// the cross product on raw triples the lattice's boundary faces and contact use.
 #pragma once
 
 #include "workbench/geometry/mesh.hpp"
@@ -12,6 +13,12 @@ inline Vec3 sub(const Vec3& a, const Vec3& b) {
 }
 inline Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+/// w = u x v on raw triples (the lattice's positions and displacements are flat arrays).
+inline void cross3(const double* u, const double* v, double* w) {
+  w[0] = u[1] * v[2] - u[2] * v[1];
+  w[1] = u[2] * v[0] - u[0] * v[2];
+  w[2] = u[0] * v[1] - u[1] * v[0];
 }
 inline double dot(const Vec3& a, const Vec3& b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
