@@ -108,7 +108,8 @@ TEST(MaterialCommand, WritesBothMethodsCurvesAndRefusesBadInputOnOneLine) {
 // on): marble's hydro springs against the continuum rock bundle, three lattice blocks, loading to
 // 8 % uniaxial strain (beyond u_c1 and u_c2) and back. Measured: 2.0 - 3.3 % of the peak on
 // uniaxial strain, 3.0 - 5.3 % on shear (4 blocks) (README "Material-point driver"); the blocks'
-// own elastic error (+3 % on M at d = 1 mm) is part of it. 5 % is the bound asserted; the
+// own elastic error (+3 % on M at d = 1 mm) offsets part of the lattice's earlier yield (on a
+// 24 d block with matched springs: 5.7 % and 3.3 %). 5 % is the bound asserted; the
 // hydrostatic path (16 %: the relaxed lattice's bond strains spread by sd 0.34 around the affine
 // one, bench/lattice_bond_strain_spread, which a bundle does not carry) is reported, not asserted.
 TEST(MaterialCommand, HydroAndRockCurvesOfOneCardAgreeOnUniaxialStrainAndShear) {
