@@ -47,15 +47,15 @@ namespace sb::lattice {
   return kn * tri_linear_envelope(c, uc1, uc2, b1, b2);
 }
 
-/// History of one hydro-compressive spring.
+/// History of one hydro-compressive spring (40 bytes; the rate law's adds its start time,
+/// law_hydro_rate.hpp).
 struct HydroHistory {
   double damage = 0;     // D*, Eq. 15
   double plastic = 0;    // u_p* (compression magnitude), Eq. 18, m
   double delta_prev = 0; // delta of the previous update, m
   double fn_prev = 0;    // f_n of the previous update, N
-  double rate_start = 0; // Eq. 20: time the spring passed 0.99 u_c1 (while rate_active)
-  unsigned char rate_active = 0;
   unsigned char broken = 0;
+  unsigned char rate_active = 0; // the rate law's (Eq. 20), here in the padding the flag leaves
 };
 
 inline bool hydro_yielded(const HydroHistory& h) {

@@ -17,11 +17,19 @@ namespace sb::lattice {
 
 using sb::rate_factor; // Eq. 21-22, workbench/physics/hydro_compressive.hpp
 
+/// The hydro spring's history and Eq. 20's start: the time the spring passed 0.99 u_c1 (while
+/// rate_active). A plain hydro bond does not carry it (8 bytes of each of its bonds' 48).
+struct HydroRateHistory : HydroHistory {
+  double rate_start = 0;
+};
+static_assert(sizeof(HydroHistory) == 40 && sizeof(HydroRateHistory) == 48,
+              "the bond histories are meant to pack: hydro 40 bytes, hydro_rate 48");
+
 struct HydroRateLaw {
   static constexpr const char* name = "hydro_rate";
   static constexpr bool stateful = true;
   static constexpr bool guards_negative_shear = true;
-  using State = HydroHistory;
+  using State = HydroRateHistory;
   static bool yielded(const State& st) { return hydro_yielded(st); }
 
   static void declare_card_keys(Schema& card) {

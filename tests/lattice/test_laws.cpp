@@ -136,7 +136,7 @@ double yield_point(double rate, double per_length = 0.0, double length = 1e-3) {
   p.v_ref = 0.255;
   p.rate_alpha = 0.43;
   p.threshold_per_length = per_length;
-  HydroHistory h;
+  HydroRateHistory h;
   const double dt = 1e-11;
   double last = 0;
   for (int i = 1; i < 2000000; ++i) {
