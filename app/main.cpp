@@ -107,8 +107,8 @@ int main(int argc, char** argv) {
   material
       ->add_option("--block", mat.block_cells,
                    "side of the lattice block in particle sizes: 10 (the relaxed calibration's "
-                   "cube, whose held surface and few cells leave it +1-3 % stiff) or more (16: "
-                   "the matched calibration's cube, about 4x the particles)")
+                   "cube; its held surface and few cells leave M 3-6 % off the card) or more (24 "
+                   "with lattice.alpha = \"matched\": within about 1 %, 10x the cost)")
       ->capture_default_str()
       ->check(CLI::Range(6.0, 40.0));
   material->add_option("--out", o.out, "output folder")->required();

@@ -43,6 +43,8 @@ struct Spread {
 };
 
 Spread spread_of(std::vector<double> x) {
+  if (x.size() < 2)
+    throw InputError("lattice_bond_strain_spread: fewer than two interior bonds (a larger cube?)");
   Spread s;
   for (double v : x)
     s.mean += v;
@@ -76,8 +78,8 @@ int main(int argc, char** argv) {
     const int realizations = argc > 1 ? std::atoi(argv[1]) : 4;
     const double cells = argc > 2 ? std::atof(argv[2]) : 10;
     const double nu = argc > 3 ? std::atof(argv[3]) : 0.2;
-    if (realizations < 1 || !(cells >= 3) || !(nu > -1 && nu < 0.4))
-      throw InputError("usage: lattice_bond_strain_spread [realizations >= 1] [cells >= 3] "
+    if (realizations < 1 || !(cells >= 6) || !(nu > -1 && nu < 0.4))
+      throw InputError("usage: lattice_bond_strain_spread [realizations >= 1] [cells >= 6] "
                        "[nu in (-1, 0.4)]");
     std::printf("hydrostatic strain on the %.0f d calibration cube (d = 1 mm, nu %.2f), relaxed "
                 "elastic: r = bond strain / affine strain, q = r l / l_mean\n",

@@ -37,10 +37,13 @@ std::string describe_text(const Scene& scene, const std::filesystem::path& cache
                      j["mean_bond_length_m"].get<double>() * 1e3,
                      j["mean_nearest_spacing_m"].get<double>() * 1e3,
                      j["particle_size_m"].get<double>() * 1e3);
-  if (j["thresholds"] == "strain")
-    out += fmt::format("    deformation thresholds per bond: the card's u* x l / {:.3f} mm "
-                       "(lattice.thresholds = \"strain\": every bond at the same strain)\n",
-                       j["mean_bond_length_m"].get<double>() * 1e3);
+  // (the length the laws were resolved with: the same for every body)
+  const auto& at = j["bodies"].at(0)["law_parameters"]["thresholds_at_length_m"];
+  if (!at.is_null())
+    out += fmt::format("    deformation thresholds per bond: the card's u* x l / {:.4f} mm "
+                       "(lattice.thresholds = \"strain\": every bond at the strain u* / {:.4f} "
+                       "mm, continuum.bond_length)\n",
+                       at.get<double>() * 1e3, at.get<double>() * 1e3);
   const auto& por = j["porosity"];
   if (por["requested"].get<double>() > 0)
     out += fmt::format("    porosity {:.4f} achieved (requested {:.4f}) in {}: {} particles drawn, "

@@ -91,7 +91,8 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
     const Body& body = scene.bodies[m.scene_body[b]];
     const std::string law = body.lattice_law.empty() ? "elastic" : body.lattice_law;
     m.laws.push_back(law);
-    m.parameters.push_back(resolve_law_parameters(body, law, d, ls.thresholds));
+    m.parameters.push_back(
+        resolve_law_parameters(body, law, law_reference_length(scene, d), ls.thresholds));
   }
 
   m.rollers = build_rollers(mesh, m.lattice, scene.roller_surfaces);

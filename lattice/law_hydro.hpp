@@ -104,18 +104,18 @@ inline bool hydro_yielded(const HydroHistory& h) {
 }
 
 /// One update of a hydro-compressive bond with yield deformations uc1, uc2 (static or dynamic,
-/// threshold_scale included).
+/// the bond's threshold_scale `scale` included; the breaks take the same scale).
 /// A bond broken in tension or shear becomes a zero-strength contact that keeps its compressive
 /// history: f_n = min(Eq. 19, 0), no shear (a plastically shortened copper bond must not snap
 /// back to its original length as a contact).
 [[gnu::always_inline]] inline SpringResponse hydro_update(const LawParameters& p, double uc1,
-                                                          double uc2, HydroHistory& h,
+                                                          double uc2, double scale, HydroHistory& h,
                                                           const BondDeformation& d) {
   SpringResponse r;
   const double lam = p.lambda_dp;
   const double stored_before = hydro_bond_energy(p, h, h.delta_prev, d.kn, d.length);
   const bool shear_off_before = negative_shear_off(h, d);
-  if (!h.broken && bond_breaks(p, d)) {
+  if (!h.broken && bond_breaks(p, d, scale)) {
     // Break: the shear spring's energy goes (the normal part through the work balance below).
     h.broken = 1;
     if (!shear_off_before) r.dissipated += 0.5 * d.ks * d.shear2;
@@ -200,7 +200,7 @@ struct HydroLaw {
   [[gnu::always_inline]] static SpringResponse respond(const LawParameters& p, State& st,
                                                        const BondDeformation& d) {
     const double scale = threshold_scale(p, d.length);
-    return hydro_update(p, p.uc1 * scale, p.uc2 * scale, st, d);
+    return hydro_update(p, p.uc1 * scale, p.uc2 * scale, scale, st, d);
   }
   static double stored_energy(const LawParameters& p, const State& st, const BondDeformation& d) {
     return hydro_stored_energy(p, st, d);

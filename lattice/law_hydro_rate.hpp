@@ -18,7 +18,7 @@ namespace sb::lattice {
 using sb::rate_factor; // Eq. 21-22, workbench/physics/hydro_compressive.hpp
 
 /// The hydro spring's history and Eq. 20's start: the time the spring passed 0.99 u_c1 (while
-/// rate_active). A plain hydro bond does not carry it (8 bytes of each of its bonds' 48).
+/// rate_active). Plain hydro bonds do not carry it: 40 bytes each instead of 48.
 struct HydroRateHistory : HydroHistory {
   double rate_start = 0;
 };
@@ -72,7 +72,7 @@ struct HydroRateLaw {
     } else {
       st.rate_active = 0;
     }
-    return hydro_update(p, uc1 * factor, uc2 * factor, st, d);
+    return hydro_update(p, uc1 * factor, uc2 * factor, scale, st, d);
   }
   static double stored_energy(const LawParameters& p, const State& st, const BondDeformation& d) {
     return hydro_stored_energy(p, st, d);

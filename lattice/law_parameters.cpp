@@ -24,4 +24,9 @@ LawParameters break_parameters(const Body& body, double d) {
   return p;
 }
 
+double law_reference_length(const Scene& scene, double lattice_mean_bond_length) {
+  return scene.lattice.thresholds == ThresholdMode::strain ? scene.continuum.bond_length
+                                                           : lattice_mean_bond_length;
+}
+
 } // namespace sb::lattice

@@ -30,22 +30,26 @@ struct LawParameters {
   double rate_alpha = 0.0; // Eq. 21-22: rate coefficient alpha
   // Hugoniot stiffening of the hydro springs (lattice.hugoniot_stress; none: the seed's law).
   std::shared_ptr<const HugoniotStiffening> stiffening;
-  // lattice.thresholds = "strain": 1 / l_mean, so that a bond of length l carries every
-  // deformation above (u*, u_c, v_ref) times l / l_mean; 0: "displacement", the seed's.
+  // lattice.thresholds = "strain": 1 / l_ref (law_reference_length), so that a bond of length l
+  // carries every deformation above (u*, u_c, v_ref) times l / l_ref; 0: "displacement".
   double threshold_per_length = 0.0;
 };
 
-/// The factor on a bond's deformation thresholds (lattice.thresholds): l / l_mean, or exactly 1
+/// The factor on a bond's deformation thresholds (lattice.thresholds): l / l_ref, or exactly 1
 /// for the seed's displacements (so that those runs are bit for bit what they were).
 [[gnu::always_inline]] inline double threshold_scale(const LawParameters& p, double length) {
   return p.threshold_per_length > 0 ? length * p.threshold_per_length : 1.0;
 }
 
 /// Eq. 2 and 4: the bond breaks when its normal deformation reaches u_n* (tension) or its shear
-/// deformation |s| reaches u_s*, both times threshold_scale.
-[[gnu::always_inline]] inline bool bond_breaks(const LawParameters& p, const BondDeformation& d) {
-  const double scale = threshold_scale(p, d.length), us = p.us_star * scale;
+/// deformation |s| reaches u_s*, both times the bond's threshold_scale.
+[[gnu::always_inline]] inline bool bond_breaks(const LawParameters& p, const BondDeformation& d,
+                                               double scale) {
+  const double us = p.us_star * scale;
   return d.delta >= p.un_star * scale || d.shear2 >= us * us;
+}
+[[gnu::always_inline]] inline bool bond_breaks(const LawParameters& p, const BondDeformation& d) {
+  return bond_breaks(p, d, threshold_scale(p, d.length));
 }
 
 /// Where a law's card parameter comes from, for its messages: "bodies.B (card F): lattice law
@@ -57,6 +61,13 @@ std::string law_needs(const Body& body, const char* law, const char* key);
 /// that breaks reads (brittle, hydro, hydro_rate).
 LawParameters break_parameters(const Body& body, double mean_bond_length);
 
+/// The length the card's deformations refer to (the d of u* = sigma d / E, and the l_ref of
+/// threshold_scale): with the seed's displacement thresholds the lattice's own mean bond length;
+/// with strain thresholds continuum.bond_length, the length the continuum's rock laws divide the
+/// same card deformations by, so that every bond of the lattice yields at the bundle's strain
+/// whatever lattice (scene, driver block, coupled region) the laws are resolved for.
+double law_reference_length(const Scene& scene, double lattice_mean_bond_length);
+
 /// The laws a body may name in lattice_law (the registry, law_registry.hpp).
 bool is_known_law(const std::string& law);
 std::string known_laws(); // "elastic, brittle, hydro, hydro_rate"
@@ -64,8 +75,9 @@ std::string known_laws(); // "elastic, brittle, hydro, hydro_rate"
 /// Resolves the parameters `law` needs for `body` by the law's own from_card(). Throws
 /// InputError (naming the body, the card and the missing key) when the law needs a parameter the
 /// card gives neither raw nor as a strength (hydro: uc1 or strength.compressive; hydro_rate: also
-/// v_ref and alpha), or for an unknown law. With `strain` thresholds every deformation threshold
-/// of a bond scales with its length over mean_bond_length (threshold_scale).
+/// v_ref and alpha), or for an unknown law. mean_bond_length is law_reference_length's; with
+/// `strain` thresholds every deformation threshold of a bond scales with its length over it
+/// (threshold_scale).
 LawParameters resolve_law_parameters(const Body& body, const std::string& law,
                                      double mean_bond_length,
                                      ThresholdMode thresholds = ThresholdMode::displacement);

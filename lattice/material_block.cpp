@@ -70,7 +70,8 @@ MaterialBlock build_material_block(const Scene& scene, const Body& body,
   }
   b.lattice = build_lattice(cube, {elastic}, alpha);
   b.law = body.lattice_law.empty() ? "elastic" : body.lattice_law;
-  b.parameters = resolve_law_parameters(body, b.law, b.lattice.mean_bond_length(), ls.thresholds);
+  b.parameters = resolve_law_parameters(
+      body, b.law, law_reference_length(scene, b.lattice.mean_bond_length()), ls.thresholds);
   b.interior = interior_particles(b.lattice);
   if (b.interior.empty())
     throw InputError(fmt::format("material block of body '{}': no interior particles at d = {} "

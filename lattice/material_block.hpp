@@ -1,5 +1,5 @@
-// The lattice half of the material-point driver: a cube of one body's lattice (side 10 d or as
-// asked, the
+// The lattice half of the material-point driver: a cube of one body's lattice (side 10 d by
+// default, the
 // same mesher, particle size, realization, alpha mode and spring calibration as the scene's
 // lattice) driven along a homogeneous strain path (workbench/run/material_path.hpp).
 //

@@ -143,21 +143,28 @@ TEST(Cli, MatchedAlphaScalesBothSpringFamiliesAndCheckSaysBy) {
       << paper.out;
 }
 
-// lattice.thresholds = "strain" scales every bond's deformation thresholds by l / l_mean: `check`
-// says so with the lattice's own mean bond length (the one it prints above, which the laws use),
-// and summary-side the law parameters carry that length; a value that is not a choice is refused
-// in one line naming the key and the choices.
+// lattice.thresholds = "strain" scales every bond's deformation thresholds by l / l_ref with l_ref
+// the continuum's bond length (continuum.bond_length, by default 1.28 d: 1.2800 mm for the bar's
+// d = 1 mm, where the bar's lattice has its own mean bond length, 1.205 mm): `check` prints the
+// length the laws were resolved with (summary.json's law_parameters.thresholds_at_length_m), and
+// nothing without the key; a value that is not a choice is refused in one line naming the key and
+// the choices.
 TEST(Cli, StrainThresholdsAreNamedByCheckAndABadValueIsRefused) {
   const Result plain = shockbench("check " + bar);
   ASSERT_EQ(plain.code, 0) << plain.out;
   EXPECT_EQ(plain.out.find("deformation thresholds per bond"), std::string::npos) << plain.out;
   const Result r = shockbench("check " + bar + " --set 'lattice.thresholds=\"strain\"'");
   ASSERT_EQ(r.code, 0) << r.out;
-  const auto mean = r.out.find("mean bond length ");
-  const auto line = r.out.find("deformation thresholds per bond: the card's u* x l / ");
-  ASSERT_NE(mean, std::string::npos) << r.out;
+  const std::string prefix = "deformation thresholds per bond: the card's u* x l / ";
+  const auto line = r.out.find(prefix);
   ASSERT_NE(line, std::string::npos) << r.out;
-  EXPECT_EQ(r.out.substr(mean + 17, 5), r.out.substr(line + 53, 5)) << r.out;
+  EXPECT_NEAR(std::stod(r.out.substr(line + prefix.size())), 1.28, 1e-4) << r.out;
+  const Result pinned = shockbench("check " + bar + " --set 'lattice.thresholds=\"strain\"' " +
+                                   "--set 'continuum.bond_length=\"1.5 mm\"'");
+  ASSERT_EQ(pinned.code, 0) << pinned.out;
+  const auto at = pinned.out.find(prefix);
+  ASSERT_NE(at, std::string::npos) << pinned.out;
+  EXPECT_NEAR(std::stod(pinned.out.substr(at + prefix.size())), 1.5, 1e-4) << pinned.out;
   const Result bad = shockbench("check " + bar + " --set 'lattice.thresholds=\"length\"'");
   EXPECT_NE(bad.code, 0);
   EXPECT_NE(bad.out.find("lattice.thresholds"), std::string::npos) << bad.out;

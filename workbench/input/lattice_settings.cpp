@@ -28,9 +28,8 @@ void LatticeSettings::declare(Schema& s) {
   s.declare("lattice.thresholds", T::string, dim::none,
             "what the bond laws' yield and break deformations (u_c1, u_c2, u_n*, u_s*, and the "
             "rate law's v_ref) refer to: displacement (the seed's: the same for every bond of a "
-            "body) or strain (scaled by l / l_mean, the bond's length over the lattice's mean: "
-            "every bond yields at the same strain, as the continuum's spring bundle does; README "
-            "'Material-point driver')",
+            "body) or strain (scaled by l / continuum.bond_length: every bond yields at the "
+            "strain the continuum's spring bundle does; README 'Material-point driver')",
             "\"displacement\"")
       .choices = enum_choices<ThresholdMode>();
   s.declare("lattice.gauge", T::string, dim::none,

@@ -35,8 +35,8 @@ template <> struct EnumNames<AlphaMode> {
 
 /// What a bond's yield and break deformations refer to (lattice.thresholds; law_parameters.hpp).
 /// `displacement`: the seed's, every bond of a body yields and breaks at the card's u* whatever its
-/// length; `strain`: a bond of length l at u* l / l_mean, so every bond at the strain u* / l_mean,
-/// as the continuum's spring bundle (one bond length) has them.
+/// length; `strain`: a bond of length l at u* l / l_ref, l_ref = continuum.bond_length, so every
+/// bond at the strain u* / l_ref that the continuum's spring bundle has (law_reference_length).
 enum class ThresholdMode { displacement, strain };
 template <> struct EnumNames<ThresholdMode> {
   static constexpr NamedValue<ThresholdMode> values[] = {
