@@ -68,6 +68,12 @@ TEST(LawPairs, TheContinuumBondLengthIsItsOwnKeyAndCheckWarnsWhenThePairsDiffer)
       ++told;
     }
   EXPECT_EQ(told, 2u); // marble1 and marble2 (hydro_rate / rock_rate with the card's raw uc1)
+
+  // With lattice.thresholds = "strain" the lattice divides the same raw deformations by
+  // continuum.bond_length too: the strains agree, and check says nothing.
+  pinned.push_back("lattice.thresholds=\"strain\"");
+  for (const auto& w : law_pair_warnings(load_scene_without_geometry(headline, pinned)))
+    EXPECT_EQ(w.find("continuum.bond_length"), std::string::npos) << w;
 }
 
 TEST(LawPairs, AnUnknownPairNameIsOneLine) {

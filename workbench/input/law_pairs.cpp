@@ -96,9 +96,11 @@ std::vector<std::string> law_pair_warnings(const Scene& s) {
                           ? "one method"
                           : "both methods"));
   // The pairs turn the card's raw deformations into the same strains only when the continuum
-  // divides them by the lattice's mean bond length.
+  // divides them by the lattice's mean bond length; with strain thresholds the lattice refers
+  // them to continuum.bond_length itself (lattice/law_parameters.hpp), so they always agree.
   const double lattice_bond = mean_bond_length(s.lattice.particle_size);
-  if (std::abs(s.continuum.bond_length / lattice_bond - 1) > 1e-3)
+  if (s.lattice.thresholds != ThresholdMode::strain &&
+      std::abs(s.continuum.bond_length / lattice_bond - 1) > 1e-3)
     for (const auto& b : s.bodies) {
       const auto& c = b.material;
       const bool uses_raw = c.law_constant("lattice.un_star") ||
