@@ -143,6 +143,7 @@ protected:
   d.kn = B.kn[b];
   d.ks = B.ks[b];
   d.length = B.length(b);
+  if (!B.threshold_factor.empty()) d.normal_factor = B.threshold_factor[b];
   d.time = in.time;
   d.dt = in.dt;
   return d;
@@ -179,6 +180,7 @@ inline int omp_team_size() {
   d.kn = B.kn[b];
   d.ks = 0.0;
   d.length = B.length(b);
+  if (!B.threshold_factor.empty()) d.normal_factor = B.threshold_factor[b];
   d.time = in.time;
   d.dt = in.dt;
   return d;

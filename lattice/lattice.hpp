@@ -32,6 +32,9 @@ struct Bonds {
   std::vector<double> geometry; // per bond n (unit vector from i to j, reference) and length l, m
   std::vector<double> kn, ks;   // normal and shear spring stiffness (Eq. 5-6), N/m
   std::vector<int> body;        // body whose law governs the bond
+  // lattice.thresholds = "equalized": per bond the factor on its normal thresholds
+  // (threshold_equalization.hpp); empty otherwise (every factor 1).
+  std::vector<float> threshold_factor;
 
   std::size_t size() const { return i.size(); }
   const double* normal(std::size_t b) const { return &geometry[4 * b]; }

@@ -3,6 +3,7 @@
 #include "lattice/lattice_checks.hpp"
 #include "lattice/lattice_model.hpp"
 #include "lattice/law_parameters.hpp"
+#include "lattice/threshold_equalization.hpp"
 #include "workbench/run/driver.hpp"
 
 #include <fmt/format.h>
@@ -41,9 +42,22 @@ std::string describe_text(const Scene& scene, const std::filesystem::path& cache
   const auto& at = j["bodies"].at(0)["law_parameters"]["thresholds_at_length_m"];
   if (!at.is_null())
     out += fmt::format("    deformation thresholds per bond: the card's u* x l / {:.4f} mm "
-                       "(lattice.thresholds = \"strain\": every bond at the strain u* / {:.4f} "
+                       "(lattice.thresholds = \"{}\": every bond at the strain u* / {:.4f} "
                        "mm, continuum.bond_length)\n",
-                       at.get<double>() * 1e3, at.get<double>() * 1e3);
+                       at.get<double>() * 1e3, j["thresholds"].get<std::string>(),
+                       at.get<double>() * 1e3);
+  if (j.contains("threshold_equalization")) {
+    const auto& e = j["threshold_equalization"];
+    out += fmt::format("    equalized: each bond's u_c1, u_c2, u_n*, v_ref also x its strain over "
+                       "the applied one in a relaxed hydrostatic strain: mean {:.3f}, sd {:.3f}, "
+                       "{:.3f} ... {:.3f}, {} of {} bonds held within [{}, {}] ({} CG "
+                       "iterations, {:.2f} s)\n",
+                       e["ratio_mean"].get<double>(), e["ratio_sd"].get<double>(),
+                       e["ratio_min"].get<double>(), e["ratio_max"].get<double>(),
+                       e["clamped_bonds"].get<std::size_t>(), e["bonds"].get<std::size_t>(),
+                       kMinFactor, kMaxFactor, e["relaxation_iterations"].get<int>(),
+                       e["seconds"].get<double>());
+  }
   const auto& por = j["porosity"];
   if (por["requested"].get<double>() > 0)
     out += fmt::format("    porosity {:.4f} achieved (requested {:.4f}) in {}: {} particles drawn, "

@@ -85,6 +85,8 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
     if (porous[b]) m.porous_bodies.push_back(mesh.bodies[b].name);
   }
   m.porosity = remove_random_particles(m.lattice, ls.porosity, ls.seed, porous, threads);
+  if (ls.thresholds == ThresholdMode::equalized)
+    m.equalization = equalize_thresholds(m.lattice, threads);
 
   const double d = m.lattice.mean_bond_length();
   for (std::size_t b = 0; b < mesh.bodies.size(); ++b) {

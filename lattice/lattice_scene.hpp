@@ -10,6 +10,7 @@
 #include "lattice/law_parameters.hpp"
 #include "lattice/porosity.hpp"
 #include "lattice/rollers.hpp"
+#include "lattice/threshold_equalization.hpp"
 #include "workbench/input/scene.hpp"
 
 #include <filesystem>
@@ -23,10 +24,11 @@ struct SceneModel {
   Lattice lattice;
   BuildReport build;
   PorosityReport porosity;
-  std::vector<std::string> porous_bodies; // bodies porosity removed particles from
-  std::vector<int> scene_body;            // lattice body index -> scene.bodies index
-  std::vector<std::string> laws;          // per lattice body
-  std::vector<LawParameters> parameters;  // per lattice body
+  std::optional<EqualizationReport> equalization; // lattice.thresholds = "equalized"
+  std::vector<std::string> porous_bodies;         // bodies porosity removed particles from
+  std::vector<int> scene_body;                    // lattice body index -> scene.bodies index
+  std::vector<std::string> laws;                  // per lattice body
+  std::vector<LawParameters> parameters;          // per lattice body
   RollerConstraints rollers;
   std::vector<GaugeDefinition> gauges;
   double gauge_slab = 0; // m (bond_gauge.hpp)

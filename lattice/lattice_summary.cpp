@@ -22,6 +22,15 @@ nlohmann::json describe_model(const Scene& scene, const SceneModel& m, int threa
   j["realization"] = scene.lattice.realization;
   j["alpha_mode"] = enum_name(scene.lattice.alpha_mode);
   j["thresholds"] = enum_name(scene.lattice.thresholds);
+  if (const auto& e = m.equalization)
+    j["threshold_equalization"] = {{"relaxation_iterations", e->iterations},
+                                   {"ratio_mean", e->mean},
+                                   {"ratio_sd", e->sd},
+                                   {"ratio_min", e->min},
+                                   {"ratio_max", e->max},
+                                   {"clamped_bonds", e->clamped},
+                                   {"bonds", e->bonds},
+                                   {"seconds", e->seconds}};
   j["shear_form"] = enum_name(scene.lattice.shear_form);
   j["bonded_components"] =
       L.particle_count()

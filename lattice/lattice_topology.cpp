@@ -26,6 +26,7 @@ void apply_bond_order(Bonds& b, const std::vector<int>& order) {
   b.kn = gather(b.kn, order, 1);
   b.ks = gather(b.ks, order, 1);
   b.body = gather(b.body, order, 1);
+  if (!b.threshold_factor.empty()) b.threshold_factor = gather(b.threshold_factor, order, 1);
 }
 
 // Particle fields in the order `order` (a permutation or a subset of the old indices), and every

@@ -104,7 +104,8 @@ inline bool hydro_yielded(const HydroHistory& h) {
 }
 
 /// One update of a hydro-compressive bond with yield deformations uc1, uc2 (static or dynamic,
-/// the bond's threshold_scale `scale` included; the breaks take the same scale).
+/// the bond's threshold_scale and normal_factor included; `scale` is the threshold_scale alone,
+/// for the breaks).
 /// A bond broken in tension or shear becomes a zero-strength contact that keeps its compressive
 /// history: f_n = min(Eq. 19, 0), no shear (a plastically shortened copper bond must not snap
 /// back to its original length as a contact).
@@ -199,8 +200,8 @@ struct HydroLaw {
 
   [[gnu::always_inline]] static SpringResponse respond(const LawParameters& p, State& st,
                                                        const BondDeformation& d) {
-    const double scale = threshold_scale(p, d.length);
-    return hydro_update(p, p.uc1 * scale, p.uc2 * scale, scale, st, d);
+    const double scale = threshold_scale(p, d.length), normal = scale * d.normal_factor;
+    return hydro_update(p, p.uc1 * normal, p.uc2 * normal, scale, st, d);
   }
   static double stored_energy(const LawParameters& p, const State& st, const BondDeformation& d) {
     return hydro_stored_energy(p, st, d);

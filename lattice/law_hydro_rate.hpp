@@ -8,7 +8,9 @@
 // (Eq. 22 prints v_ref^0 in the numerator; it is read as the same v_ref as in Eq. 21.)
 // When the spring unloads below 0.99 u_c1 the average restarts on the next loading. With
 // lattice.thresholds = "strain" u_c1, u_c2 and v_ref are the bond's (times threshold_scale), so the
-// factor depends on the strain rate alone, as the continuum's rock_rate has it.
+// factor depends on the strain rate alone, as the continuum's rock_rate has it; "equalized" scales
+// all three by the bond's normal_factor too (its deformation rate is that factor times the
+// affine one).
 #pragma once
 
 #include "lattice/law_hydro.hpp"
@@ -55,8 +57,8 @@ struct HydroRateLaw {
 
   [[gnu::always_inline]] static SpringResponse respond(const LawParameters& p, State& st,
                                                        const BondDeformation& d) {
-    const double scale = threshold_scale(p, d.length);
-    const double uc1 = p.uc1 * scale, uc2 = p.uc2 * scale, v_ref = p.v_ref * scale;
+    const double scale = threshold_scale(p, d.length), normal = scale * d.normal_factor;
+    const double uc1 = p.uc1 * normal, uc2 = p.uc2 * normal, v_ref = p.v_ref * normal;
     const double c = -d.delta, c_prev = -st.delta_prev, threshold = 0.99 * uc1;
     double factor = 1.0;
     if (c >= threshold) {

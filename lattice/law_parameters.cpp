@@ -25,8 +25,8 @@ LawParameters break_parameters(const Body& body, double d) {
 }
 
 double law_reference_length(const Scene& scene, double lattice_mean_bond_length) {
-  return scene.lattice.thresholds == ThresholdMode::strain ? scene.continuum.bond_length
-                                                           : lattice_mean_bond_length;
+  return strain_thresholds(scene.lattice.thresholds) ? scene.continuum.bond_length
+                                                     : lattice_mean_bond_length;
 }
 
 } // namespace sb::lattice

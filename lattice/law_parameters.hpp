@@ -42,11 +42,12 @@ struct LawParameters {
 }
 
 /// Eq. 2 and 4: the bond breaks when its normal deformation reaches u_n* (tension) or its shear
-/// deformation |s| reaches u_s*, both times the bond's threshold_scale.
+/// deformation |s| reaches u_s*, both times the bond's threshold_scale `scale`, u_n* also times
+/// its normal_factor (threshold_equalization.hpp).
 [[gnu::always_inline]] inline bool bond_breaks(const LawParameters& p, const BondDeformation& d,
                                                double scale) {
   const double us = p.us_star * scale;
-  return d.delta >= p.un_star * scale || d.shear2 >= us * us;
+  return d.delta >= p.un_star * (scale * d.normal_factor) || d.shear2 >= us * us;
 }
 [[gnu::always_inline]] inline bool bond_breaks(const LawParameters& p, const BondDeformation& d) {
   return bond_breaks(p, d, threshold_scale(p, d.length));

@@ -20,7 +20,7 @@ std::string known_laws() {
 LawParameters resolve_law_parameters(const Body& body, const std::string& law, double d,
                                      ThresholdMode thresholds) {
   LawParameters p = LatticeLaws::from_card(law, body, d);
-  if (thresholds == ThresholdMode::strain) p.threshold_per_length = 1.0 / d;
+  if (strain_thresholds(thresholds)) p.threshold_per_length = 1.0 / d;
   return p;
 }
 

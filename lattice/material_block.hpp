@@ -23,10 +23,12 @@
 #include "lattice/force_gather.hpp"
 #include "lattice/lattice.hpp"
 #include "lattice/law_parameters.hpp"
+#include "lattice/threshold_equalization.hpp"
 #include "workbench/input/scene.hpp"
 #include "workbench/run/material_path.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +42,7 @@ struct MaterialBlock {
   std::vector<int> interior; // particles whose stress is reported
   double relaxation_kappa = 1.0;
   long realization = 1;
+  std::optional<EqualizationReport> equalization; // lattice.thresholds = "equalized"
 };
 
 /// The block of `body` for `scene`'s lattice settings (lattice.realization replaced by

@@ -11,13 +11,14 @@
 namespace sb::lattice {
 
 struct BondDeformation {
-  double delta = 0;        // normal deformation (u_j - u_i).n, m; > 0 in tension
-  double shear2 = 0;       // |s|^2, m^2 (the breaks compare it with u_s*^2: no sqrt)
-  double kn = 0, ks = 0;   // spring stiffness, N/m
-  double length = 0;       // reference length, m
-  double time = 0;         // s (rate laws)
-  double dt = 0;           // s since the previous update of this bond (rate laws)
-  bool near_yield = false; // an end particle has a yielded bond of this law (previous update)
+  double delta = 0;         // normal deformation (u_j - u_i).n, m; > 0 in tension
+  double shear2 = 0;        // |s|^2, m^2 (the breaks compare it with u_s*^2: no sqrt)
+  double kn = 0, ks = 0;    // spring stiffness, N/m
+  double length = 0;        // reference length, m
+  double normal_factor = 1; // on the normal thresholds (lattice.thresholds = "equalized"), else 1
+  double time = 0;          // s (rate laws)
+  double dt = 0;            // s since the previous update of this bond (rate laws)
+  bool near_yield = false;  // an end particle has a yielded bond of this law (previous update)
 };
 
 struct SpringResponse {

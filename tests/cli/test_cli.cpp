@@ -170,6 +170,17 @@ TEST(Cli, StrainThresholdsAreNamedByCheckAndABadValueIsRefused) {
   EXPECT_NE(bad.out.find("lattice.thresholds"), std::string::npos) << bad.out;
   EXPECT_NE(bad.out.find("\"displacement\""), std::string::npos) << bad.out;
   EXPECT_NE(bad.out.find("\"strain\""), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("\"equalized\""), std::string::npos) << bad.out;
+  // "equalized" refers to the same length and says what the setup measured: the bonds' mean ratio
+  // of strain to applied strain, near 1 (bench/lattice_bond_strain_spread: 1.02 - 1.03 inside the
+  // calibration cube; the surface bonds, held, are 1 exactly).
+  const Result eq = shockbench("check " + bar + " --set 'lattice.thresholds=\"equalized\"'");
+  ASSERT_EQ(eq.code, 0) << eq.out;
+  EXPECT_NE(eq.out.find(prefix), std::string::npos) << eq.out;
+  const std::string mean = "in a relaxed hydrostatic strain: mean ";
+  const auto m = eq.out.find(mean);
+  ASSERT_NE(m, std::string::npos) << eq.out;
+  EXPECT_NEAR(std::stod(eq.out.substr(m + mean.size())), 1.0, 0.05) << eq.out;
 }
 
 // lattice.shear = "none" is a case value: the classic lattice of normal springs, whose Poisson

@@ -202,6 +202,56 @@ TEST(StrainThresholds, ABondTwiceTheMeanLengthYieldsAndBreaksAtTwiceTheDeformati
   EXPECT_EQ(threshold_scale(LawParameters{}, 2 * l_mean), 1.0);
 }
 
+// lattice.thresholds = "equalized": a bond's normal_factor multiplies its normal thresholds
+// (u_c1, u_c2, u_n*, and the rate law's v_ref) and leaves u_s* alone, so a bond of factor 1.5
+// yields and breaks in tension at 1.5 x the deformation and in shear at the same |s| (hand values
+// against the envelope of the scaled thresholds).
+TEST(EqualizedThresholds, TheNormalFactorScalesTheNormalThresholdsAndNotTheShearBreak) {
+  const double factor = 1.5, uc1 = 1e-6;
+  const auto bond = [&](double delta) {
+    BondDeformation d = at(delta);
+    d.length = 1e-3;
+    d.normal_factor = factor;
+    return d;
+  };
+  LawParameters p;
+  p.un_star = 1e-6;
+  p.us_star = 1e-6;
+  BrittleLaw::State a;
+  EXPECT_EQ(BrittleLaw::respond(p, a, bond(1.49e-6)).shear_factor, 1.0);
+  EXPECT_EQ(BrittleLaw::respond(p, a, bond(1.5e-6)).shear_factor, 0.0);
+  BondDeformation sheared = bond(0.0);
+  sheared.shear2 = 0.99e-6 * 0.99e-6;
+  EXPECT_FALSE(bond_breaks(p, sheared));
+  sheared.shear2 = 1.0e-6 * 1.0e-6; // u_s* unscaled
+  EXPECT_TRUE(bond_breaks(p, sheared));
+  LawParameters h = hydro(1.0);
+  HydroHistory s;
+  EXPECT_NEAR(HydroLaw::respond(h, s, bond(-1.49 * uc1)).fn, -k * 1.49 * uc1, tight);
+  EXPECT_NEAR(HydroLaw::respond(h, s, bond(-4e-6)).fn,
+              -hydro_envelope(4e-6, k, factor * h.uc1, factor * h.uc2, h.beta_c1, h.beta_c2),
+              tight);
+  // Rate law: v_ref scales too, so the factor-1.5 bond loaded 1.5 x as fast has the unit bond's
+  // rate factor, on 1.5 x the static yield.
+  LawParameters r = hydro(1.0);
+  r.beta_c1 = 0.0;
+  r.uc2 = 1.0;
+  r.v_ref = 0.255;
+  r.rate_alpha = 0.43;
+  const double rate = 3.0, dt = 1e-11;
+  HydroRateHistory hr;
+  double last = 0;
+  for (int i = 1; i < 2000000; ++i) {
+    const double t = i * dt, c = factor * rate * t;
+    BondDeformation d = at(-c, 0.0, t, dt);
+    d.length = 1e-3;
+    d.normal_factor = factor;
+    if (-HydroRateLaw::respond(r, hr, d).fn < k * c * (1 - 1e-9)) break;
+    last = c;
+  }
+  EXPECT_NEAR(last / (factor * uc1 * r.rate_alpha * rate / r.v_ref), 1.0, 1e-3);
+}
+
 // The Hugoniot stiffening is elastic: a bond of length l = 1 mm loaded to 12 % compression and back
 // carries f = Eq. 19 - k l G(c / l) (G from workbench/physics/hugoniot_stiffening.hpp), stores
 // k l^2 int G on top of the spring's energy, and dissipates exactly what the seed's spring alone

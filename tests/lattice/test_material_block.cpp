@@ -99,5 +99,39 @@ TEST(MaterialBlock, HydroMarbleYieldsBelowTheElasticLineAndUnloadsAlongTheSecant
     EXPECT_LE(-c[k].stress[2], peak * (1 + 1e-9));
 }
 
+// lattice.thresholds = "equalized" (threshold_equalization.hpp): along the hydrostatic path no
+// bond of the block yields before the card's strain u_c1 / l_ref (hand value: each direction's
+// compression is e / 3), and at 1.1 x it every bond has, so the block's mean damage is near the
+// closed form of one spring at 1.1 u_c1, D = 1 - (1 + 0.1 beta_c1) / 1.1; with "strain"
+// thresholds the same block has yielded bonds at 0.95 x (the spread the correction removes).
+TEST(EqualizedThresholds, NoBondOfAHydrostaticBlockYieldsBeforeTheCardsStrain) {
+  Scene s = scene_with("marble", "hydro");
+  const auto damage_at = [&](ThresholdMode mode, double fraction, double* eps_c1 = nullptr) {
+    s.lattice.thresholds = mode;
+    MaterialBlock block = build_material_block(s, s.bodies[0], kCache, 1, kRelaxCubeCells, 1);
+    const double e1 = block.parameters.uc1 * block.parameters.threshold_per_length;
+    if (eps_c1) *eps_c1 = e1;
+    if (mode == ThresholdMode::equalized) {
+      EXPECT_TRUE(block.equalization.has_value());
+      EXPECT_LT(block.equalization->max, kMaxFactor); // no bond held at the upper bound
+    }
+    const auto c = drive_material_block(block, StrainPathKind::hydrostatic,
+                                        strain_schedule(3 * fraction * e1, 1e4, 1), 1);
+    return c[1].damage;
+  };
+  double eps_c1 = 0;
+  EXPECT_EQ(damage_at(ThresholdMode::equalized, 0.95, &eps_c1), 0.0);
+  EXPECT_GT(damage_at(ThresholdMode::strain, 0.95), 0.0);
+  const double beta = s.bodies[0].material.law_constant("lattice.beta_c1").value_or(0.0);
+  const double closed = 1 - (1 + 0.1 * beta) / 1.1;
+  const double d = damage_at(ThresholdMode::equalized, 1.1);
+  std::printf("[equalized] eps_c1 %.5f, block damage at 1.1 eps_c1 %.4f, one spring %.4f\n", eps_c1,
+              d, closed);
+  // The bonds held at the lower bound (r < 1/4) yield later, and after the first yield the shear
+  // springs (still elastic) move the field a little: measured +0.7 % (0.0824 against 0.0818);
+  // without the correction the block is far from it (its bonds yield from 0.5 x on).
+  EXPECT_NEAR(d / closed, 1.0, 0.05);
+}
+
 } // namespace
 } // namespace sb::lattice

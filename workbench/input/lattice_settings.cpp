@@ -28,8 +28,11 @@ void LatticeSettings::declare(Schema& s) {
   s.declare("lattice.thresholds", T::string, dim::none,
             "what the bond laws' yield and break deformations (u_c1, u_c2, u_n*, u_s*, and the "
             "rate law's v_ref) refer to: displacement (the seed's: the same for every bond of a "
-            "body) or strain (scaled by l / continuum.bond_length: every bond yields at the "
-            "strain the continuum's spring bundle does; README 'Material-point driver')",
+            "body), strain (scaled by l / continuum.bond_length: every bond yields at the "
+            "strain the continuum's spring bundle does) or equalized (strain's, the normal "
+            "thresholds of each bond also times its strain over the applied one in a relaxed "
+            "hydrostatic strain, measured at setup: every bond yields at the card's strain "
+            "along that path; README 'Material-point driver')",
             "\"displacement\"")
       .choices = enum_choices<ThresholdMode>();
   s.declare("lattice.gauge", T::string, dim::none,

@@ -36,12 +36,21 @@ template <> struct EnumNames<AlphaMode> {
 /// What a bond's yield and break deformations refer to (lattice.thresholds; law_parameters.hpp).
 /// `displacement`: the seed's, every bond of a body yields and breaks at the card's u* whatever its
 /// length; `strain`: a bond of length l at u* l / l_ref, l_ref = continuum.bond_length, so every
-/// bond at the strain u* / l_ref that the continuum's spring bundle has (law_reference_length).
-enum class ThresholdMode { displacement, strain };
+/// bond at the strain u* / l_ref that the continuum's spring bundle has (law_reference_length);
+/// `equalized`: strain's, and the normal thresholds of each bond times its own strain ratio in a
+/// relaxed hydrostatic strain, so that every bond yields at the card's applied strain along that
+/// path (lattice/threshold_equalization.hpp).
+enum class ThresholdMode { displacement, strain, equalized };
 template <> struct EnumNames<ThresholdMode> {
   static constexpr NamedValue<ThresholdMode> values[] = {
-      {"displacement", ThresholdMode::displacement}, {"strain", ThresholdMode::strain}};
+      {"displacement", ThresholdMode::displacement},
+      {"strain", ThresholdMode::strain},
+      {"equalized", ThresholdMode::equalized}};
 };
+/// True when the thresholds are strains of continuum.bond_length (every mode but the seed's).
+inline bool strain_thresholds(ThresholdMode m) {
+  return m != ThresholdMode::displacement;
+}
 
 /// The numerical stress gauge (lattice.gauge; bond_gauge.hpp).
 enum class GaugeKind { slab, plane, virial };

@@ -99,7 +99,7 @@ std::vector<std::string> law_pair_warnings(const Scene& s) {
   // divides them by the lattice's mean bond length; with strain thresholds the lattice refers
   // them to continuum.bond_length itself (lattice/law_parameters.hpp), so they always agree.
   const double lattice_bond = mean_bond_length(s.lattice.particle_size);
-  if (s.lattice.thresholds != ThresholdMode::strain &&
+  if (!strain_thresholds(s.lattice.thresholds) &&
       std::abs(s.continuum.bond_length / lattice_bond - 1) > 1e-3)
     for (const auto& b : s.bodies) {
       const auto& c = b.material;

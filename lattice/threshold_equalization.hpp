@@ -1,0 +1,42 @@
+// lattice.thresholds = "equalized": every bond's normal thresholds at the deformation the bond
+// itself has when the body carries the card's threshold strain.
+//
+// Under a homogeneous strain every spring of the continuum's bundle has the affine strain of its
+// direction; the bonds of a random lattice in equilibrium spread around it (the ratio r = bond
+// strain / affine strain has sd ~0.34 under hydrostatic strain whatever the size,
+// bench/lattice_bond_strain_spread), so with one threshold for every bond a quarter of them
+// yield at 0.8 of the card's strain and the lattice's yield comes early and gradual. This
+// correction measures r per bond once, in the relaxed elastic state of a hydrostatic strain
+// (particles on a free surface or bonded to another body held at the affine field, the rest in
+// equilibrium by conjugate gradients), and multiplies the bond's normal thresholds (u_c1, u_c2,
+// u_n* and the rate law's v_ref, on top of the strain mode's l / l_ref) by it: along that path
+// every bond then reaches its threshold at the same applied strain, the card's. Hydrostatic is
+// the path that loads every direction alike (any other would leave bonds across it unmeasured);
+// along others the bonds keep part of their spread (the material driver measures how much). The
+// shear threshold u_s* stays the strain mode's (the shear deformations come from the local
+// strains, a different field). Ratios are held within [kMinFactor, kMaxFactor], so that no bond
+// breaks at a small fraction of the card's deformation along a path unlike the measured one.
+#pragma once
+
+#include "lattice/lattice.hpp"
+
+#include <cstddef>
+
+namespace sb::lattice {
+
+struct EqualizationReport {
+  int iterations = 0;      // conjugate-gradient iterations of the relaxation
+  double mean = 1, sd = 0; // of the bonds' ratios r before the clamp
+  double min = 1, max = 1; // before the clamp
+  std::size_t clamped = 0; // bonds whose ratio was held at a bound
+  std::size_t bonds = 0;   // bonds measured (all)
+  double seconds = 0;      // wall time of the measurement
+};
+
+constexpr double kMinFactor = 0.25, kMaxFactor = 4.0;
+
+/// Fills lattice.bonds.threshold_factor (one per bond) as above. Throws RunError when the
+/// relaxation does not converge.
+EqualizationReport equalize_thresholds(Lattice& lattice, int threads);
+
+} // namespace sb::lattice
