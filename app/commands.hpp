@@ -1,6 +1,8 @@
 // The subcommands of the CLI, one function each.
 #pragma once
 
+#include "app/material_study.hpp"
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -19,13 +21,12 @@ struct Options {
 };
 
 /// `shockbench material`: the material-point driver's own options.
+/// The drive's settings and defaults are MaterialDrive's (the CLI binds into them); the path is
+/// named on the command line and parsed into drive.kind, the realizations are Options'.
 struct MaterialOptions {
   std::string body;
-  std::string path = "uniaxial_strain";
-  double strain = 0.01; // peak path strain
-  double rate = 1e4;    // 1/s
-  int steps_per_leg = 200;
-  double block_cells = 10; // the lattice block's side in particle sizes (MaterialDrive's default)
+  std::string path = strain_path_name(MaterialDrive{}.kind);
+  MaterialDrive drive;
 };
 
 /// Makes `out` a folder one can write into (creating it), or throws InputError naming the path

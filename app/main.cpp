@@ -97,15 +97,15 @@ int main(int argc, char** argv) {
   add_case(material);
   material->add_option("--body", mat.body, "body of the case")->required();
   material->add_option("--path", mat.path, "uniaxial_strain | hydrostatic | shear")
-      ->default_val("uniaxial_strain");
-  material->add_option("--strain", mat.strain, "peak path strain (compression > 0)")
-      ->default_val(0.01);
-  material->add_option("--rate", mat.rate, "strain rate, 1/s")->default_val(1e4);
-  material->add_option("--steps", mat.steps_per_leg, "increments per leg (load, unload)")
-      ->default_val(200)
+      ->capture_default_str();
+  material->add_option("--strain", mat.drive.peak_strain, "peak path strain (compression > 0)")
+      ->capture_default_str();
+  material->add_option("--rate", mat.drive.rate, "strain rate, 1/s")->capture_default_str();
+  material->add_option("--steps", mat.drive.steps_per_leg, "increments per leg (load, unload)")
+      ->capture_default_str()
       ->check(positive_count);
   material
-      ->add_option("--block", mat.block_cells,
+      ->add_option("--block", mat.drive.block_cells,
                    "side of the lattice block in particle sizes: 10 (the relaxed calibration's "
                    "cube; its held surface and few cells leave M 3-6 % off the card) or more (24 "
                    "with lattice.alpha = \"matched\": within about 1 %, 10x the cost)")

@@ -182,11 +182,12 @@ int material(const Options& o, const MaterialOptions& m) {
                                  o.case_file.string(), names));
   }
   const Body& body = scene.bodies[bi];
-  const StrainPathKind kind = parse_strain_path(m.path);
-  strain_schedule(m.strain, m.rate, m.steps_per_leg); // bad values stop before any block is built
-  const MaterialStudy study = run_material_study(
-      scene, body, {kind, m.strain, m.rate, m.steps_per_leg, o.realizations, m.block_cells},
-      o.threads, o.cache_dir);
+  MaterialDrive drive = m.drive;
+  drive.kind = parse_strain_path(m.path);
+  drive.realizations = o.realizations;
+  // Bad values stop before any block is built.
+  strain_schedule(drive.peak_strain, drive.rate, drive.steps_per_leg);
+  const MaterialStudy study = run_material_study(scene, body, drive, o.threads, o.cache_dir);
   for (const auto& w : study.warnings)
     fmt::print(stderr, "shockbench: warning: {}\n", w);
   write_material_study(o.out, body, study);
@@ -216,6 +217,7 @@ nlohmann::json compare_material_points(const Scene& s, const Options& o) {
     const double strain =
         impact_stress > 0 ? 1.5 * impact_stress / constrained_modulus(b.elastic) : 0.01;
     MaterialDrive drive;
+    drive.kind = StrainPathKind::uniaxial_strain; // the plate impact's path
     drive.peak_strain = strain;
     drive.rate = 1e5;
     drive.steps_per_leg = 40;
