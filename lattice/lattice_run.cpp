@@ -40,21 +40,23 @@ std::string describe_text(const Scene& scene, const std::filesystem::path& cache
                      j["particle_size_m"].get<double>() * 1e3);
   // (the length the laws were resolved with: the same for every body)
   const auto& at = j["bodies"].at(0)["law_parameters"]["thresholds_at_length_m"];
+  const bool equalized = j.contains("threshold_equalization");
   if (!at.is_null())
     out += fmt::format("    deformation thresholds per bond: the card's u* x l / {:.4f} mm "
-                       "(lattice.thresholds = \"{}\": every bond at the strain u* / {:.4f} "
-                       "mm, continuum.bond_length)\n",
+                       "(lattice.thresholds = \"{}\": every bond at the strain u* / {:.4f} mm, "
+                       "continuum.bond_length{})\n",
                        at.get<double>() * 1e3, j["thresholds"].get<std::string>(),
-                       at.get<double>() * 1e3);
-  if (j.contains("threshold_equalization")) {
+                       at.get<double>() * 1e3,
+                       equalized ? "; the normal ones also x the bond's ratio below" : "");
+  if (equalized) {
     const auto& e = j["threshold_equalization"];
     out += fmt::format("    equalized: each bond's u_c1, u_c2, u_n*, v_ref also x its strain over "
                        "the applied one in a relaxed hydrostatic strain: mean {:.3f}, sd {:.3f}, "
-                       "{:.3f} ... {:.3f}, {} of {} bonds held within [{}, {}] ({} CG "
+                       "{:.3f} ... {:.3f}; {} of {} bonds outside [{}, {}] keep 1 ({} CG "
                        "iterations, {:.2f} s)\n",
                        e["ratio_mean"].get<double>(), e["ratio_sd"].get<double>(),
                        e["ratio_min"].get<double>(), e["ratio_max"].get<double>(),
-                       e["clamped_bonds"].get<std::size_t>(), e["bonds"].get<std::size_t>(),
+                       e["unequalized_bonds"].get<std::size_t>(), e["bonds"].get<std::size_t>(),
                        kMinFactor, kMaxFactor, e["relaxation_iterations"].get<int>(),
                        e["seconds"].get<double>());
   }

@@ -12,6 +12,16 @@
 #include <stdexcept>
 
 namespace sb::lattice {
+namespace {
+
+// True when a body's lattice law has thresholds (every law but the elastic one).
+bool any_inelastic_law(const Scene& scene) {
+  for (const Body& b : scene.bodies)
+    if (!b.lattice_law.empty() && b.lattice_law != "elastic") return true;
+  return false;
+}
+
+} // namespace
 
 SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& cache_dir,
                              int threads, std::optional<double> z_max) {
@@ -84,9 +94,10 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
                     : std::find(named.begin(), named.end(), mesh.bodies[b].name) != named.end();
     if (porous[b]) m.porous_bodies.push_back(mesh.bodies[b].name);
   }
+  // (equalized thresholds on the dense lattice: threshold_equalization.hpp says why)
+  if (ls.thresholds == ThresholdMode::equalized && any_inelastic_law(scene))
+    m.equalization = equalize_thresholds(m.lattice, ls.shear_form, threads);
   m.porosity = remove_random_particles(m.lattice, ls.porosity, ls.seed, porous, threads);
-  if (ls.thresholds == ThresholdMode::equalized)
-    m.equalization = equalize_thresholds(m.lattice, threads);
 
   const double d = m.lattice.mean_bond_length();
   for (std::size_t b = 0; b < mesh.bodies.size(); ++b) {

@@ -28,7 +28,7 @@ nlohmann::json describe_model(const Scene& scene, const SceneModel& m, int threa
                                    {"ratio_sd", e->sd},
                                    {"ratio_min", e->min},
                                    {"ratio_max", e->max},
-                                   {"clamped_bonds", e->clamped},
+                                   {"unequalized_bonds", e->unequalized},
                                    {"bonds", e->bonds},
                                    {"seconds", e->seconds}};
   j["shear_form"] = enum_name(scene.lattice.shear_form);

@@ -200,7 +200,7 @@ struct HydroLaw {
 
   [[gnu::always_inline]] static SpringResponse respond(const LawParameters& p, State& st,
                                                        const BondDeformation& d) {
-    const double scale = threshold_scale(p, d.length), normal = scale * d.normal_factor;
+    const double scale = threshold_scale(p, d.length), normal = normal_threshold_scale(scale, d);
     return hydro_update(p, p.uc1 * normal, p.uc2 * normal, scale, st, d);
   }
   static double stored_energy(const LawParameters& p, const State& st, const BondDeformation& d) {

@@ -57,7 +57,7 @@ struct HydroRateLaw {
 
   [[gnu::always_inline]] static SpringResponse respond(const LawParameters& p, State& st,
                                                        const BondDeformation& d) {
-    const double scale = threshold_scale(p, d.length), normal = scale * d.normal_factor;
+    const double scale = threshold_scale(p, d.length), normal = normal_threshold_scale(scale, d);
     const double uc1 = p.uc1 * normal, uc2 = p.uc2 * normal, v_ref = p.v_ref * normal;
     const double c = -d.delta, c_prev = -st.delta_prev, threshold = 0.99 * uc1;
     double factor = 1.0;

@@ -41,13 +41,20 @@ struct LawParameters {
   return p.threshold_per_length > 0 ? length * p.threshold_per_length : 1.0;
 }
 
+/// The factor on a bond's normal thresholds (u_c1, u_c2, u_n*, v_ref): the threshold_scale
+/// `scale` times the bond's normal_factor (lattice.thresholds = "equalized", else exactly 1).
+[[gnu::always_inline]] inline double normal_threshold_scale(double scale,
+                                                            const BondDeformation& d) {
+  return scale * d.normal_factor;
+}
+
 /// Eq. 2 and 4: the bond breaks when its normal deformation reaches u_n* (tension) or its shear
 /// deformation |s| reaches u_s*, both times the bond's threshold_scale `scale`, u_n* also times
 /// its normal_factor (threshold_equalization.hpp).
 [[gnu::always_inline]] inline bool bond_breaks(const LawParameters& p, const BondDeformation& d,
                                                double scale) {
   const double us = p.us_star * scale;
-  return d.delta >= p.un_star * (scale * d.normal_factor) || d.shear2 >= us * us;
+  return d.delta >= p.un_star * normal_threshold_scale(scale, d) || d.shear2 >= us * us;
 }
 [[gnu::always_inline]] inline bool bond_breaks(const LawParameters& p, const BondDeformation& d) {
   return bond_breaks(p, d, threshold_scale(p, d.length));

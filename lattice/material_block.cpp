@@ -69,9 +69,9 @@ MaterialBlock build_material_block(const Scene& scene, const Body& body,
     elastic.ks_factor = match.ks_factor;
   }
   b.lattice = build_lattice(cube, {elastic}, alpha);
-  if (ls.thresholds == ThresholdMode::equalized)
-    b.equalization = equalize_thresholds(b.lattice, threads);
   b.law = body.lattice_law.empty() ? "elastic" : body.lattice_law;
+  if (ls.thresholds == ThresholdMode::equalized && b.law != "elastic")
+    b.equalization = equalize_thresholds(b.lattice, ls.shear_form, threads);
   b.parameters = resolve_law_parameters(
       body, b.law, law_reference_length(scene, b.lattice.mean_bond_length()), ls.thresholds);
   b.interior = interior_particles(b.lattice);

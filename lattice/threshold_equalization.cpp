@@ -12,7 +12,7 @@
 
 namespace sb::lattice {
 
-EqualizationReport equalize_thresholds(Lattice& L, int threads) {
+EqualizationReport equalize_thresholds(Lattice& L, ShearForm form, int threads) {
   const auto start = std::chrono::steady_clock::now();
   const std::size_t n = L.particle_count(), nb = L.bond_count();
   Bonds& B = L.bonds;
@@ -28,7 +28,8 @@ EqualizationReport equalize_thresholds(Lattice& L, int threads) {
   std::vector<double> u(3 * n);
   for (std::size_t k = 0; k < 3 * n; ++k)
     u[k] = kStrain * L.particles.position[k];
-  ElasticOperator K(L, ShearForm::conservative, threads);
+  ElasticOperator K(L, form == ShearForm::none ? ShearForm::none : ShearForm::conservative,
+                    threads);
   // 1e-7 of the initial residual: the ratios to ~1e-4 (the relaxation's displacement error
   // against the bond's own deformation).
   const RelaxationResult res = relax_free_particles(K, held, u, 1e-7, 20000);
@@ -52,9 +53,9 @@ EqualizationReport equalize_thresholds(Lattice& L, int threads) {
     sum2 += r * r;
     rep.min = b == 0 ? r : std::min(rep.min, r);
     rep.max = b == 0 ? r : std::max(rep.max, r);
-    const double kept = std::clamp(r, kMinFactor, kMaxFactor);
-    if (kept != r) ++rep.clamped;
-    B.threshold_factor[b] = static_cast<float>(kept);
+    const bool measured = r >= kMinFactor && r <= kMaxFactor;
+    if (!measured) ++rep.unequalized;
+    B.threshold_factor[b] = static_cast<float>(measured ? r : 1.0);
   }
   if (nb > 1) {
     rep.mean = sum / static_cast<double>(nb);

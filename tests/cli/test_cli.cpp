@@ -171,16 +171,30 @@ TEST(Cli, StrainThresholdsAreNamedByCheckAndABadValueIsRefused) {
   EXPECT_NE(bad.out.find("\"displacement\""), std::string::npos) << bad.out;
   EXPECT_NE(bad.out.find("\"strain\""), std::string::npos) << bad.out;
   EXPECT_NE(bad.out.find("\"equalized\""), std::string::npos) << bad.out;
-  // "equalized" refers to the same length and says what the setup measured: the bonds' mean ratio
-  // of strain to applied strain, near 1 (bench/lattice_bond_strain_spread: 1.02 - 1.03 inside the
-  // calibration cube; the surface bonds, held, are 1 exactly).
-  const Result eq = shockbench("check " + bar + " --set 'lattice.thresholds=\"equalized\"'");
+  // "equalized" refers to the same length and says what the setup measured: the bonds' ratios of
+  // strain to applied strain in the relaxed hydrostatic state. A relaxation that did nothing would
+  // leave every ratio 1 (sd 0, no iterations); the bar's measured sd is 0.25-0.3 (the
+  // calibration cube's interior bonds: 0.34, bench/lattice_bond_strain_spread; the held surface
+  // bonds are 1 exactly), its mean near 1. The all-elastic bar has no thresholds: nothing measured.
+  const Result none = shockbench("check " + bar + " --set 'lattice.thresholds=\"equalized\"'");
+  ASSERT_EQ(none.code, 0) << none.out;
+  EXPECT_EQ(none.out.find("equalized: each bond"), std::string::npos) << none.out;
+  const Result eq = shockbench("check " + bar + " --set 'lattice.thresholds=\"equalized\"' " +
+                               "--set 'bodies.marble1.law=\"hydro\"'");
   ASSERT_EQ(eq.code, 0) << eq.out;
-  EXPECT_NE(eq.out.find(prefix), std::string::npos) << eq.out;
+  const auto eq_line = eq.out.find(prefix);
+  ASSERT_NE(eq_line, std::string::npos) << eq.out;
+  EXPECT_NEAR(std::stod(eq.out.substr(eq_line + prefix.size())), 1.28, 1e-4) << eq.out;
   const std::string mean = "in a relaxed hydrostatic strain: mean ";
   const auto m = eq.out.find(mean);
   ASSERT_NE(m, std::string::npos) << eq.out;
-  EXPECT_NEAR(std::stod(eq.out.substr(m + mean.size())), 1.0, 0.05) << eq.out;
+  EXPECT_NEAR(std::stod(eq.out.substr(m + mean.size())), 1.0, 0.1) << eq.out;
+  const auto sd = eq.out.find("sd ", m);
+  ASSERT_NE(sd, std::string::npos) << eq.out;
+  EXPECT_GT(std::stod(eq.out.substr(sd + 3)), 0.1) << eq.out;
+  const auto cg = eq.out.find(" CG iterations", m);
+  ASSERT_NE(cg, std::string::npos) << eq.out;
+  EXPECT_GT(std::stoi(eq.out.substr(eq.out.rfind('(', cg) + 1)), 10) << eq.out;
 }
 
 // lattice.shear = "none" is a case value: the classic lattice of normal springs, whose Poisson

@@ -202,54 +202,58 @@ TEST(StrainThresholds, ABondTwiceTheMeanLengthYieldsAndBreaksAtTwiceTheDeformati
   EXPECT_EQ(threshold_scale(LawParameters{}, 2 * l_mean), 1.0);
 }
 
-// lattice.thresholds = "equalized": a bond's normal_factor multiplies its normal thresholds
-// (u_c1, u_c2, u_n*, and the rate law's v_ref) and leaves u_s* alone, so a bond of factor 1.5
-// yields and breaks in tension at 1.5 x the deformation and in shear at the same |s| (hand values
-// against the envelope of the scaled thresholds).
+// lattice.thresholds = "equalized": on top of the strain mode's l / l_ref (here 2: a bond of twice
+// the reference length), a bond's normal_factor multiplies its normal thresholds (u_c1, u_c2,
+// u_n*, and the rate law's v_ref) and leaves u_s* alone: a bond of factor 1.5 yields and breaks in
+// tension at 2 x 1.5 = 3 x the card's deformation and in shear at 2 x (hand values against the
+// envelope of the scaled thresholds; the break checks 1 % either side of the threshold).
 TEST(EqualizedThresholds, TheNormalFactorScalesTheNormalThresholdsAndNotTheShearBreak) {
-  const double factor = 1.5, uc1 = 1e-6;
+  const double factor = 1.5, l_ref = 1e-3, length = 2e-3, uc1 = 1e-6;
   const auto bond = [&](double delta) {
     BondDeformation d = at(delta);
-    d.length = 1e-3;
+    d.length = length;
     d.normal_factor = factor;
     return d;
   };
   LawParameters p;
   p.un_star = 1e-6;
   p.us_star = 1e-6;
+  p.threshold_per_length = 1.0 / l_ref;
   BrittleLaw::State a;
-  EXPECT_EQ(BrittleLaw::respond(p, a, bond(1.49e-6)).shear_factor, 1.0);
-  EXPECT_EQ(BrittleLaw::respond(p, a, bond(1.5e-6)).shear_factor, 0.0);
+  EXPECT_EQ(BrittleLaw::respond(p, a, bond(2.97e-6)).shear_factor, 1.0);
+  EXPECT_EQ(BrittleLaw::respond(p, a, bond(3.03e-6)).shear_factor, 0.0);
   BondDeformation sheared = bond(0.0);
-  sheared.shear2 = 0.99e-6 * 0.99e-6;
+  sheared.shear2 = 1.98e-6 * 1.98e-6;
   EXPECT_FALSE(bond_breaks(p, sheared));
-  sheared.shear2 = 1.0e-6 * 1.0e-6; // u_s* unscaled
+  sheared.shear2 = 2.02e-6 * 2.02e-6; // u_s* x 2, not x 3
   EXPECT_TRUE(bond_breaks(p, sheared));
   LawParameters h = hydro(1.0);
+  h.threshold_per_length = 1.0 / l_ref;
   HydroHistory s;
-  EXPECT_NEAR(HydroLaw::respond(h, s, bond(-1.49 * uc1)).fn, -k * 1.49 * uc1, tight);
-  EXPECT_NEAR(HydroLaw::respond(h, s, bond(-4e-6)).fn,
-              -hydro_envelope(4e-6, k, factor * h.uc1, factor * h.uc2, h.beta_c1, h.beta_c2),
-              tight);
-  // Rate law: v_ref scales too, so the factor-1.5 bond loaded 1.5 x as fast has the unit bond's
-  // rate factor, on 1.5 x the static yield.
+  EXPECT_NEAR(HydroLaw::respond(h, s, bond(-2.97 * uc1)).fn, -k * 2.97 * uc1, tight);
+  EXPECT_NEAR(HydroLaw::respond(h, s, bond(-12e-6)).fn,
+              -hydro_envelope(12e-6, k, 3 * h.uc1, 3 * h.uc2, h.beta_c1, h.beta_c2),
+              1e-9 * k * 12e-6);
+  // Rate law: v_ref scales by 3 too, so the bond loaded 3 x as fast as a unit bond has the unit
+  // bond's rate factor, on 3 x its static yield.
   LawParameters r = hydro(1.0);
   r.beta_c1 = 0.0;
   r.uc2 = 1.0;
   r.v_ref = 0.255;
   r.rate_alpha = 0.43;
+  r.threshold_per_length = 1.0 / l_ref;
   const double rate = 3.0, dt = 1e-11;
   HydroRateHistory hr;
   double last = 0;
   for (int i = 1; i < 2000000; ++i) {
-    const double t = i * dt, c = factor * rate * t;
+    const double t = i * dt, c = 3 * rate * t;
     BondDeformation d = at(-c, 0.0, t, dt);
-    d.length = 1e-3;
+    d.length = length;
     d.normal_factor = factor;
     if (-HydroRateLaw::respond(r, hr, d).fn < k * c * (1 - 1e-9)) break;
     last = c;
   }
-  EXPECT_NEAR(last / (factor * uc1 * r.rate_alpha * rate / r.v_ref), 1.0, 1e-3);
+  EXPECT_NEAR(last / (3 * uc1 * r.rate_alpha * rate / r.v_ref), 1.0, 1e-3);
 }
 
 // The Hugoniot stiffening is elastic: a bond of length l = 1 mm loaded to 12 % compression and back

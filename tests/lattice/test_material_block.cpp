@@ -100,10 +100,11 @@ TEST(MaterialBlock, HydroMarbleYieldsBelowTheElasticLineAndUnloadsAlongTheSecant
 }
 
 // lattice.thresholds = "equalized" (threshold_equalization.hpp): along the hydrostatic path no
-// bond of the block yields before the card's strain u_c1 / l_ref (hand value: each direction's
-// compression is e / 3), and at 1.1 x it every bond has, so the block's mean damage is near the
-// closed form of one spring at 1.1 u_c1, D = 1 - (1 + 0.1 beta_c1) / 1.1; with "strain"
-// thresholds the same block has yielded bonds at 0.95 x (the spread the correction removes).
+// bond of the block with an interior end (those the driver's damage counts) yields before the
+// card's strain u_c1 / l_ref (hand value: each direction's compression is e / 3), and at 1.1 x it
+// every bond with a measured ratio has, so the block's mean damage is near the closed form of one
+// spring at 1.1 u_c1, D = 1 - (1 + 0.1 beta_c1) / 1.1; with "strain" thresholds the same block
+// has yielded bonds at 0.95 x (the spread the correction removes).
 TEST(EqualizedThresholds, NoBondOfAHydrostaticBlockYieldsBeforeTheCardsStrain) {
   Scene s = scene_with("marble", "hydro");
   const auto damage_at = [&](ThresholdMode mode, double fraction, double* eps_c1 = nullptr) {
@@ -127,9 +128,8 @@ TEST(EqualizedThresholds, NoBondOfAHydrostaticBlockYieldsBeforeTheCardsStrain) {
   const double d = damage_at(ThresholdMode::equalized, 1.1);
   std::printf("[equalized] eps_c1 %.5f, block damage at 1.1 eps_c1 %.4f, one spring %.4f\n", eps_c1,
               d, closed);
-  // The bonds held at the lower bound (r < 1/4) yield later, and after the first yield the shear
-  // springs (still elastic) move the field a little: measured +0.7 % (0.0824 against 0.0818);
-  // without the correction the block is far from it (its bonds yield from 0.5 x on).
+  // The bonds outside the bounds (factor 1, r < 1/4) yield later, and after the first yield the
+  // shear springs (still elastic) move the field a little: measured within 1 % (README).
   EXPECT_NEAR(d / closed, 1.0, 0.05);
 }
 
