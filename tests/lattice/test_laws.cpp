@@ -160,6 +160,37 @@ TEST(HydroRateLaw, YieldMovesWithTheAverageRateAsEq21Predicts) {
   EXPECT_EQ(rate_factor(slow, v_ref, alpha), 1.0);
 }
 
+// Eq. 20's clock starts when the compression passes 0.99 x the bond's own u_c1 (its
+// threshold_scale and normal_factor included: here 1.6 x 1.25 = 2). A load slow up to 1.5 u_c1 and
+// fast after it puts that trigger, 1.98 u_c1, in the fast part, so the average rate is the fast
+// rate alone and the yield is Eq. 21's for it, 2 u_c1 alpha r_fast / (2 v_ref) (10.1 u_c1). A
+// clock started at the card's unscaled 0.99 u_c1 would average in the slow part (about 0.5 m/s
+// against 6), stay below v_ref x 2 and yield statically at 2 u_c1: a constant-rate load cannot
+// tell the two apart, this one can.
+TEST(HydroRateLaw, TheRateClockStartsAtTheBondsOwnScaledYield) {
+  LawParameters p = hydro(1.0);
+  p.beta_c1 = 0.0; // flat after yield: the yield is where the force stops growing
+  p.uc2 = 1.0;
+  p.v_ref = 0.255;
+  p.rate_alpha = 0.43;
+  p.threshold_per_length = 1.0 / 1e-3;
+  const double uc1 = 1e-6, slow = 0.03, fast = 6.0, c_switch = 1.5 * uc1;
+  const double t_switch = c_switch / slow;
+  HydroRateHistory h;
+  double last = 0, t = 0;
+  for (long i = 1; i < 3000000; ++i) {
+    const double dt = t < t_switch ? 1e-9 : 1e-11; // 0.03 / 0.06 nm of compression per step
+    t += dt;
+    const double c = t <= t_switch ? slow * t : c_switch + fast * (t - t_switch);
+    BondDeformation d = at(-c, 0.0, t, dt);
+    d.length = 1.6e-3;
+    d.normal_factor = 1.25;
+    if (-HydroRateLaw::respond(p, h, d).fn < k * c * (1 - 1e-9)) break;
+    last = c;
+  }
+  EXPECT_NEAR(last / (2 * uc1 * p.rate_alpha * fast / (2 * p.v_ref)), 1.0, 1e-3);
+}
+
 // lattice.thresholds = "strain": a bond of length l carries every threshold times l / l_mean, so
 // a bond twice the mean length yields and breaks at twice the deformation, and the rate law's
 // factor depends on the strain rate (a bond twice as long, loaded twice as fast, has the same
