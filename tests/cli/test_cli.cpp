@@ -173,9 +173,9 @@ TEST(Cli, StrainThresholdsAreNamedByCheckAndABadValueIsRefused) {
   EXPECT_NE(bad.out.find("\"equalized\""), std::string::npos) << bad.out;
   // "equalized" refers to the same length and says what the setup measured: the bonds' ratios of
   // strain to applied strain in the relaxed hydrostatic state. A relaxation that did nothing would
-  // leave every ratio 1 (sd 0, no iterations); the bar's measured sd is 0.25-0.3 (the
-  // calibration cube's interior bonds: 0.34, bench/lattice_bond_strain_spread; the held surface
-  // bonds are 1 exactly), its mean near 1. The all-elastic bar has no thresholds: nothing measured.
+  // leave every ratio 1 (sd 0, no iterations); the bar's measured sd is 0.22, mean 0.97 (the
+  // calibration cube's interior bonds: sd 0.34, bench/lattice_bond_strain_spread; the held
+  // surface bonds are 1 exactly). The all-elastic bar has no thresholds: nothing measured.
   const Result none = shockbench("check " + bar + " --set 'lattice.thresholds=\"equalized\"'");
   ASSERT_EQ(none.code, 0) << none.out;
   EXPECT_EQ(none.out.find("equalized: each bond"), std::string::npos) << none.out;

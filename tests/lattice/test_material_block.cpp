@@ -114,7 +114,7 @@ TEST(EqualizedThresholds, NoBondOfAHydrostaticBlockYieldsBeforeTheCardsStrain) {
     if (eps_c1) *eps_c1 = e1;
     if (mode == ThresholdMode::equalized) {
       EXPECT_TRUE(block.equalization.has_value());
-      EXPECT_LT(block.equalization->max, kMaxFactor); // no bond held at the upper bound
+      EXPECT_LT(block.equalization->max, kMaxFactor); // no bond above the upper bound
     }
     const auto c = drive_material_block(block, StrainPathKind::hydrostatic,
                                         strain_schedule(3 * fraction * e1, 1e4, 1), 1);
