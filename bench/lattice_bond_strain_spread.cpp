@@ -15,6 +15,7 @@
 // +- 95 % CI over them.
 //
 // usage: lattice_bond_strain_spread [realizations=4] [cells=10] [nu=0.2]
+#include "lattice/bond_kinematics.hpp"
 #include "lattice/elastic_operator.hpp"
 #include "lattice/lattice_build.hpp"
 #include "lattice/relaxed_calibration.hpp"
@@ -102,11 +103,7 @@ int main(int argc, char** argv) {
       for (std::size_t b = 0; b < L.bond_count(); ++b) {
         const int i = B.i[b], j = B.j[b];
         if (L.particles.on_surface[i] || L.particles.on_surface[j]) continue;
-        const double* nb = B.normal(b);
-        double delta = 0;
-        for (int a = 0; a < 3; ++a)
-          delta += (u[3 * j + a] - u[3 * i + a]) * nb[a];
-        r.push_back(delta / B.length(b) / kStrain);
+        r.push_back(normal_deformation(u.data(), i, j, B.normal(b)) / B.length(b) / kStrain);
         q.push_back(r.back() * B.length(b) / l_mean);
       }
       const Spread sr = spread_of(r), sq = spread_of(q);

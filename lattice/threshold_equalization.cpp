@@ -1,5 +1,6 @@
 #include "lattice/threshold_equalization.hpp"
 
+#include "lattice/bond_kinematics.hpp"
 #include "lattice/elastic_operator.hpp"
 #include "lattice/static_relaxation.hpp"
 #include "workbench/base/error.hpp"
@@ -43,12 +44,8 @@ EqualizationReport equalize_thresholds(Lattice& L, ShearForm form, int threads) 
   B.threshold_factor.resize(nb);
   double sum = 0, sum2 = 0;
   for (std::size_t b = 0; b < nb; ++b) {
-    const int i = B.i[b], j = B.j[b];
-    const double* nrm = B.normal(b);
-    double delta = 0;
-    for (int a = 0; a < 3; ++a)
-      delta += (u[3 * j + a] - u[3 * i + a]) * nrm[a];
-    const double r = delta / (kStrain * B.length(b));
+    const double r =
+        normal_deformation(u.data(), B.i[b], B.j[b], B.normal(b)) / (kStrain * B.length(b));
     sum += r;
     sum2 += r * r;
     rep.min = b == 0 ? r : std::min(rep.min, r);

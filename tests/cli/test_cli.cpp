@@ -156,15 +156,16 @@ TEST(Cli, StrainThresholdsAreNamedByCheckAndABadValueIsRefused) {
   const Result r = shockbench("check " + bar + " --set 'lattice.thresholds=\"strain\"'");
   ASSERT_EQ(r.code, 0) << r.out;
   const std::string prefix = "deformation thresholds per bond: the card's u* x l / ";
-  const auto line = r.out.find(prefix);
-  ASSERT_NE(line, std::string::npos) << r.out;
-  EXPECT_NEAR(std::stod(r.out.substr(line + prefix.size())), 1.28, 1e-4) << r.out;
+  // The number after `label` in `out` (NaN when the label is missing: the EXPECT then fails).
+  const auto after = [](const std::string& out, const std::string& label) {
+    const auto at = out.find(label);
+    return at == std::string::npos ? std::nan("") : std::stod(out.substr(at + label.size()));
+  };
+  EXPECT_NEAR(after(r.out, prefix), 1.28, 1e-4) << r.out;
   const Result pinned = shockbench("check " + bar + " --set 'lattice.thresholds=\"strain\"' " +
                                    "--set 'continuum.bond_length=\"1.5 mm\"'");
   ASSERT_EQ(pinned.code, 0) << pinned.out;
-  const auto at = pinned.out.find(prefix);
-  ASSERT_NE(at, std::string::npos) << pinned.out;
-  EXPECT_NEAR(std::stod(pinned.out.substr(at + prefix.size())), 1.5, 1e-4) << pinned.out;
+  EXPECT_NEAR(after(pinned.out, prefix), 1.5, 1e-4) << pinned.out;
   const Result bad = shockbench("check " + bar + " --set 'lattice.thresholds=\"length\"'");
   EXPECT_NE(bad.code, 0);
   EXPECT_NE(bad.out.find("lattice.thresholds"), std::string::npos) << bad.out;
@@ -182,16 +183,12 @@ TEST(Cli, StrainThresholdsAreNamedByCheckAndABadValueIsRefused) {
   const Result eq = shockbench("check " + bar + " --set 'lattice.thresholds=\"equalized\"' " +
                                "--set 'bodies.marble1.law=\"hydro\"'");
   ASSERT_EQ(eq.code, 0) << eq.out;
-  const auto eq_line = eq.out.find(prefix);
-  ASSERT_NE(eq_line, std::string::npos) << eq.out;
-  EXPECT_NEAR(std::stod(eq.out.substr(eq_line + prefix.size())), 1.28, 1e-4) << eq.out;
+  EXPECT_NEAR(after(eq.out, prefix), 1.28, 1e-4) << eq.out;
   const std::string mean = "in a relaxed hydrostatic strain: mean ";
+  EXPECT_NEAR(after(eq.out, mean), 1.0, 0.1) << eq.out;
   const auto m = eq.out.find(mean);
   ASSERT_NE(m, std::string::npos) << eq.out;
-  EXPECT_NEAR(std::stod(eq.out.substr(m + mean.size())), 1.0, 0.1) << eq.out;
-  const auto sd = eq.out.find("sd ", m);
-  ASSERT_NE(sd, std::string::npos) << eq.out;
-  EXPECT_GT(std::stod(eq.out.substr(sd + 3)), 0.1) << eq.out;
+  EXPECT_GT(after(eq.out.substr(m), "sd "), 0.1) << eq.out;
   const auto cg = eq.out.find(" CG iterations", m);
   ASSERT_NE(cg, std::string::npos) << eq.out;
   EXPECT_GT(std::stoi(eq.out.substr(eq.out.rfind('(', cg) + 1)), 10) << eq.out;
