@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
                 cells);
     for (const double nu : nus) {
       std::vector<double> aff_mean, aff_z, rel_mean, rel_z, g_aff, g_rel, scene_z, scene_g,
-          matched_z, matched_g;
+          matched_z, matched_g, matched_k, matched_diag, k_rel, diag_rel;
       for (int r = 1; r <= realizations; ++r) {
         const Mesh cube = calibration_cube_mesh(kD, default_cache_dir(), cells, r);
         const Lattice L = build_lattice(cube, {{"cube", 1000.0, kE, nu}}, AlphaMode::local);
@@ -98,6 +98,10 @@ int main(int argc, char** argv) {
             measure_cube_moduli(build_lattice(cube, {matched}, AlphaMode::local), kE, nu, 2);
         matched_z.push_back(cm.M_relaxed[2]);
         matched_g.push_back(cm.G_relaxed_mean());
+        matched_k.push_back(cm.K_relaxed);
+        matched_diag.push_back(cm.M_diagonal_relaxed);
+        k_rel.push_back(c.K_relaxed);
+        diag_rel.push_back(c.M_diagonal_relaxed);
         std::printf(
             "nu %.2f r%d (%zu particles): M affine x/y/z %s / %s / %s %%, relaxed %s / %s "
             "/ %s %%; G affine xy/yz/zx %s / %s / %s %%, relaxed %s / %s / %s %%; "
@@ -110,6 +114,11 @@ int main(int argc, char** argv) {
             pct(c.G_relaxed[2]).c_str(), kappa, pct(scene_z.back()).c_str(),
             pct(scene_g.back()).c_str(), match.kn_factor, match.ks_factor, match.newton_steps,
             pct(matched_z.back()).c_str(), pct(matched_g.back()).c_str());
+        std::printf("nu %.2f r%d isotropy: K affine %s %%, relaxed %s %%; M along (1,1,1) affine "
+                    "%s %%, relaxed %s %%; matched mode K %s %%, M (1,1,1) %s %%\n",
+                    nu, r, pct(c.K_affine).c_str(), pct(c.K_relaxed).c_str(),
+                    pct(c.M_diagonal_affine).c_str(), pct(c.M_diagonal_relaxed).c_str(),
+                    pct(cm.K_relaxed).c_str(), pct(cm.M_diagonal_relaxed).c_str());
       }
       std::printf("nu %.2f, %d realizations (mean +- 95 %% CI): M affine %s (z %s), relaxed %s "
                   "(z %s); G affine %s, relaxed %s\n",
@@ -120,6 +129,10 @@ int main(int argc, char** argv) {
                   stat_line(scene_z).c_str(), stat_line(scene_g).c_str());
       std::printf("nu %.2f: `matched` mode (k_n, k_s factors): M_zz %s, G %s against the card\n",
                   nu, stat_line(matched_z).c_str(), stat_line(matched_g).c_str());
+      std::printf("nu %.2f isotropy: K relaxed %s, M along (1,1,1) relaxed %s; `matched` mode: K "
+                  "%s, M (1,1,1) %s against the card\n",
+                  nu, stat_line(k_rel).c_str(), stat_line(diag_rel).c_str(),
+                  stat_line(matched_k).c_str(), stat_line(matched_diag).c_str());
     }
     return 0;
   } catch (const std::exception& e) {

@@ -73,7 +73,12 @@ std::string describe_text(const Scene& scene, const std::filesystem::path& cache
   const bool matched = j["alpha_mode"] == "matched";
   for (const auto& b : j["bodies"]) {
     const auto& m = b["measured"];
-    if (!m.contains("E_Pa")) continue;
+    if (!m.contains("E_Pa")) {
+      out += fmt::format("    {:<9} {:<10} no interior particles (each is on the surface, bonded "
+                         "to it or to another body): its E, nu and M are not measured\n",
+                         b["name"].get<std::string>(), b["law"].get<std::string>());
+      continue;
+    }
     // `matched` scales the springs so that the relaxed lattice has the card's M and G; the
     // interior's bond virial measures the affine stiffness of those springs (above the card).
     const std::string basis =
@@ -82,10 +87,12 @@ std::string describe_text(const Scene& scene, const std::filesystem::path& cache
                               b["spring_factors"]["ks"].get<double>())
                 : "";
     out += fmt::format(
-        "    {:<9} {:<10} E {:.2f} GPa (card {:.2f}, {:+.2f} %), nu {:.3f} (card {:.3f}){}\n",
+        "    {:<9} {:<10} E {:.2f} GPa (card {:.2f}, {:+.2f} %), nu {:.3f} (card {:.3f}); "
+        "uniaxial-strain M along x / y / z {:+.2f} / {:+.2f} / {:+.2f} % against the card's{}\n",
         b["name"].get<std::string>(), b["law"].get<std::string>(), m["E_Pa"].get<double>() * 1e-9,
         b["card"]["E_Pa"].get<double>() * 1e-9, 100 * m["E_error"].get<double>(),
-        m["nu"].get<double>(), b["card"]["nu"].get<double>(), basis);
+        m["nu"].get<double>(), b["card"]["nu"].get<double>(), 100 * m["M_xx_error"].get<double>(),
+        100 * m["M_yy_error"].get<double>(), 100 * m["M_zz_error"].get<double>(), basis);
   }
   for (const auto& w : j["warnings"])
     out += fmt::format("  warning: {}\n", w.get<std::string>());

@@ -68,6 +68,7 @@ nlohmann::json describe_model(const Scene& scene, const SceneModel& m, int threa
     const double kappa = m.relaxation_kappa[b];
     me.E *= kappa;
     me.M_zz *= kappa;
+    const double M_xx = me.C[0][0] * kappa, M_yy = me.C[1][1] * kappa;
     nlohmann::json e;
     e["name"] = body.name;
     e["law"] = m.laws[b];
@@ -92,6 +93,13 @@ nlohmann::json describe_model(const Scene& scene, const SceneModel& m, int threa
                        {"E_error", me.E / body.elastic.E - 1},
                        {"nu_error", me.nu - body.elastic.nu},
                        {"M_zz_error", me.M_zz / constrained_modulus(body.elastic) - 1},
+                       // The isotropic part (E, nu) hides a direction dependence; the
+                       // uniaxial-strain moduli along the axes show it (thin plates meshed by
+                       // gmsh are stiffer across their thickness).
+                       {"M_xx_Pa", M_xx},
+                       {"M_yy_Pa", M_yy},
+                       {"M_xx_error", M_xx / constrained_modulus(body.elastic) - 1},
+                       {"M_yy_error", M_yy / constrained_modulus(body.elastic) - 1},
                        {"c_L_zz_m_per_s", std::sqrt(me.M_zz / me.density)}};
     } else {
       e["measured"] = {{"interior_particles", 0}, {"note", "no interior particles"}};

@@ -42,6 +42,9 @@ RelaxationCalibration measure_relaxation(const Mesh& cube, double nu, int thread
 /// for the affine field and relaxed with the surface held (V from the particles' bounding box).
 struct CubeModuli {
   std::array<double, 3> M_affine{}, M_relaxed{}, G_affine{}, G_relaxed{};
+  // Isotropy checks: K from a hydrostatic strain e (U / (9/2 K e^2 V)) and M along the cube's
+  // diagonal (1, 1, 1) / sqrt 3. An isotropic lattice has K = M - 4/3 G and the axes' M there.
+  double K_affine = 0, K_relaxed = 0, M_diagonal_affine = 0, M_diagonal_relaxed = 0;
   static double mean(const std::array<double, 3>& v) { return (v[0] + v[1] + v[2]) / 3; }
   double M_affine_mean() const { return mean(M_affine); }
   double M_relaxed_mean() const { return mean(M_relaxed); }

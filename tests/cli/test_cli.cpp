@@ -115,6 +115,35 @@ TEST(Cli, CheckReportsTheLatticeItWouldRun) {
   EXPECT_LT(std::abs(std::stod(r.out.substr(pct + 13))), 2.0) << r.out;
 }
 
+// The isotropic part of a body's affine stiffness (E, nu) can be the card's while the lattice is
+// direction dependent: `check` prints the uniaxial-strain modulus M = C_aaaa along x, y and z.
+// The headline's 6 mm marble plate (6 d thick at d = 1 mm, gmsh tets) is stiffer across its
+// thickness, the direction the plate-impact wave runs: measured M_z - M_x = 12.0 / 12.4 / 11.3
+// points in realizations 1 / 2 / 3 (10.2 at d = 0.7 mm), with E within 0.3 % of the card.
+// Asserted: the thickness direction above the plane by more than 5 points (half the measured
+// gap), the two in-plane axes within 1.5 points of each other (measured 0.1-0.8: the plate is
+// transversely isotropic), E within 2 % (the patch test's tolerance).
+TEST(Cli, CheckShowsTheLatticeStiffnessAlongEachAxis) {
+  const Result r = shockbench("check " + (root / "cases/zhao2021/lgg_385.toml").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto marble = r.out.find("    marble2 ");
+  ASSERT_NE(marble, std::string::npos) << r.out;
+  const auto e = r.out.find("card 40.00, ", marble);
+  ASSERT_NE(e, std::string::npos) << r.out;
+  EXPECT_LT(std::abs(std::stod(r.out.substr(e + 12))), 2.0) << r.out;
+  const std::string label = "M along x / y / z ";
+  const auto m = r.out.find(label, marble);
+  ASSERT_NE(m, std::string::npos) << r.out;
+  std::istringstream in(r.out.substr(m + label.size()));
+  double mx = NAN, my = NAN, mz = NAN;
+  std::string slash;
+  in >> mx >> slash >> my >> slash >> mz;
+  EXPECT_GT(mz - 0.5 * (mx + my), 5.0) << r.out;
+  EXPECT_LT(std::abs(mx - my), 1.5) << r.out;
+  // A body too thin for interior particles says so instead of printing nothing.
+  EXPECT_NE(r.out.find("marble1   hydro      no interior particles"), std::string::npos) << r.out;
+}
+
 // lattice.alpha = "matched" (relaxed_calibration.hpp) scales each body's k_n and k_s by its own
 // factor; `check` names them beside the affine constants it measures, and the two factors differ
 // (one factor on E could not match M and G both: tests/lattice/test_modulus_match.cpp).

@@ -39,6 +39,14 @@ TEST_P(PatchTest, LocalAlphaReproducesHookeInTheInterior) {
   EXPECT_NEAR(m.E / kE, 1.0, 0.02);
   EXPECT_NEAR(m.nu, nu, 0.01);
   EXPECT_NEAR(m.density / kRho, 1.0, 1e-12); // mass = rho x nodal volume, exactly
+  // A cube has no preferred axis: M along x and y near the card's too. 420-520 interior
+  // particles scatter: measured M_xx / M_yy / M_zz errors printed below, -3.4 % the largest (nu
+  // 0.31, y); 4 % is that scatter, not a preferred axis (a plate's is 12 points, test_cli.cpp).
+  const double M = lame(kE, nu).lambda + 2 * lame(kE, nu).mu;
+  std::printf("[patch local nu=%.2f] M x / y / z err %+.2f / %+.2f / %+.2f %%\n", nu,
+              100 * (m.C[0][0] / M - 1), 100 * (m.C[1][1] / M - 1), 100 * (m.C[2][2] / M - 1));
+  EXPECT_NEAR(m.C[0][0] / M, 1.0, 0.04);
+  EXPECT_NEAR(m.C[1][1] / M, 1.0, 0.04);
 
   // The three named load cases against Hooke directly (same tolerance on the modulus each
   // probes): uniaxial strain (sigma_zz = (lambda + 2 mu) e, sigma_xx = lambda e), hydrostatic
