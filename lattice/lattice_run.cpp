@@ -70,6 +70,20 @@ std::string describe_text(const Scene& scene, const std::filesystem::path& cache
                        por["bodies"].dump(), por["removed"].get<long>(),
                        por["mechanisms_removed"].get<long>(), por["indefinite_removed"].get<long>(),
                        por["detached_removed"].get<long>(), por["detached_clusters"].get<long>());
+  for (const auto& b : j["bodies"]) {
+    if (!b.contains("fabric_correction")) continue;
+    const auto& f = b["fabric_correction"];
+    const auto axes = [](const nlohmann::json& v) {
+      return fmt::format("{:.4f} / {:.4f} / {:.4f}", v[0].get<double>(), v[1].get<double>(),
+                         v[2].get<double>());
+    };
+    out +=
+        fmt::format("    {:<9} lattice.fabric = \"axial\": springs x {:.4f} (1 {:+.4f} P2(n_z)), "
+                    "fitted on {}: affine M along x / y / z over their mean {} -> {}\n",
+                    b["name"].get<std::string>(), f["c"].get<double>(), f["a"].get<double>(),
+                    f["fitted_on"].get<std::string>(), axes(f["M_over_mean_before"]),
+                    axes(f["M_over_mean_after"]));
+  }
   const bool matched = j["alpha_mode"] == "matched";
   for (const auto& b : j["bodies"]) {
     const auto& m = b["measured"];

@@ -83,6 +83,8 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
     }
   }
   m.lattice = build_lattice(mesh, elastic, alpha, &m.build);
+  // The springs' direction dependence, before anything reads them (fabric_correction.hpp).
+  if (ls.fabric == FabricMode::axial) m.fabric = correct_axial_fabric(m.lattice);
 
   // Porosity in the bodies the case names (the seed's pores are in the marble), by default in
   // every body but the flyer.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "lattice/bond_gauge.hpp"
+#include "lattice/fabric_correction.hpp"
 #include "lattice/lattice.hpp"
 #include "lattice/lattice_build.hpp"
 #include "lattice/lattice_solver.hpp"
@@ -25,6 +26,7 @@ struct SceneModel {
   BuildReport build;
   PorosityReport porosity;
   std::optional<EqualizationReport> equalization; // lattice.thresholds = "equalized"
+  std::vector<FabricCorrection> fabric;           // lattice.fabric = "axial", per lattice body
   std::vector<std::string> porous_bodies;         // bodies porosity removed particles from
   std::vector<int> scene_body;                    // lattice body index -> scene.bodies index
   std::vector<std::string> laws;                  // per lattice body

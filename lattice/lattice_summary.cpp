@@ -22,6 +22,7 @@ nlohmann::json describe_model(const Scene& scene, const SceneModel& m, int threa
   j["realization"] = scene.lattice.realization;
   j["alpha_mode"] = enum_name(scene.lattice.alpha_mode);
   j["thresholds"] = enum_name(scene.lattice.thresholds);
+  j["fabric"] = enum_name(scene.lattice.fabric);
   if (const auto& e = m.equalization)
     j["threshold_equalization"] = {{"relaxation_iterations", e->iterations},
                                    {"ratio_mean", e->mean},
@@ -77,6 +78,15 @@ nlohmann::json describe_model(const Scene& scene, const SceneModel& m, int threa
     e["alpha_eq7_per_m"] = m.build.body_alpha[b];
     e["relaxation_kappa_M"] = m.relaxation_kappa[b];
     e["spring_factors"] = {{"kn", m.spring_factors[b].first}, {"ks", m.spring_factors[b].second}};
+    if (b < m.fabric.size()) {
+      const FabricCorrection& f = m.fabric[b];
+      e["fabric_correction"] = {
+          {"fitted_on", f.interior ? "interior" : "every bond"},
+          {"a", f.a},
+          {"c", f.c},
+          {"M_over_mean_before", {f.M_before[0], f.M_before[1], f.M_before[2]}},
+          {"M_over_mean_after", {f.M_after[0], f.M_after[1], f.M_after[2]}}};
+    }
     e["card"] = {{"E_Pa", body.elastic.E},
                  {"nu", body.elastic.nu},
                  {"M_Pa", constrained_modulus(body.elastic)},

@@ -69,6 +69,8 @@ MaterialBlock build_material_block(const Scene& scene, const Body& body,
     elastic.ks_factor = match.ks_factor;
   }
   b.lattice = build_lattice(cube, {elastic}, alpha);
+  // The scene's fabric setting on the block too (a cube's axes differ by about 1 %: small there).
+  if (ls.fabric == FabricMode::axial) b.fabric = correct_axial_fabric(b.lattice).front();
   b.law = body.lattice_law.empty() ? "elastic" : body.lattice_law;
   if (ls.thresholds == ThresholdMode::equalized && b.law != "elastic")
     b.equalization = equalize_thresholds(b.lattice, ls.shear_form, threads);

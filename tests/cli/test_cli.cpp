@@ -23,6 +23,19 @@ using sb::test::Result;
 using sb::test::shockbench;
 
 const std::string bar = (root / "cases/verification/confined_bar.toml").string();
+
+// The three figures after "M along x / y / z " that `check` prints for the body whose line starts
+// at `from` (NaN when the label is missing).
+std::array<double, 3> axis_moduli(const std::string& out, std::size_t from) {
+  const std::string label = "M along x / y / z ";
+  std::array<double, 3> m{NAN, NAN, NAN};
+  const auto at = out.find(label, from);
+  if (at == std::string::npos) return m;
+  std::istringstream in(out.substr(at + label.size()));
+  std::string slash;
+  in >> m[0] >> slash >> m[1] >> slash >> m[2];
+  return m;
+}
 } // namespace
 
 TEST(Cli, CheckPassesOnEveryShippedCase) {
@@ -131,17 +144,33 @@ TEST(Cli, CheckShowsTheLatticeStiffnessAlongEachAxis) {
   const auto e = r.out.find("card 40.00, ", marble);
   ASSERT_NE(e, std::string::npos) << r.out;
   EXPECT_LT(std::abs(std::stod(r.out.substr(e + 12))), 2.0) << r.out;
-  const std::string label = "M along x / y / z ";
-  const auto m = r.out.find(label, marble);
-  ASSERT_NE(m, std::string::npos) << r.out;
-  std::istringstream in(r.out.substr(m + label.size()));
-  double mx = NAN, my = NAN, mz = NAN;
-  std::string slash;
-  in >> mx >> slash >> my >> slash >> mz;
+  const auto [mx, my, mz] = axis_moduli(r.out, marble);
   EXPECT_GT(mz - 0.5 * (mx + my), 5.0) << r.out;
   EXPECT_LT(std::abs(mx - my), 1.5) << r.out;
   // A body too thin for interior particles says so instead of printing nothing.
   EXPECT_NE(r.out.find("marble1   hydro      no interior particles"), std::string::npos) << r.out;
+}
+
+// lattice.fabric = "axial" corrects that (fabric_correction.hpp): `check` prints each body's fit,
+// and the interior's bond-virial moduli, measured through the run's kernels (not the fit's bond
+// sums), then agree along z with the plane's mean (the same region and an affine strain: to the
+// printed 0.01 %; as built 12 points apart, the test above). Marble1 has no interior and is
+// fitted on every bond. An unknown value is refused with the choices.
+TEST(Cli, AxialFabricMakesThePlatesThicknessModulusItsPlanes) {
+  const std::string headline = (root / "cases/zhao2021/lgg_385.toml").string();
+  const Result r = shockbench("check " + headline + " --set 'lattice.fabric=\"axial\"'");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("marble1   lattice.fabric = \"axial\": springs x "), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("fitted on every bond"), std::string::npos) << r.out;
+  const auto marble = r.out.find("    marble2   hydro ");
+  ASSERT_NE(marble, std::string::npos) << r.out;
+  const auto [mx, my, mz] = axis_moduli(r.out, marble);
+  EXPECT_NEAR(mz, 0.5 * (mx + my), 0.02) << r.out;
+  const Result bad = shockbench("check " + bar + " --set 'lattice.fabric=\"radial\"'");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.out.find("lattice.fabric"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("\"as_built\" \"axial\""), std::string::npos) << bad.out;
 }
 
 // lattice.alpha = "matched" (relaxed_calibration.hpp) scales each body's k_n and k_s by its own

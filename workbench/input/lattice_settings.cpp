@@ -35,6 +35,14 @@ void LatticeSettings::declare(Schema& s) {
             "along that path; README 'Material-point driver')",
             "\"displacement\"")
       .choices = enum_choices<ThresholdMode>();
+  s.declare("lattice.fabric", T::string, dim::none,
+            "direction dependence of the springs: as_built (Eq. 5-6 in every direction; a "
+            "gmsh lattice of a thin plate is then stiffer across it: `check` prints M along x, "
+            "y, z) or axial (each body's springs times c (1 + a P2(n_z)), a and c such that its "
+            "interior's affine uniaxial-strain modulus along z is the mean of those along x and "
+            "y and their mean is kept; README 'The lattice is not isotropic')",
+            "\"as_built\"")
+      .choices = enum_choices<FabricMode>();
   s.declare("lattice.gauge", T::string, dim::none,
             "stress gauge: slab (Eq. 8 averaged over the planes within d of the gauge plane), "
             "plane (the literal Eq. 8) or virial (particle virial of the slab's particles)",
@@ -84,6 +92,7 @@ LatticeSettings LatticeSettings::parse(const ParameterTable& t,
   L.shear_form = enum_value<ShearForm>(t.string("lattice.shear"));
   L.gauge_kind = enum_value<GaugeKind>(t.string("lattice.gauge"));
   L.thresholds = enum_value<ThresholdMode>(t.string("lattice.thresholds"));
+  L.fabric = enum_value<FabricMode>(t.string("lattice.fabric"));
   // The match fits the conservative form's energies; the paper's pair-applied shear has none.
   if (L.alpha_mode == AlphaMode::matched && L.shear_form == ShearForm::paper)
     throw InputError(fmt::format("{}: key 'lattice.alpha': \"matched\" fits the energies of the "

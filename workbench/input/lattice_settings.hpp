@@ -52,6 +52,15 @@ inline bool strain_thresholds(ThresholdMode m) {
   return m != ThresholdMode::displacement;
 }
 
+/// Direction dependence of the springs (lattice.fabric; lattice/fabric_correction.hpp).
+/// `as_built`: Eq. 5-6 for every bond whatever its direction; `axial`: each body's springs times
+/// c (1 + a P2(n_z)) so that its affine uniaxial-strain modulus along z is its in-plane one.
+enum class FabricMode { as_built, axial };
+template <> struct EnumNames<FabricMode> {
+  static constexpr NamedValue<FabricMode> values[] = {{"as_built", FabricMode::as_built},
+                                                      {"axial", FabricMode::axial}};
+};
+
 /// The numerical stress gauge (lattice.gauge; bond_gauge.hpp).
 enum class GaugeKind { slab, plane, virial };
 template <> struct EnumNames<GaugeKind> {
@@ -65,6 +74,7 @@ struct LatticeSettings {
   ShearForm shear_form = ShearForm::conservative;
   GaugeKind gauge_kind = GaugeKind::slab;
   ThresholdMode thresholds = ThresholdMode::displacement;
+  FabricMode fabric = FabricMode::as_built;
   double dt_safety = 0.5;
   double porosity = 0.0;
   long seed = 1;        // porosity's random draws
