@@ -98,10 +98,13 @@ int main(int argc, char** argv) {
             measure_cube_moduli(build_lattice(cube, {matched}, AlphaMode::local), kE, nu, 2);
         matched_z.push_back(cm.M_relaxed[2]);
         matched_g.push_back(cm.G_relaxed_mean());
-        matched_k.push_back(cm.K_relaxed);
-        matched_diag.push_back(cm.M_diagonal_relaxed);
-        k_rel.push_back(c.K_relaxed);
-        diag_rel.push_back(c.M_diagonal_relaxed);
+        const CubeIsotropy ci = measure_cube_isotropy(L, kE, nu, 2);
+        const CubeIsotropy cmi =
+            measure_cube_isotropy(build_lattice(cube, {matched}, AlphaMode::local), kE, nu, 2);
+        matched_k.push_back(cmi.K_relaxed);
+        matched_diag.push_back(cmi.M_diagonal_relaxed);
+        k_rel.push_back(ci.K_relaxed);
+        diag_rel.push_back(ci.M_diagonal_relaxed);
         std::printf(
             "nu %.2f r%d (%zu particles): M affine x/y/z %s / %s / %s %%, relaxed %s / %s "
             "/ %s %%; G affine xy/yz/zx %s / %s / %s %%, relaxed %s / %s / %s %%; "
@@ -116,9 +119,9 @@ int main(int argc, char** argv) {
             pct(matched_z.back()).c_str(), pct(matched_g.back()).c_str());
         std::printf("nu %.2f r%d isotropy: K affine %s %%, relaxed %s %%; M along (1,1,1) affine "
                     "%s %%, relaxed %s %%; matched mode K %s %%, M (1,1,1) %s %%\n",
-                    nu, r, pct(c.K_affine).c_str(), pct(c.K_relaxed).c_str(),
-                    pct(c.M_diagonal_affine).c_str(), pct(c.M_diagonal_relaxed).c_str(),
-                    pct(cm.K_relaxed).c_str(), pct(cm.M_diagonal_relaxed).c_str());
+                    nu, r, pct(ci.K_affine).c_str(), pct(ci.K_relaxed).c_str(),
+                    pct(ci.M_diagonal_affine).c_str(), pct(ci.M_diagonal_relaxed).c_str(),
+                    pct(cmi.K_relaxed).c_str(), pct(cmi.M_diagonal_relaxed).c_str());
       }
       std::printf("nu %.2f, %d realizations (mean +- 95 %% CI): M affine %s (z %s), relaxed %s "
                   "(z %s); G affine %s, relaxed %s\n",

@@ -44,12 +44,13 @@ std::vector<FabricCorrection> correct_axial_fabric(Lattice& L) {
     const std::vector<int> interior = interior_particles(L, id);
     for (int p : interior)
       inside[p] = 1;
-    f.interior = interior.size() >= kMinInteriorParticles;
+    f.interior = interior.size() >= kFabricMinInteriorParticles;
     if (!f.interior) inside.clear();
     const std::array<double, 3> M0 = axis_sums(L, id, false, inside),
                                 M1 = axis_sums(L, id, true, inside);
     const double mean0 = (M0[0] + M0[1] + M0[2]) / 3, mean1 = (M1[0] + M1[1] + M1[2]) / 3;
     if (!(mean0 > 0)) {
+      f.refused = true;
       out.push_back(f);
       continue;
     }
@@ -57,7 +58,9 @@ std::vector<FabricCorrection> correct_axial_fabric(Lattice& L) {
       f.M_before[k] = f.M_after[k] = M0[k] / mean0;
     // M_z(a) = (M_x(a) + M_y(a)) / 2, with M_k(a) = M0_k + a M1_k.
     const double a = (0.5 * (M0[0] + M0[1]) - M0[2]) / (M1[2] - 0.5 * (M1[0] + M1[1]));
-    if (!(std::abs(a) < 0.5)) {
+    f.a_fit = a;
+    if (!(std::abs(a) < kFabricMaxA)) {
+      f.refused = true;
       out.push_back(f);
       continue;
     }

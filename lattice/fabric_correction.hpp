@@ -14,8 +14,9 @@
 // counts it; elasticity_measure.hpp); linear in g, so a and c follow in closed form. The region is
 // the body's interior particles (interior_particles: the surface layer has its own fabric, and a
 // correction fitted to the whole plate overshoots its interior: measured -6 % along z); a body
-// with fewer than kMinInteriorParticles of them (the headline's 2 mm marble1) is fitted over all
-// its bonds. Only z is corrected: the in-plane axes differ by 0.1-0.8 points as built.
+// with fewer than kFabricMinInteriorParticles of them (the headline's 2 mm marble1) is fitted over
+// all its bonds. Only z is corrected: the plane's two axes stay as built (the headline's marble2
+// and PMMA: 0.1-0.8 points apart; its flyer 1.7).
 #pragma once
 
 #include "lattice/lattice.hpp"
@@ -25,19 +26,26 @@
 
 namespace sb::lattice {
 
-constexpr std::size_t kMinInteriorParticles = 100;
+/// Fewer interior particles than this and a body is fitted on all its bonds: it is then a layer
+/// or two thick (the headline's 2 mm marble1 has none), and a handful of particles would stand
+/// for it (the patch test's 12 d cube has 420).
+constexpr std::size_t kFabricMinInteriorParticles = 100;
+/// The largest |a| applied: beyond it a spring along z keeps half its stiffness or less (a < 0) or
+/// gains half or more (a > 0), no longer a small correction of the fabric.
+constexpr double kFabricMaxA = 0.5;
 
 struct FabricCorrection {
   std::string body;
   bool interior = true;           // fitted on the interior particles (else on every bond)
-  double a = 0, c = 1;            // g(n) = c (1 + a P2(n_z))
+  bool refused = false;           // |a_fit| >= kFabricMaxA, or no bonds: left as built
+  double a_fit = 0;               // the a the fit asked for (applied unless refused)
+  double a = 0, c = 1;            // g(n) = c (1 + a P2(n_z)) as applied
   double M_before[3] = {1, 1, 1}; // affine M along x, y, z over their mean, as built
   double M_after[3] = {1, 1, 1};  // the same after the correction, over the mean as built
 };
 
 /// Corrects every body of L (its bonds: Bonds::body) and returns what it did, per body. A body
-/// whose fit needs |a| >= 1/2 (a spring along or across z would lose half its stiffness or more:
-/// no longer a small correction of the fabric) is left as built, reported with a = 0.
+/// whose fit needs |a| >= kFabricMaxA, or that has no bonds, is left as built (refused).
 std::vector<FabricCorrection> correct_axial_fabric(Lattice& L);
 
 } // namespace sb::lattice

@@ -1,5 +1,6 @@
 #include "lattice/lattice_run.hpp"
 
+#include "lattice/fabric_correction.hpp"
 #include "lattice/lattice_checks.hpp"
 #include "lattice/lattice_model.hpp"
 #include "lattice/law_parameters.hpp"
@@ -77,6 +78,14 @@ std::string describe_text(const Scene& scene, const std::filesystem::path& cache
       return fmt::format("{:.4f} / {:.4f} / {:.4f}", v[0].get<double>(), v[1].get<double>(),
                          v[2].get<double>());
     };
+    if (f["refused"].get<bool>()) {
+      out += fmt::format("  warning: {}: lattice.fabric = \"axial\" left its springs as built (the "
+                         "fit asked for a = {:+.4f}; |a| < {} is applied; affine M along x / y / "
+                         "z over their mean {})\n",
+                         b["name"].get<std::string>(), f["a_fit"].get<double>(), kFabricMaxA,
+                         axes(f["M_over_mean_before"]));
+      continue;
+    }
     out +=
         fmt::format("    {:<9} lattice.fabric = \"axial\": springs x {:.4f} (1 {:+.4f} P2(n_z)), "
                     "fitted on {}: affine M along x / y / z over their mean {} -> {}\n",

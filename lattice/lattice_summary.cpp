@@ -82,6 +82,8 @@ nlohmann::json describe_model(const Scene& scene, const SceneModel& m, int threa
       const FabricCorrection& f = m.fabric[b];
       e["fabric_correction"] = {
           {"fitted_on", f.interior ? "interior" : "every bond"},
+          {"refused", f.refused},
+          {"a_fit", f.a_fit},
           {"a", f.a},
           {"c", f.c},
           {"M_over_mean_before", {f.M_before[0], f.M_before[1], f.M_before[2]}},

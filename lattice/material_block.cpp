@@ -2,6 +2,7 @@
 
 #include "lattice/bonded_forces.hpp"
 #include "lattice/elasticity_measure.hpp"
+#include "lattice/fabric_correction.hpp"
 #include "lattice/lattice_build.hpp"
 #include "lattice/relaxed_calibration.hpp"
 #include "lattice/static_relaxation.hpp"
@@ -69,8 +70,9 @@ MaterialBlock build_material_block(const Scene& scene, const Body& body,
     elastic.ks_factor = match.ks_factor;
   }
   b.lattice = build_lattice(cube, {elastic}, alpha);
-  // The scene's fabric setting on the block too (a cube's axes differ by about 1 %: small there).
-  if (ls.fabric == FabricMode::axial) b.fabric = correct_axial_fabric(b.lattice).front();
+  // The scene's fabric setting on the block too: a calibration cube's axes differ little (affine
+  // M along z over x 1.005-1.011 on 16 d and 24 d cubes, every bond), so the fit is small there.
+  if (ls.fabric == FabricMode::axial) correct_axial_fabric(b.lattice);
   b.law = body.lattice_law.empty() ? "elastic" : body.lattice_law;
   if (ls.thresholds == ThresholdMode::equalized && b.law != "elastic")
     b.equalization = equalize_thresholds(b.lattice, ls.shear_form, threads);

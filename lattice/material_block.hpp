@@ -20,7 +20,6 @@
 // with no surface neighbour). Rate laws see the path's time.
 #pragma once
 
-#include "lattice/fabric_correction.hpp"
 #include "lattice/force_gather.hpp"
 #include "lattice/lattice.hpp"
 #include "lattice/law_parameters.hpp"
@@ -44,7 +43,6 @@ struct MaterialBlock {
   double relaxation_kappa = 1.0;
   long realization = 1;
   std::optional<EqualizationReport> equalization; // lattice.thresholds = "equalized"
-  std::optional<FabricCorrection> fabric;         // lattice.fabric = "axial"
 };
 
 /// The block of `body` for `scene`'s lattice settings (lattice.realization replaced by

@@ -1,6 +1,7 @@
 #include "lattice/relaxed_calibration.hpp"
 
 #include "lattice/elastic_operator.hpp"
+#include "lattice/elasticity_measure.hpp"
 #include "lattice/lattice_build.hpp"
 #include "lattice/static_relaxation.hpp"
 #include "workbench/base/error.hpp"
@@ -79,17 +80,6 @@ std::vector<double> affine_field(const Lattice& L, int k, double e) {
   return u;
 }
 
-// u = grad x (grad[a][j] = du_a / dx_j).
-std::vector<double> gradient_field(const Lattice& L, const double (&grad)[3][3]) {
-  const std::size_t n = L.particle_count();
-  std::vector<double> u(3 * n, 0.0);
-  for (std::size_t p = 0; p < n; ++p)
-    for (int a = 0; a < 3; ++a)
-      for (int j = 0; j < 3; ++j)
-        u[3 * p + a] += grad[a][j] * L.particles.position[3 * p + j];
-  return u;
-}
-
 double bounding_box_volume(const Lattice& L) {
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
   for (std::size_t p = 0; p < L.particle_count(); ++p)
@@ -162,12 +152,17 @@ CubeModuli measure_cube_moduli(const Lattice& L, double E, double nu, int thread
     (path == 0 ? c.M_affine : c.G_affine)[k % 3] = affine;
     (path == 0 ? c.M_relaxed : c.G_relaxed)[k % 3] = r.energy / card[path];
   }
+  return c;
+}
+
+CubeIsotropy measure_cube_isotropy(const Lattice& L, double E, double nu, int threads) {
+  const double e = 1e-4, third = e / 3;
   const LameConstants lame = LameConstants::from_young(E, nu);
   const double V = bounding_box_volume(L), bulk = lame.lambda + 2.0 / 3.0 * lame.mu;
-  const double third = 1.0 / 3.0;
-  const auto measure = [&](const double(&grad)[3][3], double card_energy, double& affine,
+  ElasticOperator K(L, ShearForm::conservative, threads);
+  const auto measure = [&](const std::array<double, 9>& grad, double card_energy, double& affine,
                            double& relaxed) {
-    std::vector<double> u = gradient_field(L, grad);
+    std::vector<double> u = affine_displacements(L, grad);
     affine = elastic_energy(K, u) / card_energy;
     const RelaxationResult r = relax_free_particles(K, L.particles.on_surface, u, 1e-9, 3000);
     if (!r.converged)
@@ -176,13 +171,11 @@ CubeModuli measure_cube_moduli(const Lattice& L, double E, double nu, int thread
                                  nu, r.iterations, r.residual));
     relaxed = r.energy / card_energy;
   };
-  const double hydrostatic[3][3] = {{e, 0, 0}, {0, e, 0}, {0, 0, e}};
-  measure(hydrostatic, 4.5 * bulk * e * e * V, c.K_affine, c.K_relaxed);
+  CubeIsotropy c;
+  measure({e, 0, 0, 0, e, 0, 0, 0, e}, 4.5 * bulk * e * e * V, c.K_affine, c.K_relaxed);
   // u = e (n . x) n along n = (1, 1, 1) / sqrt 3: grad u = e n (x) n.
-  const double diagonal[3][3] = {{e * third, e * third, e * third},
-                                 {e * third, e * third, e * third},
-                                 {e * third, e * third, e * third}};
-  measure(diagonal, card[0], c.M_diagonal_affine, c.M_diagonal_relaxed);
+  measure({third, third, third, third, third, third, third, third, third},
+          card_energies(E, nu, e, V)[0], c.M_diagonal_affine, c.M_diagonal_relaxed);
   return c;
 }
 

@@ -42,9 +42,6 @@ RelaxationCalibration measure_relaxation(const Mesh& cube, double nu, int thread
 /// for the affine field and relaxed with the surface held (V from the particles' bounding box).
 struct CubeModuli {
   std::array<double, 3> M_affine{}, M_relaxed{}, G_affine{}, G_relaxed{};
-  // Isotropy checks: K from a hydrostatic strain e (U / (9/2 K e^2 V)) and M along the cube's
-  // diagonal (1, 1, 1) / sqrt 3. An isotropic lattice has K = M - 4/3 G and the axes' M there.
-  double K_affine = 0, K_relaxed = 0, M_diagonal_affine = 0, M_diagonal_relaxed = 0;
   static double mean(const std::array<double, 3>& v) { return (v[0] + v[1] + v[2]) / 3; }
   double M_affine_mean() const { return mean(M_affine); }
   double M_relaxed_mean() const { return mean(M_relaxed); }
@@ -52,6 +49,15 @@ struct CubeModuli {
   double G_relaxed_mean() const { return mean(G_relaxed); }
 };
 CubeModuli measure_cube_moduli(const Lattice& cube, double E, double nu, int threads = 1);
+
+/// Isotropy checks of a cube lattice by energy against the card's (E, nu), affine and relaxed as
+/// above: K from a hydrostatic strain e (U / (9/2 K e^2 V)) and M along the cube's diagonal
+/// (1, 1, 1) / sqrt 3. An isotropic lattice has K = M - 4/3 G and the axes' M along the diagonal;
+/// a cubic one M_111 = K + 4/3 G (README "The lattice is not isotropic").
+struct CubeIsotropy {
+  double K_affine = 0, K_relaxed = 0, M_diagonal_affine = 0, M_diagonal_relaxed = 0;
+};
+CubeIsotropy measure_cube_isotropy(const Lattice& cube, double E, double nu, int threads = 1);
 
 // alpha_mode = "matched": `relaxed` keeps the affine error of Eq. 5-6 (the relaxation is taken
 // relative to the lattice's own affine energy, not the card's) and moves M and G together with

@@ -131,11 +131,12 @@ TEST(Cli, CheckReportsTheLatticeItWouldRun) {
 // The isotropic part of a body's affine stiffness (E, nu) can be the card's while the lattice is
 // direction dependent: `check` prints the uniaxial-strain modulus M = C_aaaa along x, y and z.
 // The headline's 6 mm marble plate (6 d thick at d = 1 mm, gmsh tets) is stiffer across its
-// thickness, the direction the plate-impact wave runs: measured M_z - M_x = 12.0 / 12.4 / 11.3
-// points in realizations 1 / 2 / 3 (10.2 at d = 0.7 mm), with E within 0.3 % of the card.
+// thickness, the direction the plate-impact wave runs: measured M_z minus the mean of M_x and M_y
+// 11.9 / 12.5 / 11.7 points in realizations 1 / 2 / 3 (10.2 at d = 0.7 mm), with E within 0.3 %
+// of the card.
 // Asserted: the thickness direction above the plane by more than 5 points (half the measured
-// gap), the two in-plane axes within 1.5 points of each other (measured 0.1-0.8: the plate is
-// transversely isotropic), E within 2 % (the patch test's tolerance).
+// gap), the two in-plane axes within 1.5 points of each other (measured 0.1-0.8 for this body: the
+// plate is transversely isotropic), E within 2 % (the patch test's tolerance).
 TEST(Cli, CheckShowsTheLatticeStiffnessAlongEachAxis) {
   const Result r = shockbench("check " + (root / "cases/zhao2021/lgg_385.toml").string());
   ASSERT_EQ(r.code, 0) << r.out;

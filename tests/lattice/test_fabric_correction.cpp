@@ -17,9 +17,10 @@ constexpr double kE = 40e9, kRho = 2680;
 
 // A cube lattice made stiff along z by hand: every spring times 1 + 0.3 n_z^2 (M_zz about 13 %
 // above the plane). After the correction the interior's virial M along z is the mean of x and y,
-// and the mean of the three is what it was: the fit and the virial agree for an affine strain
-// (the least-squares strain of an interior particle is the applied one), so to round-off; 1e-9
-// allows for the stencil's solves.
+// and the mean of the three is what it was. The fit sums the affine deformations exactly; the
+// virial takes the shear springs' from each particle's least-squares strain, whose stencil is
+// stored in float (sum d (x) g = I to about 1e-7, lattice.hpp): 1e-6 is that. A wrong share, a
+// missing k_s term or a wrong sign of a moves these ratios by 1e-3 or more.
 TEST(FabricCorrection, MakesTheInteriorsAxialModulusItsInPlaneOne) {
   Lattice L = test::box_lattice(12, 12, 12, 1.0, kE, 0.2, kRho, AlphaMode::local);
   for (std::size_t b = 0; b < L.bond_count(); ++b) {
@@ -28,7 +29,7 @@ TEST(FabricCorrection, MakesTheInteriorsAxialModulusItsInPlaneOne) {
     L.bonds.ks[b] *= g;
   }
   const std::vector<int> interior = interior_particles(L, 0);
-  ASSERT_GE(interior.size(), kMinInteriorParticles);
+  ASSERT_GE(interior.size(), kFabricMinInteriorParticles);
   const MeasuredElasticity before = measure_elasticity(L, interior);
   const double plane_before = 0.5 * (before.C[0][0] + before.C[1][1]);
   EXPECT_GT(before.C[2][2] / plane_before, 1.08); // the hand-made anisotropy is there
@@ -36,20 +37,23 @@ TEST(FabricCorrection, MakesTheInteriorsAxialModulusItsInPlaneOne) {
   const std::vector<FabricCorrection> f = correct_axial_fabric(L);
   ASSERT_EQ(f.size(), 1u);
   EXPECT_TRUE(f[0].interior);
+  EXPECT_FALSE(f[0].refused);
+  EXPECT_EQ(f[0].a, f[0].a_fit);
   EXPECT_LT(f[0].a, 0); // springs along z softened
   const MeasuredElasticity after = measure_elasticity(L, interior);
   const double plane_after = 0.5 * (after.C[0][0] + after.C[1][1]);
-  EXPECT_NEAR(after.C[2][2] / plane_after, 1.0, 1e-9);
+  EXPECT_NEAR(after.C[2][2] / plane_after, 1.0, 1e-6);
   const double mean_before = (before.C[0][0] + before.C[1][1] + before.C[2][2]) / 3;
   const double mean_after = (after.C[0][0] + after.C[1][1] + after.C[2][2]) / 3;
-  EXPECT_NEAR(mean_after / mean_before, 1.0, 1e-9);
+  EXPECT_NEAR(mean_after / mean_before, 1.0, 1e-6);
   // The report's figures are the same moduli over the mean as built.
-  EXPECT_NEAR(f[0].M_before[2], before.C[2][2] / mean_before, 1e-9);
-  EXPECT_NEAR(f[0].M_after[2], after.C[2][2] / mean_before, 1e-9);
+  EXPECT_NEAR(f[0].M_before[2], before.C[2][2] / mean_before, 1e-6);
+  EXPECT_NEAR(f[0].M_after[2], after.C[2][2] / mean_before, 1e-6);
 }
 
 // A fit that would take half a spring's stiffness or more is no small correction: the body is
-// left as built and reported with a = 0 (here springs x (1 + 20 n_z^8): M_zz several times M_xx).
+// left as built and reported as refused, with the a it asked for (here springs x (1 + 20 n_z^8):
+// M_zz several times M_xx).
 TEST(FabricCorrection, LeavesABodyThatWouldNeedALargeFactorAsBuilt) {
   Lattice L = test::box_lattice(12, 12, 12, 1.0, kE, 0.2, kRho, AlphaMode::local);
   for (std::size_t b = 0; b < L.bond_count(); ++b)
@@ -57,6 +61,9 @@ TEST(FabricCorrection, LeavesABodyThatWouldNeedALargeFactorAsBuilt) {
   const std::vector<double> kn = L.bonds.kn;
   const std::vector<FabricCorrection> f = correct_axial_fabric(L);
   ASSERT_EQ(f.size(), 1u);
+  EXPECT_TRUE(f[0].refused);
+  EXPECT_LE(f[0].a_fit, -kFabricMaxA); // it would have softened the springs along z by half
+  EXPECT_GT(f[0].M_before[2], 1.5);    // and the as-built anisotropy is still reported
   EXPECT_EQ(f[0].a, 0.0);
   EXPECT_EQ(f[0].c, 1.0);
   EXPECT_EQ(L.bonds.kn, kn);

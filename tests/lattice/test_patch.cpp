@@ -39,9 +39,10 @@ TEST_P(PatchTest, LocalAlphaReproducesHookeInTheInterior) {
   EXPECT_NEAR(m.E / kE, 1.0, 0.02);
   EXPECT_NEAR(m.nu, nu, 0.01);
   EXPECT_NEAR(m.density / kRho, 1.0, 1e-12); // mass = rho x nodal volume, exactly
-  // A cube has no preferred axis: M along x and y near the card's too. 420-520 interior
-  // particles scatter: measured M_xx / M_yy / M_zz errors printed below, -3.4 % the largest (nu
-  // 0.31, y); 4 % is that scatter, not a preferred axis (a plate's is 12 points, test_cli.cpp).
+  // A cube has no preferred axis: M along x and y near the card's too. Its 420 interior
+  // particles (one mesh for every nu) scatter: measured M_xx / M_yy / M_zz errors printed below,
+  // -3.38 % the largest (nu 0.31, y); 4 % is that worst case plus 0.6 points, not a preferred
+  // axis (a plate's is 12 points, test_cli.cpp).
   const double M = lame(kE, nu).lambda + 2 * lame(kE, nu).mu;
   std::printf("[patch local nu=%.2f] M x / y / z err %+.2f / %+.2f / %+.2f %%\n", nu,
               100 * (m.C[0][0] / M - 1), 100 * (m.C[1][1] / M - 1), 100 * (m.C[2][2] / M - 1));

@@ -35,13 +35,16 @@ void LatticeSettings::declare(Schema& s) {
             "along that path; README 'Material-point driver')",
             "\"displacement\"")
       .choices = enum_choices<ThresholdMode>();
-  s.declare("lattice.fabric", T::string, dim::none,
-            "direction dependence of the springs: as_built (Eq. 5-6 in every direction; a "
-            "gmsh lattice of a thin plate is then stiffer across it: `check` prints M along x, "
-            "y, z) or axial (each body's springs times c (1 + a P2(n_z)), a and c such that its "
-            "interior's affine uniaxial-strain modulus along z is the mean of those along x and "
-            "y and their mean is kept; README 'The lattice is not isotropic')",
-            "\"as_built\"")
+  s.declare(
+       "lattice.fabric", T::string, dim::none,
+       "direction dependence of the springs: as_built (Eq. 5-6 in every direction; a "
+       "gmsh lattice of a thin plate is then stiffer across it: `check` prints M along x, "
+       "y, z) or axial (each body's springs times c (1 + a P2(n_z)), a and c such that its "
+       "interior's affine uniaxial-strain modulus along z is the mean of those along x and "
+       "y and their mean is kept; a body with fewer than 100 interior particles is fitted on all "
+       "its bonds, and one whose fit asks for |a| >= 0.5 is left as built with a warning; "
+       "README 'The lattice is not isotropic')",
+       "\"as_built\"")
       .choices = enum_choices<FabricMode>();
   s.declare("lattice.gauge", T::string, dim::none,
             "stress gauge: slab (Eq. 8 averaged over the planes within d of the gauge plane), "
