@@ -228,4 +228,36 @@ TEST(WaveStructure, SteadyRampAndTwoWaveHistoriesAreToldApart) {
   EXPECT_NEAR(w.precursor_speed, 6000, 0.02 * 6000) << w.why;
   EXPECT_NEAR(w.main_speed, 3000, 0.02 * 3000) << w.why;
   EXPECT_NEAR(w.precursor_level, 0.15, 0.01);
+  // Told the layer's c_L, the same shoulder is a precursor when c_L is its speed (6000 m/s), and
+  // a foot, not a precursor, when c_L is 5000 m/s (6000 is above 1.1 x 5000): no elastic wave of
+  // that layer runs at 6000 m/s. The front is then judged on its rise times like any other.
+  // The edges of the tolerance: read at 5998 m/s, the shoulder is a precursor for c_L = 5700 m/s
+  // (1.052 c_L) and a foot for 5300 m/s (1.132 c_L).
+  sb::WaveRule rule;
+  rule.elastic_speed = 6000;
+  EXPECT_EQ(sb::classify_wave(tw.t, tw.s1, z1, tw.t, tw.s2, z2, rule).kind, "two_wave");
+  rule.elastic_speed = 5700;
+  EXPECT_EQ(sb::classify_wave(tw.t, tw.s1, z1, tw.t, tw.s2, z2, rule).kind, "two_wave");
+  rule.elastic_speed = 5300;
+  EXPECT_NE(sb::classify_wave(tw.t, tw.s1, z1, tw.t, tw.s2, z2, rule).kind, "two_wave");
+  rule.elastic_speed = 5000;
+  const sb::WaveStructure f = sb::classify_wave(tw.t, tw.s1, z1, tw.t, tw.s2, z2, rule);
+  // Judged on its rise times instead: 10-90 % spans the gap between the two steps, 0.33 us at
+  // the first gauge and 1 us at the second, so the front spreads: a ramp.
+  EXPECT_EQ(f.kind, "ramp") << f.why;
+  EXPECT_NE(f.why.find("faster than the layer's elastic wave speed 5000 m/s allows (5500)"),
+            std::string::npos)
+      << f.why;
+  EXPECT_EQ(f.precursor_speed, 0);
+  // A shoulder that does not run ahead of the wave behind it: the upstream gauge's foot is a
+  // slow 0.2 GPa ramp centred at 0.8 us, so the foot speed (4 mm from about 0.8 to 1.9 us, about
+  // 3700 m/s) is below the main wave's (1.5 to 2.2 us, 5714 m/s): no precursor, whatever c_L.
+  const Pair late = sampled(
+      [&](double t) { return 0.2e9 * step(t, 0.8e-6, 0.8e-6) + 1.8e9 * step(t, 1.5e-6, 0.05e-6); },
+      [&](double t) {
+        return 0.6e9 * step(t, 1.9e-6, 0.05e-6) + 1.4e9 * step(t, 2.2e-6, 0.05e-6);
+      });
+  const sb::WaveStructure n = sb::classify_wave(late.t, late.s1, z1, late.t, late.s2, z2);
+  EXPECT_NE(n.kind, "two_wave") << n.why;
+  EXPECT_NE(n.why.find("not ahead of its main wave"), std::string::npos) << n.why;
 }

@@ -256,30 +256,58 @@ WaveStructure classify_wave(const std::vector<double>& t1, const std::vector<dou
   WaveStructure w;
   w.rise_upstream = a.m.rise_time;
   w.rise_downstream = b.m.rise_time;
+  std::string foot; // a shoulder that is not an elastic precursor, and why
   if (b.shoulder) {
-    w.kind = "two_wave";
-    w.precursor_level = *b.shoulder / b.m.peak;
-    w.precursor_speed = wave_speed(z1, a.foot, z2, b.foot);
-    // The main wave: halfway between the shoulder and the peak at each gauge (the upstream
-    // gauge's shoulder where it has one, else the same fraction of its peak).
-    const double la = 0.5 * ((a.shoulder ? *a.shoulder / a.m.peak : w.precursor_level) + 1.0);
-    const double lb = 0.5 * (w.precursor_level + 1.0);
-    w.main_speed =
-        wave_speed(z1, crossing_of(t1, s1, la * a.m.peak), z2, crossing_of(t2, s2, lb * b.m.peak));
-    w.why = fmt::format("a precursor at {:.0f} % of the peak for {:.3f} us at the second gauge, "
-                        "running at {:.0f} m/s ahead of the main wave at {:.0f} m/s",
-                        100 * w.precursor_level, b.shoulder_duration * 1e6, w.precursor_speed,
-                        w.main_speed);
-    return w;
+    const double level = *b.shoulder / b.m.peak;
+    double precursor_speed = 0, main_speed = 0;
+    try {
+      precursor_speed = wave_speed(z1, a.foot, z2, b.foot);
+      // The main wave: halfway between the shoulder and the peak at each gauge (the upstream
+      // gauge's shoulder where it has one, else the same fraction of its peak).
+      const double la = 0.5 * ((a.shoulder ? *a.shoulder / a.m.peak : level) + 1.0);
+      const double lb = 0.5 * (level + 1.0);
+      main_speed = wave_speed(z1, crossing_of(t1, s1, la * a.m.peak), z2,
+                              crossing_of(t2, s2, lb * b.m.peak));
+    } catch (const InputError& e) { // speeds that cannot be read leave it to the rise times
+      foot = fmt::format("a shoulder at {:.0f} % of the peak at the second gauge whose speed "
+                         "cannot be read ({}); ",
+                         100 * level, e.what());
+    }
+    const double c_max = (1 + rule.precursor_tolerance) * rule.elastic_speed;
+    if (foot.empty() && rule.elastic_speed > 0 && precursor_speed > c_max)
+      foot =
+          fmt::format("a shoulder at {:.0f} % of the peak at the second gauge runs at {:.0f} m/s, "
+                      "faster than the layer's elastic wave speed {:.0f} m/s allows ({:.0f}): "
+                      "a foot of the front, not an elastic precursor; ",
+                      100 * level, precursor_speed, rule.elastic_speed, c_max);
+    // Two waves part as they run: the precursor must gain more than two sample intervals on the
+    // main wave between the gauges, or the shoulder is a step in one front read twice.
+    if (foot.empty() &&
+        !((z2 - z1) * (1 / main_speed - 1 / precursor_speed) > 2.0 * std::max(a.dt, b.dt)))
+      foot = fmt::format(
+          "a shoulder at {:.0f} % of the peak at the second gauge runs at {:.0f} m/s, not ahead "
+          "of its main wave (read halfway to the peak: {:.0f} m/s) by more than two samples "
+          "between the gauges: not a precursor; ",
+          100 * level, precursor_speed, main_speed);
+    if (foot.empty()) {
+      w.kind = "two_wave";
+      w.precursor_level = level;
+      w.precursor_speed = precursor_speed;
+      w.main_speed = main_speed;
+      w.why = fmt::format("a precursor at {:.0f} % of the peak for {:.3f} us at the second gauge, "
+                          "running at {:.0f} m/s ahead of the main wave at {:.0f} m/s",
+                          100 * level, b.shoulder_duration * 1e6, precursor_speed, main_speed);
+      return w;
+    }
   }
   w.main_speed = wave_speed(z1, a.m.arrival_time, z2, b.m.arrival_time);
   const double allowed = rule.rise_tolerance * std::max(w.rise_upstream, w.rise_downstream) +
                          2.0 * std::max(a.dt, b.dt);
   const double change = w.rise_downstream - w.rise_upstream;
   w.kind = std::abs(change) <= allowed ? "steady" : "ramp";
-  w.why = fmt::format("rise time {:.3f} us -> {:.3f} us ({} than the {:.3f} us a steady front "
+  w.why = fmt::format("{}rise time {:.3f} us -> {:.3f} us ({} than the {:.3f} us a steady front "
                       "allows)",
-                      w.rise_upstream * 1e6, w.rise_downstream * 1e6,
+                      foot, w.rise_upstream * 1e6, w.rise_downstream * 1e6,
                       std::abs(change) <= allowed ? "changes less" : "changes more", allowed * 1e6);
   return w;
 }

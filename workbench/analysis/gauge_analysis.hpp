@@ -91,8 +91,15 @@ HugoniotPoint hugoniot_point(const GaugeMetrics& upstream, double z_upstream,
 ///    +-band P at a level between 0.05 P and 0.75 P lasting at least shoulder_fraction of its
 ///    foot-to-t90 time): an elastic precursor, then the main (plastic) wave. Each wave's speed:
 ///    the precursor's from the foot (last up-crossing of 0.05 P before t90) at both gauges, the
-///    main wave's from the crossing of the level halfway between the shoulder and the peak;
-///  - ramp: no shoulder, and the rise time (t90 - t10) grows (or shrinks) from one gauge to the
+///    main wave's from the crossing of the level halfway between the shoulder and the peak.
+///    A shoulder is an elastic precursor only if it gains more than two sample intervals on the
+///    main wave between the gauges and, where the layer's elastic wave speed c_L is given, runs
+///    no faster than (1 + precursor_tolerance) c_L: no elastic wave of the unshocked layer
+///    outruns c_L. A faster foot is the leading edge of a front smeared by the scheme (the
+///    continuum's viscous shock in a solid that stiffens under it) or broken into a dispersive
+///    wave train (a lattice of stiffening springs); such a front is judged steady or ramp below,
+///    and `why` names the foot;
+///  - ramp: no precursor, and the rise time (t90 - t10) grows (or shrinks) from one gauge to the
 ///    other by more than rise_tolerance of the larger plus two sample intervals: the front is not
 ///    steady (a wave that spreads as it runs, such as a compression ramp in a softening solid);
 ///  - steady: the same rise time within that tolerance: a steady shock (or an elastic step),
@@ -101,6 +108,16 @@ struct WaveRule {
   double rise_tolerance = 0.25;
   double shoulder_band = 0.05;    // fraction of the peak
   double shoulder_fraction = 0.3; // of the front's duration
+  double elastic_speed = 0;       // m/s, the layer's c_L (0: unknown, no speed test)
+  // How much faster than c_L a precursor may read. Its speed is read at the foot (5 % of the
+  // peak), which runs early where the front differs in shape between the gauges (an interface
+  // gauge), and a lattice's own c_L along the impact is up to 4 % above the card's (README "The
+  // lattice is not isotropic"). On the headline's marble (c_L 4072 m/s) the continuum's elastic
+  // precursor at 550 m/s reads 1.078 c_L (h = 0.5 mm), the feet of shocks in the stiffened
+  // marble 1.15-1.44 c_L (both methods, 550-1000 m/s): 1.1 lies between. c_L is that of the
+  // body's elastic set; an eos_j2 layer's precursor runs at its EOS's bulk modulus plus 4/3 G,
+  // which may differ from it by a few %.
+  double precursor_tolerance = 0.1;
 };
 
 struct WaveStructure {

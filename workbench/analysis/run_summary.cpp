@@ -2,6 +2,7 @@
 
 #include "workbench/analysis/gauge_analysis.hpp"
 #include "workbench/base/error.hpp"
+#include "workbench/input/material.hpp"
 
 #include <cmath>
 
@@ -65,8 +66,11 @@ nlohmann::json gauge_figures(const Scene& scene, const GaugeRecord& record) {
     p["wave_speed_m_per_s"] =
         wave_speed(z1, metrics[g - 1]->arrival_time, z2, metrics[g]->arrival_time);
     try {
-      const WaveStructure w =
-          classify_wave(record.time, record.stress[g - 1], z1, record.time, record.stress[g], z2);
+      WaveRule rule; // an elastic precursor runs no faster than the layer's c_L
+      if (layer)
+        rule.elastic_speed = longitudinal_wave_speed(layer->elastic, layer->material.density);
+      const WaveStructure w = classify_wave(record.time, record.stress[g - 1], z1, record.time,
+                                            record.stress[g], z2, rule);
       p["wave"] = {{"kind", w.kind}, {"why", w.why}, {"main_speed_m_per_s", w.main_speed}};
       if (w.kind == "two_wave") {
         p["wave"]["precursor_speed_m_per_s"] = w.precursor_speed;
