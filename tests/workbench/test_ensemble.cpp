@@ -11,6 +11,19 @@
 namespace sb {
 namespace {
 
+// An ensemble's wave is the kind most of its runs give, not its first run's.
+TEST(Ensemble, WaveKindIsTheMajorityOfTheRuns) {
+  const nlohmann::json ramp = {{"kind", "ramp"}, {"why", "rise time grows"}},
+                       steady = {{"kind", "steady"}, {"why", "rise time holds"}};
+  const nlohmann::json two = ensemble_wave({ramp, steady, steady});
+  EXPECT_EQ(two["kind"], "steady"); // 2 of 3, though r1 is a ramp
+  EXPECT_EQ(two["why"], "2 of 3 runs steady (ramp, steady, steady); first run: rise time grows");
+  EXPECT_EQ(ensemble_wave({steady, ramp})["kind"], "mixed"); // 1 of 2 is no majority
+  EXPECT_EQ(ensemble_wave({ramp, ramp, steady, steady})["kind"], "mixed");
+  EXPECT_EQ(ensemble_wave({ramp})["kind"], "ramp");
+  EXPECT_THROW(ensemble_wave({}), InputError);
+}
+
 TEST(Ensemble, StudentQuantilesMatchTheTables) {
   // Tabulated t_{0.975} (any statistics table): 12.706 at 1, 2.365 at 7, 2.042 at 30.
   EXPECT_NEAR(student_t975(1), 12.706, 1e-3);

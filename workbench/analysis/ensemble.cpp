@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 namespace sb {
 
@@ -45,6 +46,24 @@ nlohmann::json ensemble_json(const EnsembleStat& s) {
           {"ci95_half_width", s.ci95},
           {"n", s.values.size()},
           {"values", s.values}};
+}
+
+nlohmann::json ensemble_wave(const std::vector<nlohmann::json>& waves) {
+  if (waves.empty()) throw InputError("ensemble: no waves");
+  std::vector<std::string> kinds;
+  for (const auto& w : waves)
+    kinds.push_back(w.value("kind", std::string("unknown")));
+  const std::string first = waves.front().value("why", std::string());
+  for (const auto& k : kinds) {
+    const long n = std::count(kinds.begin(), kinds.end(), k);
+    if (2 * n > static_cast<long>(kinds.size()))
+      return {{"kind", k},
+              {"why", fmt::format("{} of {} runs {} ({}); first run: {}", n, kinds.size(), k,
+                                  fmt::join(kinds, ", "), first)}};
+  }
+  return {{"kind", "mixed"},
+          {"why", fmt::format("no kind in more than half of {} runs ({}); first run: {}",
+                              kinds.size(), fmt::join(kinds, ", "), first)}};
 }
 
 nlohmann::json ensemble_figures(const std::vector<nlohmann::json>& sets) {

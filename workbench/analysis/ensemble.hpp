@@ -35,6 +35,12 @@ nlohmann::json ensemble_json(const EnsembleStat& s);
 /// under "missing" at that level (a figure a realization could not produce is not averaged).
 nlohmann::json ensemble_figures(const std::vector<nlohmann::json>& sets);
 
+/// The wave kind of one gauge pair over N runs (each run's between_gauges[].wave): the kind more
+/// than half of the runs give, else "mixed" (which the sweep drops like any unsteady point), and a
+/// why listing every run's kind with the first run's own reasons. An ensemble's point is steady
+/// because most of its lattices say so, not because its first one does.
+nlohmann::json ensemble_wave(const std::vector<nlohmann::json>& waves);
+
 /// The same figure sets with each ensemble replaced by its mean: the shape a single run has, so
 /// every reader of single-run figures reads the ensemble mean.
 nlohmann::json ensemble_means(const nlohmann::json& ensemble);
