@@ -298,14 +298,7 @@ nlohmann::json run_realizations(const Scene& s, const Options& o,
   nlohmann::json e;
   e["realizations"] = {r0, r0 + o.realizations - 1};
   e["gauges"] = ensemble_figures(gauges);
-  e["between_gauges"] = ensemble_figures(pairs);
-  for (std::size_t i = 0; i < e["between_gauges"].size(); ++i) { // the kind most runs give
-    std::vector<nlohmann::json> waves;
-    for (const auto& p : pairs)
-      if (i < p.size() && p[i].contains("wave")) waves.push_back(p[i]["wave"]);
-    if (waves.size() == pairs.size() && e["between_gauges"][i].contains("wave"))
-      e["between_gauges"][i]["wave"].update(ensemble_wave(waves));
-  }
+  e["between_gauges"] = ensemble_between_gauges(pairs); // each wave: the kind most runs give
   if (errors.size() == runs.size()) e["history_error"] = ensemble_figures(errors);
   j["gauges"] = ensemble_means(e["gauges"]);
   j["between_gauges"] = ensemble_means(e["between_gauges"]);

@@ -228,11 +228,10 @@ TEST(WaveStructure, SteadyRampAndTwoWaveHistoriesAreToldApart) {
   EXPECT_NEAR(w.precursor_speed, 6000, 0.02 * 6000) << w.why;
   EXPECT_NEAR(w.main_speed, 3000, 0.02 * 3000) << w.why;
   EXPECT_NEAR(w.precursor_level, 0.15, 0.01);
-  // Told the layer's c_L, the same shoulder is a precursor when c_L is its speed (6000 m/s), and
-  // a foot, not a precursor, when c_L is 5000 m/s (6000 is above 1.1 x 5000): no elastic wave of
-  // that layer runs at 6000 m/s. The front is then judged on its rise times like any other.
-  // The edges of the tolerance: read at 5998 m/s, the shoulder is a precursor for c_L = 5700 m/s
-  // (1.052 c_L) and a foot for 5300 m/s (1.132 c_L).
+  // Told the layer's c_L, the same shoulder (read at 5998 m/s) is a precursor for c_L = 6000 and
+  // 5700 m/s (1.052 c_L, inside the 10 % tolerance) and a foot, not a precursor, for 5300 m/s
+  // (1.132 c_L) and 5000 m/s: no elastic wave of that layer runs at 6000 m/s. The front is then
+  // judged on its rise times like any other.
   sb::WaveRule rule;
   rule.elastic_speed = 6000;
   EXPECT_EQ(sb::classify_wave(tw.t, tw.s1, z1, tw.t, tw.s2, z2, rule).kind, "two_wave");

@@ -66,6 +66,18 @@ nlohmann::json ensemble_wave(const std::vector<nlohmann::json>& waves) {
                               kinds.size(), fmt::join(kinds, ", "), first)}};
 }
 
+nlohmann::json ensemble_between_gauges(const std::vector<nlohmann::json>& pairs) {
+  nlohmann::json e = ensemble_figures(pairs);
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    std::vector<nlohmann::json> waves;
+    for (const auto& p : pairs)
+      if (i < p.size() && p[i].contains("wave")) waves.push_back(p[i]["wave"]);
+    if (waves.size() == pairs.size() && e[i].contains("wave"))
+      e[i]["wave"].update(ensemble_wave(waves));
+  }
+  return e;
+}
+
 nlohmann::json ensemble_figures(const std::vector<nlohmann::json>& sets) {
   if (sets.empty()) throw InputError("ensemble: no figure sets");
   const nlohmann::json& first = sets.front();

@@ -41,6 +41,9 @@ nlohmann::json ensemble_figures(const std::vector<nlohmann::json>& sets);
 /// because most of its lattices say so, not because its first one does.
 nlohmann::json ensemble_wave(const std::vector<nlohmann::json>& waves);
 
+/// ensemble_figures of N runs' between_gauges, each pair's wave kind by ensemble_wave.
+nlohmann::json ensemble_between_gauges(const std::vector<nlohmann::json>& pairs);
+
 /// The same figure sets with each ensemble replaced by its mean: the shape a single run has, so
 /// every reader of single-run figures reads the ensemble mean.
 nlohmann::json ensemble_means(const nlohmann::json& ensemble);

@@ -259,6 +259,8 @@ WaveStructure classify_wave(const std::vector<double>& t1, const std::vector<dou
   std::string foot; // a shoulder that is not an elastic precursor, and why
   if (b.shoulder) {
     const double level = *b.shoulder / b.m.peak;
+    const std::string shoulder =
+        fmt::format("a shoulder at {:.0f} % of the peak at the second gauge", 100 * level);
     double precursor_speed = 0, main_speed = 0;
     try {
       precursor_speed = wave_speed(z1, a.foot, z2, b.foot);
@@ -269,26 +271,21 @@ WaveStructure classify_wave(const std::vector<double>& t1, const std::vector<dou
       main_speed = wave_speed(z1, crossing_of(t1, s1, la * a.m.peak), z2,
                               crossing_of(t2, s2, lb * b.m.peak));
     } catch (const InputError& e) { // speeds that cannot be read leave it to the rise times
-      foot = fmt::format("a shoulder at {:.0f} % of the peak at the second gauge whose speed "
-                         "cannot be read ({}); ",
-                         100 * level, e.what());
+      foot = fmt::format("{} whose speed cannot be read ({}); ", shoulder, e.what());
     }
     const double c_max = (1 + rule.precursor_tolerance) * rule.elastic_speed;
     if (foot.empty() && rule.elastic_speed > 0 && precursor_speed > c_max)
-      foot =
-          fmt::format("a shoulder at {:.0f} % of the peak at the second gauge runs at {:.0f} m/s, "
-                      "faster than the layer's elastic wave speed {:.0f} m/s allows ({:.0f}): "
-                      "a foot of the front, not an elastic precursor; ",
-                      100 * level, precursor_speed, rule.elastic_speed, c_max);
+      foot = fmt::format("{} runs at {:.0f} m/s, faster than the layer's elastic wave speed {:.0f} "
+                         "m/s allows ({:.0f}): a foot of the front, not an elastic precursor; ",
+                         shoulder, precursor_speed, rule.elastic_speed, c_max);
     // Two waves part as they run: the precursor must gain more than two sample intervals on the
     // main wave between the gauges, or the shoulder is a step in one front read twice.
     if (foot.empty() &&
         !((z2 - z1) * (1 / main_speed - 1 / precursor_speed) > 2.0 * std::max(a.dt, b.dt)))
-      foot = fmt::format(
-          "a shoulder at {:.0f} % of the peak at the second gauge runs at {:.0f} m/s, not ahead "
-          "of its main wave (read halfway to the peak: {:.0f} m/s) by more than two samples "
-          "between the gauges: not a precursor; ",
-          100 * level, precursor_speed, main_speed);
+      foot = fmt::format("{} runs at {:.0f} m/s, not ahead of its main wave (read halfway to the "
+                         "peak: {:.0f} m/s) by more than two samples between the gauges: not a "
+                         "precursor; ",
+                         shoulder, precursor_speed, main_speed);
     if (foot.empty()) {
       w.kind = "two_wave";
       w.precursor_level = level;
