@@ -19,9 +19,6 @@
 #include <cmath>
 #include <limits>
 #include <memory>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -130,23 +127,59 @@ protected:
   double dashpot_dissipated_ = 0;
 };
 
-/// Deformations of bond b (both springs); s receives the shear deformation vector.
-[[gnu::always_inline]] inline BondDeformation bond_deformation(const BondSweepInput& in,
-                                                               std::size_t b, double* s) {
-  const Bonds& B = *in.bonds;
-  const int i = B.i[b], j = B.j[b];
-  const double* n = B.normal(b);
-  shear_deformation(in.strain + 6 * i, in.strain + 6 * j, n, B.length(b), s);
+/// What a bond's deformations read, as plain pointers taken once per sweep: the sweep's stores
+/// (forces, H, law history) could alias a vector's or an input's fields, so the compiler would
+/// load those again for every bond.
+struct BondArrays {
+  const int *i, *j;
+  const double *geometry, *kn, *ks;
+  const float* threshold_factor; // null: every factor 1
+  const double *u, *strain;
+  double time, dt;
+  static BondArrays of(const BondSweepInput& in) {
+    const Bonds& B = *in.bonds;
+    return {
+        B.i.data(),  B.j.data(),  B.geometry.data(),
+        B.kn.data(), B.ks.data(), B.threshold_factor.empty() ? nullptr : B.threshold_factor.data(),
+        in.u,        in.strain,   in.time,
+        in.dt};
+  }
+};
+
+/// Deformations of bond b's normal spring with u_i = ui, u_j = uj (no shear springs: k_s = 0).
+[[gnu::always_inline]] inline BondDeformation normal_only_deformation(const BondArrays& A, long b,
+                                                                      v4d ui, v4d uj) {
+  const double* g = A.geometry + 4 * b; // n, l
   BondDeformation d;
-  d.delta = normal_deformation(in.u, i, j, n);
-  d.shear2 = s[0] * s[0] + s[1] * s[1] + s[2] * s[2];
-  d.kn = B.kn[b];
-  d.ks = B.ks[b];
-  d.length = B.length(b);
-  if (!B.threshold_factor.empty()) d.normal_factor = B.threshold_factor[b];
-  d.time = in.time;
-  d.dt = in.dt;
+  d.delta = normal_deformation(ui, uj, load3(g));
+  d.kn = A.kn[b];
+  d.ks = 0.0;
+  d.length = g[3];
+  if (A.threshold_factor) d.normal_factor = A.threshold_factor[b];
+  d.time = A.time;
+  d.dt = A.dt;
   return d;
+}
+
+/// Deformations of both springs of bond b; s receives the shear deformation vector (lanes x, y,
+/// z).
+[[gnu::always_inline]] inline BondDeformation bond_deformation(const BondArrays& A, long b, v4d ui,
+                                                               v4d uj, v4d& s) {
+  BondDeformation d = normal_only_deformation(A, b, ui, uj);
+  s = shear_deformation(A.strain + 6 * A.i[b], A.strain + 6 * A.j[b], load3(A.geometry + 4 * b),
+                        d.length);
+  d.shear2 = dot3(s, s);
+  d.ks = A.ks[b];
+  return d;
+}
+
+/// Both, at the input's displacements (the shear one when the input has strains).
+[[gnu::always_inline]] inline BondDeformation bond_deformation(const BondSweepInput& in, long b,
+                                                               v4d& s) {
+  const BondArrays A = BondArrays::of(in);
+  const v4d ui = load3(in.u + 3 * A.i[b]), uj = load3(in.u + 3 * A.j[b]);
+  s = splat(0.0);
+  return in.strain ? bond_deformation(A, b, ui, uj, s) : normal_only_deformation(A, b, ui, uj);
 }
 
 /// Laws that switch off negative shear springs near yielded bonds declare
@@ -155,36 +188,6 @@ template <class Law, class = void> struct GuardsNegativeShear : std::false_type 
 template <class Law>
 struct GuardsNegativeShear<Law, std::void_t<decltype(Law::guards_negative_shear)>>
     : std::bool_constant<Law::guards_negative_shear> {};
-
-inline int omp_thread() {
-#ifdef _OPENMP
-  return omp_get_thread_num();
-#else
-  return 0;
-#endif
-}
-inline int omp_team_size() {
-#ifdef _OPENMP
-  return omp_get_num_threads();
-#else
-  return 1;
-#endif
-}
-
-/// Deformations of bond b when the lattice has no shear springs (shear form "none").
-[[gnu::always_inline]] inline BondDeformation normal_only_deformation(const BondSweepInput& in,
-                                                                      std::size_t b) {
-  const Bonds& B = *in.bonds;
-  BondDeformation d;
-  d.delta = normal_deformation(in.u, B.i[b], B.j[b], B.normal(b));
-  d.kn = B.kn[b];
-  d.ks = 0.0;
-  d.length = B.length(b);
-  if (!B.threshold_factor.empty()) d.normal_factor = B.threshold_factor[b];
-  d.time = in.time;
-  d.dt = in.dt;
-  return d;
-}
 
 /// Laws that are f_n = k_n delta everywhere declare `static constexpr bool linear = true`.
 template <class Law, class = void> struct IsLinearLaw : std::false_type {};
@@ -249,8 +252,8 @@ public:
     if constexpr (GuardsNegativeShear<Law>::value) near = yielded_particles(in);
 #pragma omp parallel for num_threads(in.threads) schedule(static) reduction(+ : energy)
     for (long b = b0; b < b1; ++b) {
-      double s[3];
-      BondDeformation d = in.strain ? bond_deformation(in, b, s) : normal_only_deformation(in, b);
+      v4d s;
+      BondDeformation d = bond_deformation(in, b, s);
       if constexpr (GuardsNegativeShear<Law>::value)
         d.near_yield = near[in.bonds->i[b]] || near[in.bonds->j[b]];
       typename Law::State scratch{};
@@ -304,29 +307,51 @@ private:
     const bool dash = in.dashpot != nullptr;
     switch (in.strain ? out.form : ShearForm::none) {
     case ShearForm::conservative:
-      return dash ? sweep<ShearForm::conservative, true>(in, out, k0, k1, list, owned_end, tally)
-                  : sweep<ShearForm::conservative, false>(in, out, k0, k1, list, owned_end, tally);
+      return dash ? run<ShearForm::conservative, true>(in, out, k0, k1, list, owned_end, tally)
+                  : run<ShearForm::conservative, false>(in, out, k0, k1, list, owned_end, tally);
     case ShearForm::paper:
-      return dash ? sweep<ShearForm::paper, true>(in, out, k0, k1, list, owned_end, tally)
-                  : sweep<ShearForm::paper, false>(in, out, k0, k1, list, owned_end, tally);
+      return dash ? run<ShearForm::paper, true>(in, out, k0, k1, list, owned_end, tally)
+                  : run<ShearForm::paper, false>(in, out, k0, k1, list, owned_end, tally);
     case ShearForm::none:
-      return dash ? sweep<ShearForm::none, true>(in, out, k0, k1, list, owned_end, tally)
-                  : sweep<ShearForm::none, false>(in, out, k0, k1, list, owned_end, tally);
+      return dash ? run<ShearForm::none, true>(in, out, k0, k1, list, owned_end, tally)
+                  : run<ShearForm::none, false>(in, out, k0, k1, list, owned_end, tally);
     }
+  }
+
+  // The sweep compiled twice (lattice/vec4.hpp): 4-wide operations as AVX2 instructions where the
+  // CPU has them, else as SSE2 pairs; the same bits either way.
+  template <ShearForm Form, bool WithDashpot>
+  void run(const BondSweepInput& in, const BondTargets& out, long k0, long k1, const int* list,
+           int owned_end, Tally& tally) {
+    if (cpu_has_avx2())
+      sweep_avx2<Form, WithDashpot>(in, out, k0, k1, list, owned_end, tally);
+    else
+      sweep<Form, WithDashpot>(in, out, k0, k1, list, owned_end, tally);
+  }
+  template <ShearForm Form, bool WithDashpot>
+  __attribute__((target("avx2"))) void sweep_avx2(const BondSweepInput& in, const BondTargets& out,
+                                                  long k0, long k1, const int* list, int owned_end,
+                                                  Tally& tally) {
+    sweep<Form, WithDashpot>(in, out, k0, k1, list, owned_end, tally);
   }
 
   // Bonds list[k] (or k itself without a list) for k in [k0, k1), skipping those whose j is at or
   // beyond owned_end (a later thread's). Consecutive bonds of the same i keep i's sums in
   // registers (a store per bond would chain each bond on the previous one's).
   template <ShearForm Form, bool WithDashpot>
-  void sweep(const BondSweepInput& in, const BondTargets& out, long k0, long k1, const int* list,
-             int owned_end, Tally& tally) {
+  SB_INLINE void sweep(const BondSweepInput& in, const BondTargets& out, long k0, long k1,
+                       const int* list, int owned_end, Tally& tally) {
     constexpr bool guard = GuardsNegativeShear<Law>::value;
     constexpr bool with_shear = Form != ShearForm::none;
     const Bonds& B = *in.bonds;
-    const int* bi = B.i.data();
-    const int* bj = B.j.data();
-    const double* ks = B.ks.data();
+    const BondArrays A = BondArrays::of(in);
+    const int* bi = A.i;
+    const int* bj = A.j;
+    const double* ks = A.ks;
+    const LawParameters p = params_; // (a local: no store of the sweep can alias it)
+    // The group's histories, indexed by bond (null for a stateless law).
+    typename Law::State* state = Law::stateful ? state_.data() : nullptr;
+    const long first = static_cast<long>(begin_);
     double* f = out.bonds->packed.data();
     const BondForces::RowMap row_of = out.bonds->row_map();
     double* F = out.force;
@@ -337,24 +362,27 @@ private:
     long k = k0;
     while (k < k1) {
       const int i = bi[list ? list[k] : k];
-      double Fi[3] = {0, 0, 0}, Hi[6] = {0, 0, 0, 0, 0, 0};
+      const v4d ui = load3(A.u + 3 * i);
+      // i's sums, in registers: F_i, and H_i as (xx yy zz yz) and (-, -, xz, xy).
+      v4d Fi = splat(0.0), Hi_lo = splat(0.0), Hi_hi = splat(0.0);
       for (; k < k1; ++k) {
         const long b = list ? list[k] : k;
         if (bi[b] != i) break;
         const int j = bj[b];
         if (!list && k + kPrefetch < k1) prefetch_particle<Form>(in, out, bj[k + kPrefetch]);
         if (j >= owned_end) continue;
-        double s[3] = {0, 0, 0};
+        const v4d uj = load3(A.u + 3 * j);
+        v4d s = splat(0.0);
         BondDeformation d =
-            with_shear ? bond_deformation(in, b, s) : normal_only_deformation(in, b);
+            with_shear ? bond_deformation(A, b, ui, uj, s) : normal_only_deformation(A, b, ui, uj);
         typename Law::State scratch{};
-        typename Law::State& st = state_for(b, scratch);
+        typename Law::State& st = state ? state[b - first] : scratch;
         bool was_yielded = false;
         if constexpr (guard) {
           d.near_yield = near[i] || near[j];
           was_yielded = Law::yielded(st);
         }
-        const SpringResponse r = Law::respond(params_, st, d);
+        const SpringResponse r = Law::respond(p, st, d);
         double fn = r.fn;
         if constexpr (WithDashpot) {
           const double w = normal_deformation(in.v, i, j, B.normal(b));
@@ -369,47 +397,51 @@ private:
         if constexpr (Law::stateful) dissipated += r.dissipated;
         if constexpr (guard)
           if (!was_yielded && Law::yielded(st)) tally.newly_yielded.push_back(static_cast<int>(b));
-        const double* n = B.normal(b);
-        double fb[4] = {fn, 0, 0, 0};
-        double Fb[3] = {fn * n[0], fn * n[1], fn * n[2]};
+        const double* g = A.geometry + 4 * b; // n, l
+        const v4d n = load3(g);
+        v4d Fb = splat(fn) * n; // the bond's force on i
+        v4d fs = splat(0.0);    // its shear spring's force f_s
         if constexpr (with_shear) {
-          const double kk = r.shear_factor * ks[b];
-          fb[1] = kk * s[0];
-          fb[2] = kk * s[1];
-          fb[3] = kk * s[2];
-          if constexpr (Form == ShearForm::paper)
-            for (int a = 0; a < 3; ++a)
-              Fb[a] += fb[1 + a];
+          fs = splat(r.shear_factor * ks[b]) * s;
+          if constexpr (Form == ShearForm::paper) Fb += fs;
           if constexpr (Form == ShearForm::conservative) {
-            // 1/2 T_b = 1/2 l sym(f_s (x) n): the same for both ends (f_s and n flip together).
-            const double h = 0.5 * B.length(b);
-            const double T[6] = {h * fb[1] * n[0],
-                                 h * fb[2] * n[1],
-                                 h * fb[3] * n[2],
-                                 0.5 * h * (fb[2] * n[2] + fb[3] * n[1]),
-                                 0.5 * h * (fb[1] * n[2] + fb[3] * n[0]),
-                                 0.5 * h * (fb[1] * n[1] + fb[2] * n[0])};
+            // 1/2 T_b = 1/2 l sym(f_s (x) n): the same for both ends (f_s and n flip together);
+            // diagonal h f_s,a n_a, off-diagonal (h / 2) (f_s,a n_b + f_s,b n_a), h = l / 2.
+            const double h = 0.5 * g[3];
+            const v4d diagonal = (splat(h) * fs) * n;
+            const v4d off =
+                splat(0.5 * h) *
+                (__builtin_shuffle(fs, v4l{1, 0, 0, 3}) * __builtin_shuffle(n, v4l{2, 2, 1, 3}) +
+                 __builtin_shuffle(fs, v4l{2, 2, 1, 3}) * __builtin_shuffle(n, v4l{1, 0, 0, 3}));
+            // (xx yy zz yz) and, for entries 2-5, (-0, -0, xz, xy): -0 adds exactly nothing.
+            const v4d t_lo = __builtin_shuffle(diagonal, off, v4l{0, 1, 2, 4});
+            const v4d t_hi = __builtin_shuffle(off, splat(-0.0), v4l{4, 5, 1, 2});
             double* Hj = H + 6 * j;
-            for (int c = 0; c < 6; ++c) {
-              Hi[c] += T[c];
-              Hj[c] += T[c];
-            }
+            const v4d hj_lo = load4(Hj) + t_lo, hj_hi = load4(Hj + 2) + t_hi;
+            store4(Hj + 2, hj_hi);
+            store4(Hj, hj_lo); // (after: entries 2, 3 are hj_lo's)
+            Hi_lo += t_lo;
+            Hi_hi += t_hi;
           }
         }
-        if (const long row = row_of(b); row >= 0)
-          for (int c = 0; c < 4; ++c)
-            f[4 * row + c] = fb[c];
-        double* Fj = F + 3 * j;
-        for (int a = 0; a < 3; ++a) {
-          Fi[a] += Fb[a];
-          Fj[a] -= Fb[a];
+        if (const long row = row_of(b); row >= 0) {
+          f[4 * row] = fn;
+          for (int c = 0; c < 3; ++c)
+            f[4 * row + 1 + c] = fs[c];
         }
+        double* Fj = F + 3 * j;
+        for (int a = 0; a < 3; ++a)
+          Fj[a] -= Fb[a];
+        Fi += Fb;
       }
       for (int a = 0; a < 3; ++a)
         F[3 * i + a] += Fi[a];
-      if constexpr (Form == ShearForm::conservative)
-        for (int c = 0; c < 6; ++c)
-          H[6 * i + c] += Hi[c];
+      if constexpr (Form == ShearForm::conservative) {
+        for (int c = 0; c < 4; ++c)
+          H[6 * i + c] += Hi_lo[c];
+        H[6 * i + 4] += Hi_hi[2];
+        H[6 * i + 5] += Hi_hi[3];
+      }
     }
     tally.dissipated += dissipated;
     tally.dashpot_work += dashpot_work;

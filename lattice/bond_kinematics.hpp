@@ -5,26 +5,39 @@
 // this F_b is what the stress gauge (Eq. 8) and the bond-virial stress sum.
 #pragma once
 
+#include "lattice/vec4.hpp"
+
 namespace sb::lattice {
 
+// Lanes x, y, z of 4-wide vectors (lattice/vec4.hpp; lane 3 is never read): the bond sweep keeps
+// them in registers, and every lane computes what the scalar expression would, in its order.
+
+/// delta = (u_j - u_i) . n.
+SB_INLINE double normal_deformation(v4d ui, v4d uj, v4d n) {
+  return dot3(uj - ui, n);
+}
 [[gnu::always_inline]] inline double normal_deformation(const double* u, int i, int j,
                                                         const double* n) {
-  return (u[3 * j] - u[3 * i]) * n[0] + (u[3 * j + 1] - u[3 * i + 1]) * n[1] +
-         (u[3 * j + 2] - u[3 * i + 2]) * n[2];
+  return normal_deformation(load3(u + 3 * i), load3(u + 3 * j), load3(n));
 }
 
 /// s = l (eps n - (n . eps n) n) for eps the mean of the two strains (6 values xx yy zz yz xz xy).
-[[gnu::always_inline]] inline void shear_deformation(const double* ei, const double* ej,
-                                                     const double* n, double l, double* s) {
-  const double xx = 0.5 * (ei[0] + ej[0]), yy = 0.5 * (ei[1] + ej[1]), zz = 0.5 * (ei[2] + ej[2]);
-  const double yz = 0.5 * (ei[3] + ej[3]), xz = 0.5 * (ei[4] + ej[4]), xy = 0.5 * (ei[5] + ej[5]);
-  const double t0 = xx * n[0] + xy * n[1] + xz * n[2];
-  const double t1 = xy * n[0] + yy * n[1] + yz * n[2];
-  const double t2 = xz * n[0] + yz * n[1] + zz * n[2];
-  const double tn = t0 * n[0] + t1 * n[1] + t2 * n[2];
-  s[0] = l * (t0 - tn * n[0]);
-  s[1] = l * (t1 - tn * n[1]);
-  s[2] = l * (t2 - tn * n[2]);
+SB_INLINE v4d shear_deformation(const double* ei, const double* ej, v4d n, double l) {
+  // The mean strain as (xx yy zz yz) and (zz yz xz xy), then its three columns.
+  const v4d lo = 0.5 * (load4(ei) + load4(ej));
+  const v4d hi = 0.5 * (load4(ei + 2) + load4(ej + 2));
+  const v4d c0 = __builtin_shuffle(lo, hi, v4l{0, 7, 6, 3}); // xx xy xz
+  const v4d c1 = __builtin_shuffle(lo, hi, v4l{7, 1, 3, 3}); // xy yy yz
+  const v4d c2 = __builtin_shuffle(lo, hi, v4l{6, 5, 2, 3}); // xz yz zz
+  const v4d t = (c0 * splat(n[0]) + c1 * splat(n[1])) + c2 * splat(n[2]);
+  const double tn = dot3(t, n);
+  return splat(l) * (t - splat(tn) * n);
+}
+inline void shear_deformation(const double* ei, const double* ej, const double* n, double l,
+                              double* s) {
+  const v4d v = shear_deformation(ei, ej, load3(n), l);
+  for (int a = 0; a < 3; ++a)
+    s[a] = v[a];
 }
 
 } // namespace sb::lattice

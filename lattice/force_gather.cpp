@@ -1,5 +1,7 @@
 #include "lattice/force_gather.hpp"
 
+#include "lattice/vec4.hpp"
+
 #include "workbench/base/error.hpp"
 
 #include <algorithm>
@@ -59,31 +61,80 @@ void linear_normal_spring_forces(const Lattice& L, const double* u, double* forc
   }
 }
 
-void add_multibody_shear_forces(const Lattice& L, const double* H, double* force, int threads) {
-  const int* row = L.adjacency.row.data();
-  const int* nbr = L.adjacency.neighbour.data();
-  const double* gsum = L.stencil.grad_sum.data();
-  const StencilScalar* grev = L.stencil.grad_reverse.data();
-  const long n = static_cast<long>(L.particle_count());
-  const int last = n > 0 ? row[n] - 1 : 0;
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (long p = 0; p < n; ++p) {
-    const double* Hp = H + 6 * p;
-    // H_p sum_k g_pk: one tensor-vector product with the precomputed sum.
-    const double a0 = gsum[3 * p], a1 = gsum[3 * p + 1], a2 = gsum[3 * p + 2];
-    double F0 = 0, F1 = 0, F2 = 0;
+namespace {
+
+struct GatherArrays {
+  const int* row;
+  const int* nbr;
+  const double* gsum;
+  const StencilScalar* grev;
+  const double* H;
+  double* force;
+  int last; // the last adjacency entry (prefetches stop there)
+};
+
+// The columns of the symmetric H = (xx yy zz yz xz xy) at h: H g = c0 g_x + c1 g_y + c2 g_z.
+SB_INLINE void h_columns(const double* h, v4d& c0, v4d& c1, v4d& c2) {
+  c0 = v4d{h[0], h[5], h[4], 0.0};
+  c1 = v4d{h[5], h[1], h[3], 0.0};
+  c2 = v4d{h[4], h[3], h[2], 0.0};
+}
+
+// Particles [p0, p1): F_p = H_p sum_k g_pk - sum_k H_k g_kp, with H_k g_kp as three vector
+// multiply-adds over H_k's columns (lanes x, y, z), in the order of the scalar expression
+// ((H_x g_x + H_y g_y) + H_z g_z per component: the same bits).
+SB_INLINE void multibody_of(const GatherArrays& A, long p0, long p1) {
+  // (locals: the stores to the forces could alias A's fields, which would then be loaded again)
+  const int* row = A.row;
+  const int* nbr = A.nbr;
+  const double* gsum = A.gsum;
+  const StencilScalar* grev = A.grev;
+  const double* H = A.H;
+  double* force = A.force;
+  const int last = A.last;
+  for (long p = p0; p < p1; ++p) {
+    v4d F = splat(0.0);
     for (int q = row[p]; q < row[p + 1]; ++q) {
       __builtin_prefetch(H + 6 * nbr[std::min(q + kNeighbourPrefetch, last)]);
-      const double* Hk = H + 6 * nbr[q];
+      v4d c0, c1, c2;
+      h_columns(H + 6 * nbr[q], c0, c1, c2);
       const StencilScalar* gk = grev + 3 * q; // g_kp
-      F0 -= Hk[0] * gk[0] + Hk[5] * gk[1] + Hk[4] * gk[2];
-      F1 -= Hk[5] * gk[0] + Hk[1] * gk[1] + Hk[3] * gk[2];
-      F2 -= Hk[4] * gk[0] + Hk[3] * gk[1] + Hk[2] * gk[2];
+      F -= c0 * splat(gk[0]) + c1 * splat(gk[1]) + c2 * splat(gk[2]);
     }
-    force[3 * p] += F0 + Hp[0] * a0 + Hp[5] * a1 + Hp[4] * a2;
-    force[3 * p + 1] += F1 + Hp[5] * a0 + Hp[1] * a1 + Hp[3] * a2;
-    force[3 * p + 2] += F2 + Hp[4] * a0 + Hp[3] * a1 + Hp[2] * a2;
+    // H_p sum_k g_pk: one tensor-vector product with the precomputed sum.
+    v4d c0, c1, c2;
+    h_columns(H + 6 * p, c0, c1, c2);
+    const double* a = gsum + 3 * p;
+    const v4d total = F + c0 * splat(a[0]) + c1 * splat(a[1]) + c2 * splat(a[2]);
+    double* f = force + 3 * p;
+    for (int c = 0; c < 3; ++c)
+      f[c] += total[c];
   }
+}
+
+__attribute__((target("avx2"))) void multibody_avx2(const GatherArrays& A, long p0, long p1) {
+  multibody_of(A, p0, p1);
+}
+void multibody_baseline(const GatherArrays& A, long p0, long p1) {
+  multibody_of(A, p0, p1);
+}
+
+} // namespace
+
+void add_multibody_shear_forces(const Lattice& L, const double* H, double* force, int threads) {
+  const long n = static_cast<long>(L.particle_count());
+  const GatherArrays A{L.adjacency.row.data(),
+                       L.adjacency.neighbour.data(),
+                       L.stencil.grad_sum.data(),
+                       L.stencil.grad_reverse.data(),
+                       H,
+                       force,
+                       n > 0 ? L.adjacency.row[n] - 1 : 0};
+  const auto kernel = cpu_has_avx2() ? multibody_avx2 : multibody_baseline;
+  const int nt = std::max(1, threads);
+#pragma omp parallel num_threads(nt)
+  for (int t = omp_thread(); t < nt; t += omp_team_size())
+    kernel(A, n * t / nt, n * (t + 1) / nt);
 }
 
 } // namespace sb::lattice

@@ -1,5 +1,7 @@
 #include "lattice/linear_spring_network.hpp"
 
+#include "lattice/vec4.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -12,25 +14,8 @@ namespace sb::lattice {
 
 namespace {
 
-// The 4-wide helpers below pass vectors by value; they are internal and inlined, so the ABI
-// note GCC gives for 32-byte vector arguments does not apply.
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 // Everything below is inlined into the two entry points (AVX2 and baseline), so both are
-// compiled from one source.
-#define SB_INLINE inline __attribute__((always_inline))
-
-using v4d = double __attribute__((vector_size(32)));
-using v4l = long __attribute__((vector_size(32)));
-
-SB_INLINE v4d load4(const double* p) {
-  v4d v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-SB_INLINE void store4(double* p, v4d v) {
-  std::memcpy(p, &v, sizeof v);
-}
+// compiled from one source (lattice/vec4.hpp).
 
 // du.w in every lane.
 SB_INLINE v4d dot_all(v4d p) {
@@ -141,7 +126,7 @@ void step_blocks_baseline(const Arrays& A, double kick, double dt) {
 } // namespace
 
 LinearSpringNetwork::LinearSpringNetwork(const Lattice& L, int block, bool allow_avx2)
-    : avx2_(allow_avx2 && __builtin_cpu_supports("avx2")) {
+    : avx2_(allow_avx2 && cpu_has_avx2()) {
   if (block < 1)
     throw std::invalid_argument(
         fmt::format("LinearSpringNetwork: block = {}, expected >= 1", block));

@@ -12,9 +12,28 @@
 #include "lattice/lattice.hpp"
 
 #include <cstddef>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 #include <vector>
 
 namespace sb::lattice {
+
+/// The calling thread's number in its team, and the team's size (0 and 1 without OpenMP).
+inline int omp_thread() {
+#ifdef _OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+inline int omp_team_size() {
+#ifdef _OPENMP
+  return omp_get_num_threads();
+#else
+  return 1;
+#endif
+}
 
 struct ThreadPartition {
   std::vector<int> first; // thread t owns particles [first[t], first[t+1])

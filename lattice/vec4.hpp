@@ -1,0 +1,50 @@
+// 4-wide double vectors (GCC vector types) for the kernels that are compiled twice, once for AVX2
+// and once for the library's baseline (x86-64-v2, where a 4-wide operation is a pair of SSE2
+// ones), and picked at run time from the CPU (cpu_has_avx2()). Neither build contracts a multiply
+// and an add to FMA, and a lane computes what the scalar expression would, in the same order:
+// both builds give the scalar code's bits (tests compare them).
+//
+// Everything here is inlined into its caller's entry points; the vectors are passed by value only
+// between inlined helpers, so the ABI note GCC gives for 32-byte vector arguments does not apply.
+#pragma once
+
+#include <cstring>
+
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+#define SB_INLINE inline __attribute__((always_inline))
+
+namespace sb::lattice {
+
+using v4d = double __attribute__((vector_size(32)));
+using v4l = long __attribute__((vector_size(32)));
+
+SB_INLINE v4d load4(const double* p) {
+  v4d v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+SB_INLINE void store4(double* p, v4d v) {
+  std::memcpy(p, &v, sizeof v);
+}
+/// (p[0], p[1], p[2], 0): a 3-vector that reads nothing beyond p[2].
+SB_INLINE v4d load3(const double* p) {
+  return v4d{p[0], p[1], p[2], 0.0};
+}
+SB_INLINE v4d splat(double x) {
+  return v4d{x, x, x, x};
+}
+
+/// a . b over lanes 0-2 as (a0 b0 + a1 b1) + a2 b2, the order of the scalar expression.
+SB_INLINE double dot3(v4d a, v4d b) {
+  const v4d p = a * b;
+  return (p[0] + p[1]) + p[2];
+}
+
+/// True when the CPU runs AVX2 (asked once) and the baseline is not forced.
+bool cpu_has_avx2();
+/// Makes every kernel take its baseline build from here on (tests compare the two; not thread
+/// safe: call it between runs).
+void force_baseline_kernels(bool on);
+
+} // namespace sb::lattice
