@@ -343,13 +343,13 @@ private:
                        const int* list, int owned_end, Tally& tally) {
     constexpr bool guard = GuardsNegativeShear<Law>::value;
     constexpr bool with_shear = Form != ShearForm::none;
-    const Bonds& B = *in.bonds;
     const BondArrays A = BondArrays::of(in);
     const int* bi = A.i;
     const int* bj = A.j;
     const double* ks = A.ks;
-    const LawParameters p = params_; // (a local: no store of the sweep can alias it)
-    // The group's histories, indexed by bond (null for a stateless law).
+    const LawParameters p = params_; // a local: no store of the sweep can alias it (one copy,
+    // with its shared_ptr's count, per segment: a few per step)
+    // The group's histories (state_for()'s, as a local pointer; null for a stateless law).
     typename Law::State* state = Law::stateful ? state_.data() : nullptr;
     const long first = static_cast<long>(begin_);
     double* f = out.bonds->packed.data();
@@ -385,7 +385,7 @@ private:
         const SpringResponse r = Law::respond(p, st, d);
         double fn = r.fn;
         if constexpr (WithDashpot) {
-          const double w = normal_deformation(in.v, i, j, B.normal(b));
+          const double w = normal_deformation(in.v, i, j, A.geometry + 4 * b);
           // A broken bond is a contact that only pushes: its dashpot acts in compression only.
           bool acts = true;
           if constexpr (Law::stateful) acts = d.delta < 0 || Law::damage(st) < 1.0;

@@ -9,7 +9,7 @@
 
 namespace sb::lattice {
 
-// Lanes x, y, z of 4-wide vectors (lattice/vec4.hpp; lane 3 is never read): the bond sweep keeps
+// Lanes x, y, z of 4-wide vectors (lattice/vec4.hpp; lane 3 is never stored): the bond sweep keeps
 // them in registers, and every lane computes what the scalar expression would, in its order.
 
 /// delta = (u_j - u_i) . n.

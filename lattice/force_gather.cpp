@@ -81,7 +81,7 @@ SB_INLINE void h_columns(const double* h, v4d& c0, v4d& c1, v4d& c2) {
 }
 
 // Particles [p0, p1): F_p = H_p sum_k g_pk - sum_k H_k g_kp, with H_k g_kp as three vector
-// multiply-adds over H_k's columns (lanes x, y, z), in the order of the scalar expression
+// multiplies and adds over H_k's columns (lanes x, y, z), in the order of the scalar expression
 // ((H_x g_x + H_y g_y) + H_z g_z per component: the same bits).
 SB_INLINE void multibody_of(const GatherArrays& A, long p0, long p1) {
   // (locals: the stores to the forces could alias A's fields, which would then be loaded again)
@@ -132,6 +132,7 @@ void add_multibody_shear_forces(const Lattice& L, const double* H, double* force
                        n > 0 ? L.adjacency.row[n] - 1 : 0};
   const auto kernel = cpu_has_avx2() ? multibody_avx2 : multibody_baseline;
   const int nt = std::max(1, threads);
+  // (A team smaller than asked for takes the missing threads' parts in turn.)
 #pragma omp parallel num_threads(nt)
   for (int t = omp_thread(); t < nt; t += omp_team_size())
     kernel(A, n * t / nt, n * (t + 1) / nt);

@@ -21,8 +21,8 @@ struct StrainArrays {
 
 // Particles [p0, p1). G = sum_k du_k (x) g_k (the full displacement gradient) kept as its three
 // columns C_b = sum_k du_k g_kb (lanes x, y, z; lane 3 stays 0): per entry one vector difference
-// and three vector multiply-adds instead of nine scalar ones, each G_ab summed over the entries
-// in the same order as a scalar loop would (the same bits).
+// and three vector multiplies and adds instead of nine scalar ones, each G_ab summed over the
+// entries in the same order as a scalar loop would (the same bits).
 SB_INLINE void strains_of(const StrainArrays& A, long p0, long p1) {
   // (locals: the stores to the strains could alias A's fields, which would then be loaded again)
   const int* row = A.row;
@@ -83,6 +83,7 @@ void compute_local_strains(const Adjacency& adjacency, const StrainStencil& sten
                        n > 0 ? adjacency.row[n] - 1 : 0};
   const auto kernel = cpu_has_avx2() ? strains_avx2 : strains_baseline;
   const int nt = std::max(1, threads);
+  // (A team smaller than asked for takes the missing threads' parts in turn.)
 #pragma omp parallel num_threads(nt)
   for (int t = omp_thread(); t < nt; t += omp_team_size())
     kernel(A, n * t / nt, n * (t + 1) / nt);

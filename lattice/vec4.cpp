@@ -10,7 +10,7 @@ bool& baseline_forced() {
 } // namespace
 
 bool cpu_has_avx2() {
-  static const bool avx2 = __builtin_cpu_supports("avx2");
+  static const bool avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
   return avx2 && !baseline_forced();
 }
 

@@ -1,8 +1,10 @@
 // The 4-wide kernels (lattice/vec4.hpp: the strain pass, the multi-body shear gather and the bond
-// sweep) against plain scalar sums written here from the formulas, and their AVX2 build against
-// their baseline build. Every lane computes the scalar expression in the scalar order and neither
-// build contracts to FMA, so all of them must agree bit for bit: the tolerance is zero.
+// sweep) against plain scalar sums written here from the formulas (in the kernels' summation
+// order), and their AVX2 build against their baseline build. Every lane computes the scalar
+// expression in the scalar order and neither build contracts to FMA, so all of them must agree bit
+// for bit: the tolerance is zero.
 #include "lattice/bond_group.hpp"
+#include "lattice/bonded_forces.hpp"
 #include "lattice/lattice_solver.hpp"
 #include "lattice/strain_sweep.hpp"
 #include "lattice/vec4.hpp"
@@ -87,6 +89,84 @@ TEST(VectorKernels, StrainPassAndShearGatherAreTheScalarSums) {
     add_multibody_shear_forces(L, H.data(), f.data(), 2);
     EXPECT_EQ(e, e_ref) << (baseline ? "baseline" : "dispatched") << " build";
     EXPECT_EQ(f, f_ref) << (baseline ? "baseline" : "dispatched") << " build";
+  }
+}
+
+// One conservative sweep of elastic springs (one thread: every bond in storage order, a row's
+// F_i and H_i summed apart and added at the row's end) against the formulas of
+// bond_kinematics.hpp and bond_group.hpp written out in scalars.
+TEST(VectorKernels, BondSweepIsTheScalarFormulas) {
+  Lattice L = test::box_lattice(6, 6, 6, 1.0, 40e9, 0.2, 2680);
+  const std::size_t n = L.particle_count(), nb = L.bond_count();
+  const std::vector<double> u = random_field(3 * n, 5, 1e-6);
+  const std::vector<double> e = scalar_strains(L, u);
+  std::vector<double> F_ref(3 * n, 0.0), H_ref(6 * n, 0.0), f_ref(4 * nb);
+  const Bonds& B = L.bonds;
+  for (std::size_t b = 0; b < nb;) {
+    const int i = B.i[b];
+    double Fi[3] = {0, 0, 0}, Hi[6] = {0, 0, 0, 0, 0, 0};
+    for (; b < nb && B.i[b] == i; ++b) {
+      const int j = B.j[b];
+      const double* n3 = B.normal(b);
+      const double l = B.length(b);
+      const double* ei = &e[6 * i];
+      const double* ej = &e[6 * j];
+      const double xx = 0.5 * (ei[0] + ej[0]), yy = 0.5 * (ei[1] + ej[1]),
+                   zz = 0.5 * (ei[2] + ej[2]), yz = 0.5 * (ei[3] + ej[3]),
+                   xz = 0.5 * (ei[4] + ej[4]), xy = 0.5 * (ei[5] + ej[5]);
+      const double t[3] = {xx * n3[0] + xy * n3[1] + xz * n3[2],
+                           xy * n3[0] + yy * n3[1] + yz * n3[2],
+                           xz * n3[0] + yz * n3[1] + zz * n3[2]};
+      const double tn = t[0] * n3[0] + t[1] * n3[1] + t[2] * n3[2];
+      double fs[3], Fb[3];
+      const double delta = (u[3 * j] - u[3 * i]) * n3[0] + (u[3 * j + 1] - u[3 * i + 1]) * n3[1] +
+                           (u[3 * j + 2] - u[3 * i + 2]) * n3[2];
+      const double fn = B.kn[b] * delta;
+      for (int a = 0; a < 3; ++a) {
+        fs[a] = (1.0 * B.ks[b]) * (l * (t[a] - tn * n3[a]));
+        Fb[a] = fn * n3[a];
+      }
+      const double h = 0.5 * l;
+      const double T[6] = {h * fs[0] * n3[0],
+                           h * fs[1] * n3[1],
+                           h * fs[2] * n3[2],
+                           0.5 * h * (fs[1] * n3[2] + fs[2] * n3[1]),
+                           0.5 * h * (fs[0] * n3[2] + fs[2] * n3[0]),
+                           0.5 * h * (fs[0] * n3[1] + fs[1] * n3[0])};
+      for (int c = 0; c < 6; ++c) {
+        Hi[c] += T[c];
+        H_ref[6 * j + c] += T[c];
+      }
+      for (int a = 0; a < 3; ++a) {
+        Fi[a] += Fb[a];
+        F_ref[3 * j + a] -= Fb[a];
+      }
+      f_ref[4 * b] = fn;
+      for (int a = 0; a < 3; ++a)
+        f_ref[4 * b + 1 + a] = fs[a];
+    }
+    for (int a = 0; a < 3; ++a)
+      F_ref[3 * i + a] += Fi[a];
+    for (int c = 0; c < 6; ++c)
+      H_ref[6 * i + c] += Hi[c];
+  }
+  for (bool baseline : {false, true}) {
+    BaselineScope scope(baseline);
+    auto groups = make_bond_groups(L, {"elastic"}, {LawParameters{}});
+    std::vector<BondGroup*> group_ptrs;
+    for (const auto& g : groups)
+      group_ptrs.push_back(g.get());
+    BondedWork work(L, ShearForm::conservative);
+    BondSweepInput in;
+    in.bonds = &L.bonds;
+    in.u = u.data();
+    std::vector<double> F(3 * n);
+    sweep_bonds(L, ShearForm::conservative, group_ptrs, in, work, F.data());
+    const char* build = baseline ? "baseline" : "dispatched";
+    EXPECT_EQ(work.strain, e) << build;
+    EXPECT_EQ(F, F_ref) << build;
+    EXPECT_EQ(work.hstress, H_ref) << build;
+    EXPECT_EQ(work.forces.packed, f_ref) << build;
   }
 }
 
