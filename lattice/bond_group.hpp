@@ -146,15 +146,15 @@ struct BondArrays {
   }
 };
 
-/// Deformations of bond b's normal spring with u_i = ui, u_j = uj (no shear springs: k_s = 0).
+/// Deformations of bond b's normal spring with u_i = ui, u_j = uj and its normal n (no shear
+/// springs: k_s = 0).
 [[gnu::always_inline]] inline BondDeformation normal_only_deformation(const BondArrays& A, long b,
-                                                                      v4d ui, v4d uj) {
-  const double* g = A.geometry + 4 * b; // n, l
+                                                                      v4d ui, v4d uj, v4d n) {
   BondDeformation d;
-  d.delta = normal_deformation(ui, uj, load3(g));
+  d.delta = normal_deformation(ui, uj, n);
   d.kn = A.kn[b];
   d.ks = 0.0;
-  d.length = g[3];
+  d.length = A.geometry[4 * b + 3];
   if (A.threshold_factor) d.normal_factor = A.threshold_factor[b];
   d.time = A.time;
   d.dt = A.dt;
@@ -164,10 +164,9 @@ struct BondArrays {
 /// Deformations of both springs of bond b; s receives the shear deformation vector (lanes x, y,
 /// z).
 [[gnu::always_inline]] inline BondDeformation bond_deformation(const BondArrays& A, long b, v4d ui,
-                                                               v4d uj, v4d& s) {
-  BondDeformation d = normal_only_deformation(A, b, ui, uj);
-  s = shear_deformation(A.strain + 6 * A.i[b], A.strain + 6 * A.j[b], load3(A.geometry + 4 * b),
-                        d.length);
+                                                               v4d uj, v4d n, v4d& s) {
+  BondDeformation d = normal_only_deformation(A, b, ui, uj, n);
+  s = shear_deformation(A.strain + 6 * A.i[b], A.strain + 6 * A.j[b], n, d.length);
   d.shear2 = dot3(s, s);
   d.ks = A.ks[b];
   return d;
@@ -178,8 +177,10 @@ struct BondArrays {
                                                                v4d& s) {
   const BondArrays A = BondArrays::of(in);
   const v4d ui = load3(in.u + 3 * A.i[b]), uj = load3(in.u + 3 * A.j[b]);
+  const v4d n = load3(A.geometry + 4 * b);
   s = splat(0.0);
-  return in.strain ? bond_deformation(A, b, ui, uj, s) : normal_only_deformation(A, b, ui, uj);
+  return in.strain ? bond_deformation(A, b, ui, uj, n, s)
+                   : normal_only_deformation(A, b, ui, uj, n);
 }
 
 /// Laws that switch off negative shear springs near yielded bonds declare
@@ -372,9 +373,11 @@ private:
         if (!list && k + kPrefetch < k1) prefetch_particle<Form>(in, out, bj[k + kPrefetch]);
         if (j >= owned_end) continue;
         const v4d uj = load3(A.u + 3 * j);
+        const double* g = A.geometry + 4 * b; // n, l
+        const v4d n = load3(g);
         v4d s = splat(0.0);
-        BondDeformation d =
-            with_shear ? bond_deformation(A, b, ui, uj, s) : normal_only_deformation(A, b, ui, uj);
+        BondDeformation d = with_shear ? bond_deformation(A, b, ui, uj, n, s)
+                                       : normal_only_deformation(A, b, ui, uj, n);
         typename Law::State scratch{};
         typename Law::State& st = state ? state[b - first] : scratch;
         bool was_yielded = false;
@@ -385,7 +388,7 @@ private:
         const SpringResponse r = Law::respond(p, st, d);
         double fn = r.fn;
         if constexpr (WithDashpot) {
-          const double w = normal_deformation(in.v, i, j, A.geometry + 4 * b);
+          const double w = normal_deformation(load3(in.v + 3 * i), load3(in.v + 3 * j), n);
           // A broken bond is a contact that only pushes: its dashpot acts in compression only.
           bool acts = true;
           if constexpr (Law::stateful) acts = d.delta < 0 || Law::damage(st) < 1.0;
@@ -397,8 +400,6 @@ private:
         if constexpr (Law::stateful) dissipated += r.dissipated;
         if constexpr (guard)
           if (!was_yielded && Law::yielded(st)) tally.newly_yielded.push_back(static_cast<int>(b));
-        const double* g = A.geometry + 4 * b; // n, l
-        const v4d n = load3(g);
         v4d Fb = splat(fn) * n; // the bond's force on i
         v4d fs = splat(0.0);    // its shear spring's force f_s
         if constexpr (with_shear) {

@@ -197,7 +197,8 @@ std::vector<double> run(ShearForm form, double bond_viscosity, bool baseline) {
 }
 
 TEST(VectorKernels, Avx2AndBaselineBuildsGiveTheSameRun) {
-  if (!cpu_has_avx2()) GTEST_SKIP() << "this CPU has no AVX2: only the baseline build runs here";
+  // (On a CPU without AVX2 both runs take the baseline build: then this checks that a run repeats
+  // bit for bit, and that the hydro springs yield.)
   for (ShearForm form : {ShearForm::conservative, ShearForm::paper, ShearForm::none})
     for (double zeta : {0.0, 0.1}) {
       const std::vector<double> avx2 = run(form, zeta, false), base = run(form, zeta, true);
