@@ -146,6 +146,7 @@ set(SB_BENCH_SHORT_ARGS
     "lattice_convergence@2@--realizations@2@--threads@2"
     "lattice_shear_forms@300"
     "lattice_throughput@10@1@10@1@1"
+    "lattice_time_step@${PROJECT_SOURCE_DIR}/cases/verification/confined_bar.toml@1@40"
     "lattice_vs_lammps@${PROJECT_BINARY_DIR}@${PROJECT_SOURCE_DIR}/cases/zhao2021/lgg_385.toml@20"
     "normal_spring_layouts@${PROJECT_SOURCE_DIR}/cases/zhao2021/lgg_385.toml@5@1")
 foreach(entry ${SB_BENCH_SHORT_ARGS})

@@ -1,7 +1,7 @@
 // The highest natural frequency of the lumped-mass system, omega_max^2 = lambda_max(M^-1 K), for
 // the stability check of the explicit step (dt < 2 / omega_max).
 //
-// Lanczos in the mass inner product: M^-1 K is self-adjoint in (x, y)_M = x.My, so m steps build
+// Lanczos in the mass inner product (the recurrence: workbench/base/lanczos.hpp): m steps build
 // an m x m tridiagonal T whose largest eigenvalue approaches lambda_max from below much faster
 // than the power iteration's Rayleigh quotient (Kaniel-Paige). On the headline mesh 15 steps give
 // 2/omega_max = 123.6 ns where 30 power steps gave 125.3 ns (both approach it from above).

@@ -31,6 +31,7 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
   m.settings.shear_form = ls.shear_form;
   m.gauge_kind = ls.gauge_kind;
   m.settings.dt_safety = ls.dt_safety;
+  m.settings.time_step = ls.time_step;
   m.settings.damping = ls.damping;
   m.settings.bond_viscosity = ls.bond_viscosity;
   m.settings.contact_stiffness_factor = ls.contact_stiffness_factor;

@@ -1,5 +1,7 @@
 #include "lattice/lattice_solver.hpp"
 
+#include "lattice/lattice_frequency.hpp"
+
 #include "workbench/base/error.hpp"
 
 #include <algorithm>
@@ -50,6 +52,9 @@ Solver::Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
   }
   bonded_bound_ =
       bonded_stiffness_bound(lattice_, settings_.shear_form, tangent, settings_.threads);
+  if (settings_.time_step == TimeStepMode::measured) // (before the CSR rows may be dropped)
+    omega_measured_ =
+        measured_omega_max(lattice_, settings_.shear_form, tangent, settings_.threads);
   // What the configuration does not use is not kept: without shear springs no strains and no
   // strain stencil; with the fused pass the per-bond forces only when the gauges ask.
   if (settings_.shear_form == ShearForm::none) lattice_.stencil = StrainStencil{};
@@ -60,7 +65,8 @@ Solver::Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
     network_ = std::make_unique<LinearSpringNetwork>(lattice_);
     lattice_.adjacency = Adjacency{}; // nothing after this point walks the CSR rows
   }
-  bound_ = time_step_bound(bonded_bound_, lattice_.particles.mass);
+  gershgorin_ = time_step_bound(bonded_bound_, lattice_.particles.mass);
+  bound_ = step_bound({}, {});
   dt_ = dt_prev_ = dt_initial_ = stable_step(bound_);
   if (!(dt_ > 0))
     throw InputError(fmt::format("lattice: no positive time step (dt_safety = {}, bound {} s)",
@@ -69,9 +75,15 @@ Solver::Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
 
 double Solver::dt_in_flush_contact() const {
   if (!(settings_.contact && contact_.enabled())) return dt_;
-  const TimeStepBound b = time_step_bound(bonded_bound_, contact_.flush_bound(),
-                                          contact_.surface_row(), lattice_.particles.mass);
-  return std::min(dt_, stable_step(b));
+  return std::min(dt_, stable_step(step_bound(contact_.flush_bound(), contact_.surface_row())));
+}
+
+TimeStepBound Solver::step_bound(const std::vector<double>& extra,
+                                 const std::vector<int>& index) const {
+  if (settings_.time_step == TimeStepMode::measured)
+    return measured_time_step_bound(omega_measured_, extra, index, lattice_.particles.mass);
+  if (extra.empty()) return gershgorin_;
+  return time_step_bound(bonded_bound_, extra, index, lattice_.particles.mass);
 }
 
 double Solver::stable_step(const TimeStepBound& b) const {
@@ -79,8 +91,7 @@ double Solver::stable_step(const TimeStepBound& b) const {
 }
 
 void Solver::update_time_step() {
-  bound_ = time_step_bound(bonded_bound_, contact_.stiffness_bound(), contact_.surface_row(),
-                           lattice_.particles.mass);
+  bound_ = step_bound(contact_.stiffness_bound(), contact_.surface_row());
   dt_ = std::min(dt_, stable_step(bound_));
 }
 

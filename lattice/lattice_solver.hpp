@@ -36,7 +36,8 @@ namespace sb::lattice {
 struct SolverSettings {
   ShearForm shear_form = ShearForm::conservative;
   double dt_safety = 0.5;
-  double damping = 0.0;                  // 1/s, mass proportional
+  TimeStepMode time_step = TimeStepMode::bound; // omega_max: Gershgorin bound or measured
+  double damping = 0.0;                         // 1/s, mass proportional
   double bond_viscosity = 0.0;           // damping ratio of the bond dashpots (bond_group.hpp)
   double contact_stiffness_factor = 2.0; // penalty = factor x K_p (surface_contact.hpp)
   bool contact = true;
@@ -84,7 +85,14 @@ public:
   long steps() const { return step_; }
   double dt() const { return dt_; }
   double dt_initial() const { return dt_initial_; }
+  /// The bound dt() is safety x the critical step of (with lattice.time_step = "measured" the
+  /// measured omega plus the contact's rows; else the Gershgorin rows, contact included).
   const TimeStepBound& bound() const { return bound_; }
+  /// The Gershgorin bound of the bonded springs alone, whichever mode runs (what "measured" is
+  /// compared with).
+  const TimeStepBound& gershgorin_bound() const { return gershgorin_; }
+  /// The measured bonded omega_max, rad/s (lattice_frequency.hpp); 0 in the "bound" mode.
+  double measured_omega() const { return omega_measured_; }
   /// The step once every surface particle is in contact (SurfaceContact::flush_bound), never
   /// above dt(); dt() itself is lowered to what the active candidates need as they come.
   double dt_in_flush_contact() const;
@@ -131,6 +139,8 @@ private:
   void update_time_step();
   /// safety x the critical step of bound b, shortened for the dashpots (stable_time_step.hpp).
   double stable_step(const TimeStepBound& b) const;
+  /// The mode's bound with the contact rows `extra` (indexed as SurfaceContact's; empty: none).
+  TimeStepBound step_bound(const std::vector<double>& extra, const std::vector<int>& index) const;
   /// Copies u, v, f back from the spring network when it holds a newer state.
   void sync() const;
 
@@ -152,7 +162,8 @@ private:
   bool started_ = false;              // start() was called
   std::vector<double> thread_forces_; // the fused pass's partial forces of threads 1..
   std::vector<double> bonded_bound_;
-  TimeStepBound bound_;
+  TimeStepBound bound_, gershgorin_;
+  double omega_measured_ = 0; // rad/s, bonded springs (lattice.time_step = "measured")
   VelocityHook velocity_hook_;
   double dt_ = 0, dt_prev_ = 0, dt_initial_ = 0, time_ = 0;
   long step_ = 0;

@@ -142,6 +142,7 @@ nlohmann::json describe_model(const Scene& scene, const SceneModel& m, int threa
 }
 
 nlohmann::json time_step_json(const Solver& s) {
+  const bool measured = s.settings().time_step == TimeStepMode::measured;
   return {{"dt_s", s.dt()},
           {"dt_initial_s", s.dt_initial()},
           {"dt_critical_bound_s", s.bound().dt_critical},
@@ -150,8 +151,17 @@ nlohmann::json time_step_json(const Solver& s) {
           {"dt_safety", s.settings().dt_safety},
           {"bond_viscosity", s.settings().bond_viscosity},
           {"dt_over_bound", s.dt() / s.bound().dt_critical},
-          {"bound", "Gershgorin row sums of M^-1 K (normal, shear coupling, contact candidates); "
-                    "with bond dashpots those of M^-1 C shorten it (stable_time_step.hpp)"}};
+          {"mode", enum_name(s.settings().time_step)},
+          {"omega_max_gershgorin_rad_per_s", s.gershgorin_bound().omega_max},
+          {"omega_max_measured_rad_per_s",
+           measured ? nlohmann::json(s.measured_omega()) : nlohmann::json(nullptr)},
+          {"bound", measured
+                        ? "Lanczos omega_max of the bonded springs (30 steps), with the contact "
+                          "candidates' row sums added to omega^2 (lattice_frequency.hpp); with "
+                          "bond dashpots the Gershgorin rows of M^-1 C shorten it"
+                        : "Gershgorin row sums of M^-1 K (normal, shear coupling, contact "
+                          "candidates); with bond dashpots those of M^-1 C shorten it "
+                          "(stable_time_step.hpp)"}};
 }
 
 nlohmann::json energy_json(const EnergyBalance& e) {

@@ -70,6 +70,12 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
        "key 'coupling.lattice_region.z_max': the interface plane z = 90 mm leaves one region "
        "empty"},
       {"check " + bar + " --set coupling.overlap=0", "coupling.overlap"},
+      {"check " + bar + " --set 'lattice.time_step=\"measured\"' --set lattice.dt_safety=0.97",
+       "key 'lattice.dt_safety': 0.97 with lattice.time_step = \"measured\" is at the stability "
+       "limit itself (expected a value <= 0.95"},
+      {"check " + bar + " --set 'lattice.time_step=\"measured\"' --set 'lattice.shear=\"paper\"'",
+       "key 'lattice.time_step': \"measured\" needs a symmetric stiffness, and lattice.shear = "
+       "\"paper\" has none"},
       {"run " + bar + " --method coupled --out /tmp/sb_never",
        "--method coupled: the case " + bar + " has no [coupling] table"},
   };

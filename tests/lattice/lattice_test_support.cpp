@@ -4,6 +4,7 @@
 
 #include "workbench/geometry/geometry.hpp"
 
+#include <cmath>
 #include <random>
 
 namespace sb::lattice::test {
@@ -77,6 +78,28 @@ Eigen::MatrixXd assembled_stiffness(const Lattice& L, ShearForm form) {
     u[j] = 0.0;
   }
   return K;
+}
+
+double dense_omega_max(const Lattice& L, ShearForm form) {
+  const Eigen::MatrixXd K = assembled_stiffness(L, form);
+  Eigen::VectorXd s(K.rows());
+  for (int i = 0; i < K.rows(); ++i)
+    s(i) = 1.0 / std::sqrt(L.particles.mass[i / 3]);
+  const Eigen::MatrixXd A = s.asDiagonal() * K * s.asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (A + A.transpose()),
+                                                     Eigen::EigenvaluesOnly);
+  return std::sqrt(eig.eigenvalues().maxCoeff());
+}
+
+CollidingBlocks colliding_blocks(double gap_mm, double v0) {
+  const Mesh mesh = two_box_mesh(4, 4, 1.0, {0, 0, 4 + gap_mm});
+  CollidingBlocks c{
+      build_lattice(mesh, {{"a", 2680, 40e9, 0.2}, {"b", 2680, 40e9, 0.2}}, AlphaMode::local), {}};
+  const std::size_t n = c.lattice.particle_count();
+  c.velocity.assign(3 * n, 0.0);
+  for (std::size_t p = 0; p < n; ++p)
+    if (c.lattice.particles.body[p] == 0) c.velocity[3 * p + 2] = v0;
+  return c;
 }
 
 } // namespace sb::lattice::test

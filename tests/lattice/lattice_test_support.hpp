@@ -38,4 +38,16 @@ double max_rel_diff(const std::vector<double>& a, const std::vector<double>& b);
 Eigen::MatrixXd assembled_stiffness(const Lattice& lattice,
                                     ShearForm form = ShearForm::conservative);
 
+/// omega_max of the lattice, rad/s: the square root of the largest eigenvalue of M^-1/2 K M^-1/2
+/// with K assembled as above (symmetrised).
+double dense_omega_max(const Lattice& lattice, ShearForm form = ShearForm::conservative);
+
+/// Two 4 mm blocks of 1 mm tets (bodies "a" and "b", E 40 GPa, nu 0.2, 2680 kg/m^3), b above a
+/// by a gap of `gap_mm`, and the velocities that send a at b along z at v0 m/s (b at rest).
+struct CollidingBlocks {
+  Lattice lattice;
+  std::vector<double> velocity;
+};
+CollidingBlocks colliding_blocks(double gap_mm, double v0);
+
 } // namespace sb::lattice::test

@@ -15,13 +15,8 @@ namespace {
 
 TEST(Contact, BlocksCollideConservingMomentumAndStartAtGapClosure) {
   const double gap_mm = 0.5, v0 = 50.0;
-  const Mesh mesh = test::two_box_mesh(4, 4, 1.0, {0, 0, 4 + gap_mm});
-  Lattice L =
-      build_lattice(mesh, {{"a", 2680, 40e9, 0.2}, {"b", 2680, 40e9, 0.2}}, AlphaMode::local);
+  auto [L, v] = test::colliding_blocks(gap_mm, v0);
   const std::size_t n = L.particle_count();
-  std::vector<double> v(3 * n, 0.0);
-  for (std::size_t p = 0; p < n; ++p)
-    if (L.particles.body[p] == 0) v[3 * p + 2] = v0;
   std::vector<double> mass = L.particles.mass;
   SolverSettings s;
   auto groups = make_bond_groups(L, {"elastic", "elastic"}, {LawParameters{}, LawParameters{}});

@@ -68,14 +68,7 @@ namespace {
 TEST(TimeStepBound, BoundsTheHighestFrequency) {
   for (double nu : {0.2, 0.31}) {
     const Lattice L = test::box_lattice(6, 6, 6, 1.0, 40e9, nu, 2680);
-    const Eigen::MatrixXd K = test::assembled_stiffness(L, ShearForm::conservative);
-    Eigen::VectorXd s(K.rows());
-    for (int i = 0; i < K.rows(); ++i)
-      s(i) = 1.0 / std::sqrt(L.particles.mass[i / 3]);
-    const Eigen::MatrixXd A = s.asDiagonal() * K * s.asDiagonal();
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (A + A.transpose()),
-                                                       Eigen::EigenvaluesOnly);
-    const double omega = std::sqrt(eig.eigenvalues().maxCoeff());
+    const double omega = test::dense_omega_max(L);
     const auto bound =
         time_step_bound(bonded_stiffness_bound(L, ShearForm::conservative, {}), L.particles.mass);
     std::printf("[time step nu=%.2f] omega_max %.4g rad/s, Gershgorin bound %.4g rad/s (x%.2f)\n",

@@ -58,8 +58,17 @@ void LatticeSettings::declare(Schema& s) {
             "\"conservative\"")
       .choices = enum_choices<ShearForm>();
   between(s.declare("lattice.dt_safety", T::number, dim::none,
-                    "time step = safety x the stability bound", "0.5"),
+                    "time step = safety x the critical step 2 / omega_max of lattice.time_step",
+                    "0.5"),
           1e-3, 1.0);
+  s.declare(
+       "lattice.time_step", T::string, dim::none,
+       "where omega_max comes from: bound (Gershgorin row sums of M^-1 K, 1.6-1.7 x the "
+       "true omega_max on these lattices, no iteration) or measured (30 Lanczos steps on the "
+       "bonded springs at setup, plus a bound of the contact's rows; dt_safety <= 0.95, 0.9 as "
+       "the continuum's cfl; README 'The lattice's time step')",
+       "\"bound\"")
+      .choices = enum_choices<TimeStepMode>();
   between(s.declare("lattice.porosity", T::number, dim::none,
                     "fraction of particles removed at random (paper Sec. 3.4)", "0.0"),
           0.0, 0.9);
@@ -103,6 +112,18 @@ LatticeSettings LatticeSettings::parse(const ParameterTable& t,
                                  "none (expected lattice.alpha = \"relaxed\" with it)",
                                  t.file_label()));
   L.dt_safety = t.number("lattice.dt_safety");
+  L.time_step = enum_value<TimeStepMode>(t.string("lattice.time_step"));
+  if (L.time_step == TimeStepMode::measured && L.shear_form == ShearForm::paper)
+    throw InputError(fmt::format("{}: key 'lattice.time_step': \"measured\" needs a symmetric "
+                                 "stiffness, and lattice.shear = \"paper\" has none (expected "
+                                 "lattice.time_step = \"bound\" with it)",
+                                 t.file_label()));
+  // The measured omega is the top frequency itself (from below, by Lanczos), not a bound above it.
+  if (L.time_step == TimeStepMode::measured && L.dt_safety > 0.95)
+    throw InputError(fmt::format("{}: key 'lattice.dt_safety': {} with lattice.time_step = "
+                                 "\"measured\" is at the stability limit itself (expected a "
+                                 "value <= 0.95; 0.9 as the continuum's cfl)",
+                                 t.file_label(), L.dt_safety));
   L.porosity = t.number("lattice.porosity");
   L.seed = t.integer("lattice.seed");
   L.realization = t.integer("lattice.realization");

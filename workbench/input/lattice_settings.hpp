@@ -61,6 +61,15 @@ template <> struct EnumNames<FabricMode> {
                                                       {"axial", FabricMode::axial}};
 };
 
+/// How the time step's omega_max is found (lattice.time_step; lattice/lattice_frequency.hpp).
+/// `bound`: the Gershgorin row sums of M^-1 K (stable_time_step.hpp), an upper bound that needs no
+/// iteration; `measured`: Lanczos on the bonded stiffness plus the contact rows' diagonal bound.
+enum class TimeStepMode { bound, measured };
+template <> struct EnumNames<TimeStepMode> {
+  static constexpr NamedValue<TimeStepMode> values[] = {{"bound", TimeStepMode::bound},
+                                                        {"measured", TimeStepMode::measured}};
+};
+
 /// The numerical stress gauge (lattice.gauge; bond_gauge.hpp).
 enum class GaugeKind { slab, plane, virial };
 template <> struct EnumNames<GaugeKind> {
@@ -76,6 +85,7 @@ struct LatticeSettings {
   ThresholdMode thresholds = ThresholdMode::displacement;
   FabricMode fabric = FabricMode::as_built;
   double dt_safety = 0.5;
+  TimeStepMode time_step = TimeStepMode::bound;
   double porosity = 0.0;
   long seed = 1;        // porosity's random draws
   long realization = 1; // which lattice of this size (mesh_realization.hpp); 0 = gmsh's mesh
