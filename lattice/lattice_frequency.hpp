@@ -1,7 +1,7 @@
 // The lattice's highest natural frequency measured rather than bounded, for lattice.time_step =
 // "measured": dt = safety x 2 / omega with omega from Lanczos on the bonded stiffness (the
 // recurrence: workbench/base/lanczos.hpp) instead of the Gershgorin row sums, which on these
-// lattices lie 1.6-1.7 x above the true omega_max (stable_time_step.hpp; README).
+// lattices lie 1.5-1.8 x above the true omega_max (stable_time_step.hpp; README).
 //
 // Contact adds rows during a run. Its stiffness K_c (penalty springs k c c^T (x) n n^T) is
 // symmetric positive semi-definite, so K_c <= D_c, the diagonal of its row sums (D_c - K_c is

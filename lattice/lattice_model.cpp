@@ -46,17 +46,25 @@ void LatticeModel::setup() {
   snapshots_.emplace(out_dir_);
   warnings_ = run_length_warnings(scene_, *solver_);
   setup_seconds_ = seconds_since(t0);
-  if (progress_)
+  if (progress_) {
+    const double critical = solver_->bound().dt_critical;
+    const std::string step =
+        scene_.lattice.time_step == TimeStepMode::measured
+            ? fmt::format("measured critical step {:.4g} ns (Lanczos; the Gershgorin bound's "
+                          "{:.4g} ns)",
+                          critical * 1e9, solver_->gershgorin_bound().dt_critical * 1e9)
+            : fmt::format("Gershgorin bound {:.4g} ns", critical * 1e9);
     fmt::print(stderr,
                "lattice: {} particles, {} bonds, d = {:.4g} mm; dt = {:.4g} ns = {:.4g} x the "
-               "Gershgorin bound {:.4g} ns{}; shear '{}', alpha '{}'\n",
+               "{}{}; shear '{}', alpha '{}'\n",
                solver_->lattice().particle_count(), solver_->lattice().bond_count(),
                solver_->lattice().mean_bond_length() * 1e3, solver_->dt() * 1e9,
-               solver_->dt() / solver_->bound().dt_critical, solver_->bound().dt_critical * 1e9,
+               solver_->dt() / critical, step,
                scene_.lattice.bond_viscosity > 0
                    ? fmt::format(" (bond dashpots at zeta = {})", scene_.lattice.bond_viscosity)
                    : "",
                enum_name(scene_.lattice.shear_form), enum_name(scene_.lattice.alpha_mode));
+  }
 }
 
 void LatticeModel::start(const StepOutputs&) {

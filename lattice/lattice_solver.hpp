@@ -13,7 +13,9 @@
 //            besides there is one thread and no contact, rollers or damping, the whole step runs
 //            in a LinearSpringNetwork (its own layout; u, v, f copied back when asked for).
 // The time step is safety x the Gershgorin bound (stable_time_step.hpp; with dashpots the damped
-// one), printed at start and lowered (never raised) when contact candidates stiffen a row.
+// one), or with TimeStepMode::measured safety x 2 / the Lanczos omega_max with the contact's rows
+// (lattice_frequency.hpp), printed at start and lowered (never raised) when contact candidates
+// stiffen a row.
 // No allocation happens inside step().
 #pragma once
 

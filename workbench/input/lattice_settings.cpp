@@ -63,10 +63,10 @@ void LatticeSettings::declare(Schema& s) {
           1e-3, 1.0);
   s.declare(
        "lattice.time_step", T::string, dim::none,
-       "where omega_max comes from: bound (Gershgorin row sums of M^-1 K, 1.6-1.7 x the "
+       "where omega_max comes from: bound (Gershgorin row sums of M^-1 K, 1.6-1.8 x the "
        "true omega_max on these lattices, no iteration) or measured (30 Lanczos steps on the "
        "bonded springs at setup, plus a bound of the contact's rows; dt_safety <= 0.95, 0.9 as "
-       "the continuum's cfl; README 'The lattice's time step')",
+       "the continuum's cfl; README 'Time step')",
        "\"bound\"")
       .choices = enum_choices<TimeStepMode>();
   between(s.declare("lattice.porosity", T::number, dim::none,
