@@ -39,16 +39,23 @@ int main(int argc, char** argv) {
   std::printf("%3s %9s %12s | %s | %12s %10s | %22s %22s\n", "r", "particles", "omega_G",
               "Lanczos "
               "omega / omega(max steps) - 1 at 10, 15, 20, 30, 60 steps",
-              "G / measured", "30 steps s", "dt bound (x flush)", "dt measured 0.9 (flush)");
+              "G / measured", "setup s", "dt bound (flush)", "dt measured 0.9 (flush)");
   for (int r = 1; r <= realizations; ++r) {
     const Scene scene = load_scene(case_file, {"lattice.realization=" + std::to_string(r)}, cache);
-    const SceneModel model = build_scene_model(scene, cache, 1);
-    const Lattice& L = model.lattice;
-    const std::vector<double> ones(L.body_names.size(), 1.0);
+    SceneModel model = build_scene_model(scene, cache, 1);
+    if (model.settings.shear_form == ShearForm::paper) {
+      std::printf("lattice.shear = \"paper\" has no symmetric stiffness: nothing to measure\n");
+      return 2;
+    }
+    Lattice& L = model.lattice;
+    const std::vector<double> ones(L.body_names.size(), 1.0); // the springs as built
     const double top = measured_omega_max(L, model.settings.shear_form, ones, 1, max_steps);
     std::string conv;
+    double w30 = 0;
     for (unsigned int k : {10u, 15u, 20u, 30u, 60u}) {
+      if (k > max_steps) break;
       const double w = measured_omega_max(L, model.settings.shear_form, ones, 1, k);
+      if (k == kLanczosSteps) w30 = w;
       conv += fmt::format("{}{:+.2e}", conv.empty() ? "" : " ", w / top - 1);
     }
     SolverSettings bound = model.settings, measured = model.settings;
@@ -62,11 +69,12 @@ int main(int argc, char** argv) {
                 L.particle_count(), sb.gershgorin_bound().omega_max, conv.c_str(),
                 sb.gershgorin_bound().omega_max / sm.measured_omega(), t_measured, sb.dt() * 1e9,
                 sb.dt_in_flush_contact() * 1e9, sm.dt() * 1e9, sm.dt_in_flush_contact() * 1e9);
-    // The measured omega must not exceed what the max-steps run found by more than round-off,
-    // nor the Gershgorin bound: both are theorems (Rayleigh quotients; Gershgorin).
-    if (sm.measured_omega() > top * (1 + 1e-9) || top > sb.gershgorin_bound().omega_max) {
-      std::printf("FAILED: measured omega %.8g above %.8g or the bound %.8g\n", sm.measured_omega(),
-                  top, sb.gershgorin_bound().omega_max);
+    // The 30-step omega must not exceed the max-steps one by more than round-off, nor that
+    // the Gershgorin bound (which takes the laws' tangents, >= 1): both are theorems (Rayleigh
+    // quotients over nested Krylov spaces; Gershgorin).
+    if (w30 > top * (1 + 1e-9) || top > sb.gershgorin_bound().omega_max) {
+      std::printf("FAILED: 30-step omega %.8g above %.8g or that above the bound %.8g\n", w30, top,
+                  sb.gershgorin_bound().omega_max);
       return 1;
     }
   }

@@ -4,6 +4,7 @@
 #include "continuum/mesh_import.hpp"
 #include "continuum/omega_max.hpp"
 #include "workbench/base/error.hpp"
+#include "workbench/base/lanczos.hpp"
 #include "workbench/geometry/geometry.hpp"
 #include "workbench/run/interrupt.hpp"
 #include "workbench/run/progress.hpp"
@@ -33,7 +34,6 @@ namespace sb::continuum {
 namespace {
 
 constexpr unsigned long kInterruptCheckInterval = 20; // steps between looks at SIGINT / SIGTERM
-constexpr double kLanczosMargin = 0.95; // dt <= this x 2/omega_max (Lanczos: omega from below)
 
 template <int degree> class ExplicitSolver final : public Solver {
 public:

@@ -66,24 +66,26 @@ std::vector<double> start_vector(std::size_t n) {
 
 } // namespace
 
-double measured_omega_max(const Lattice& lattice, ShearForm form,
+double measured_omega_max(Lattice& lattice, ShearForm form,
                           const std::vector<double>& tangent_factor, int threads,
                           unsigned int steps) {
   if (form == ShearForm::paper)
     throw std::logic_error("measured_omega_max: the paper shear form's stiffness is not symmetric");
   const bool scaled =
       std::any_of(tangent_factor.begin(), tangent_factor.end(), [](double t) { return t != 1.0; });
-  Lattice stiffened;
-  const Lattice* L = &lattice;
-  if (scaled) { // the springs at their largest tangent
-    stiffened = lattice;
-    for (std::size_t b = 0; b < stiffened.bond_count(); ++b)
-      stiffened.bonds.kn[b] *= tangent_factor[stiffened.bonds.body[b]];
-    L = &stiffened;
+  std::vector<double> kn; // the springs at their largest tangent, for the measurement only
+  if (scaled) {
+    kn = lattice.bonds.kn;
+    for (std::size_t b = 0; b < lattice.bond_count(); ++b)
+      lattice.bonds.kn[b] *= tangent_factor[lattice.bonds.body[b]];
   }
-  ElasticOperator K(*L, form, threads);
-  LatticeOps ops{K, L->particles.mass};
-  const double lambda = lanczos_lambda_max(ops, start_vector(3 * L->particle_count()), steps);
+  double lambda = 0;
+  {
+    ElasticOperator K(lattice, form, threads);
+    LatticeOps ops{K, lattice.particles.mass};
+    lambda = lanczos_lambda_max(ops, start_vector(3 * lattice.particle_count()), steps);
+  }
+  if (scaled) lattice.bonds.kn = std::move(kn);
   return std::sqrt(std::max(lambda, 0.0));
 }
 

@@ -1,10 +1,12 @@
 #include "lattice/lattice_summary.hpp"
 
 #include "lattice/elasticity_measure.hpp"
+#include "lattice/lattice_frequency.hpp"
 #include "workbench/input/material.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 
 namespace sb::lattice {
 
@@ -155,13 +157,17 @@ nlohmann::json time_step_json(const Solver& s) {
           {"omega_max_gershgorin_rad_per_s", s.gershgorin_bound().omega_max},
           {"omega_max_measured_rad_per_s",
            measured ? nlohmann::json(s.measured_omega()) : nlohmann::json(nullptr)},
+          // (in the measured mode dt_critical_bound_s, omega_max_bound_rad_per_s and
+          // dt_over_bound hold the measured omega with the contact's rows)
           {"bound", measured
-                        ? "Lanczos omega_max of the bonded springs (30 steps), with the contact "
-                          "candidates' row sums added to omega^2 (lattice_frequency.hpp); with "
-                          "bond dashpots the Gershgorin rows of M^-1 C shorten it"
-                        : "Gershgorin row sums of M^-1 K (normal, shear coupling, contact "
-                          "candidates); with bond dashpots those of M^-1 C shorten it "
-                          "(stable_time_step.hpp)"}};
+                        ? fmt::format("Lanczos omega_max of the bonded springs ({} steps), with "
+                                      "the contact candidates' row sums added to omega^2 "
+                                      "(lattice_frequency.hpp); with bond dashpots the "
+                                      "Gershgorin rows of M^-1 C shorten it",
+                                      kLanczosSteps)
+                        : std::string("Gershgorin row sums of M^-1 K (normal, shear coupling, "
+                                      "contact candidates); with bond dashpots those of M^-1 C "
+                                      "shorten it (stable_time_step.hpp)")}};
 }
 
 nlohmann::json energy_json(const EnergyBalance& e) {

@@ -71,8 +71,9 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
        "empty"},
       {"check " + bar + " --set coupling.overlap=0", "coupling.overlap"},
       {"check " + bar + " --set 'lattice.time_step=\"measured\"' --set lattice.dt_safety=0.97",
-       "key 'lattice.dt_safety': 0.97 with lattice.time_step = \"measured\" is at the stability "
-       "limit itself (expected a value <= 0.95"},
+       "key 'lattice.dt_safety': 0.97 with lattice.time_step = \"measured\" leaves too little "
+       "for what the Lanczos estimate of omega_max, which approaches it from below, may miss "
+       "(expected a value <= 0.95"},
       {"check " + bar + " --set 'lattice.time_step=\"measured\"' --set 'lattice.shear=\"paper\"'",
        "key 'lattice.time_step': \"measured\" needs a symmetric stiffness, and lattice.shear = "
        "\"paper\" has none"},

@@ -29,7 +29,7 @@ TEST(MeasuredTimeStep, TridiagonalTopEigenvalueIsTheClosedForm) {
 }
 
 TEST(MeasuredTimeStep, LanczosFindsTheHighestFrequencyOfTheAssembledStiffness) {
-  const Lattice L = test::box_lattice(6, 6, 6, 1.0, 40e9, 0.2, 2680);
+  Lattice L = test::box_lattice(6, 6, 6, 1.0, 40e9, 0.2, 2680);
   for (ShearForm form : {ShearForm::conservative, ShearForm::none}) {
     const double exact = test::dense_omega_max(L, form);
     const double w30 = measured_omega_max(L, form, {1.0}, 1);
@@ -55,6 +55,16 @@ TEST(MeasuredTimeStep, LanczosFindsTheHighestFrequencyOfTheAssembledStiffness) {
   const double exact = test::dense_omega_max(stiff, ShearForm::conservative);
   EXPECT_NEAR(measured_omega_max(L, ShearForm::conservative, {2.0}, 1, 120), exact, 1e-8 * exact);
   EXPECT_THROW(measured_omega_max(L, ShearForm::paper, {1.0}, 1), std::logic_error);
+  // Per body: two blocks, the second's k_n x 3; the lattice's own k_n come back bit for bit.
+  Lattice blocks = test::colliding_blocks(0.5, 0.0).lattice;
+  const std::vector<double> kn = blocks.bonds.kn;
+  Lattice stiff_b = blocks;
+  for (std::size_t b = 0; b < stiff_b.bond_count(); ++b)
+    if (stiff_b.bonds.body[b] == 1) stiff_b.bonds.kn[b] *= 3.0;
+  const double exact_b = test::dense_omega_max(stiff_b, ShearForm::conservative);
+  EXPECT_NEAR(measured_omega_max(blocks, ShearForm::conservative, {1.0, 3.0}, 1, 120), exact_b,
+              1e-8 * exact_b);
+  EXPECT_EQ(blocks.bonds.kn, kn);
 }
 
 // omega^2 = omega_bonded^2 + max_r extra_r / m_p over the particles with contact rows.
@@ -71,9 +81,9 @@ TEST(MeasuredTimeStep, ContactRowsAddTheirLargestRatioToOmegaSquared) {
 }
 
 // The explicit scheme is stable for omega_max dt < 2: an elastic lattice from random velocities
-// keeps its energy at dt = 0.95 x 2 / omega_measured and blows up at 1.05 x, so the measured
-// omega is within 5 % of the true limit on either side (the Gershgorin bound's step is 1/1.7 of
-// it here).
+// keeps its energy at dt = 0.95 x 2 / omega_measured, so the estimate is within 5 % below the true
+// omega_max (what the test checks of its accuracy), and blows up at 1.05 x, so the step is wired
+// to the measured omega and not to a smaller one (the Gershgorin bound's step is 1/1.66 of it).
 double energy_growth(double safety) {
   Lattice L = test::box_lattice(6, 6, 6, 1.0, 40e9, 0.2, 2680);
   const std::vector<double> v = test::random_velocities(L.particle_count(), 3);
@@ -134,9 +144,10 @@ TEST(MeasuredTimeStep, ContactLowersTheMeasuredStep) {
               "measured %.4g / %.4g ns; energy max dev %.2e / %.2e\n",
               b0 * 1e9, b1 * 1e9, m0 * 1e9, m1 * 1e9, dev_bound, dev_measured);
   EXPECT_LT(m1, m0);       // the contact rows lowered it
-  EXPECT_GT(m0, 2.5 * b0); // 0.9 / 0.5 x the Gershgorin bound's slack (1.6-1.8)
+  EXPECT_GT(m0, 2.5 * b0); // 0.9 / 0.5 x the Gershgorin bound's slack (1.5-1.8 measured)
   EXPECT_GT(m1, b1);
   // The contact test's own energy tolerance (test_contact.cpp: penalty contact, 1 %).
+  EXPECT_LT(dev_bound, 0.01);
   EXPECT_LT(dev_measured, 0.01);
 }
 

@@ -27,6 +27,11 @@
 
 namespace sb {
 
+/// The largest fraction of 2 / omega a step may take where omega is a Lanczos estimate (which
+/// approaches omega_max from below): what the estimate may still miss, with 30 steps 1e-3 at
+/// most where measured (tests, bench/lattice_time_step), stays well inside the other 5 %.
+constexpr double kLanczosMargin = 0.95;
+
 /// Largest eigenvalue of the symmetric tridiagonal matrix with diagonal `a` and off-diagonal `b`
 /// (b.size() == a.size() - 1), by bisection on the Sturm sequence count inside the Gershgorin
 /// interval: to a relative 1e-15, with no library.
@@ -63,6 +68,7 @@ inline double tridiagonal_lambda_max(const std::vector<double>& a, const std::ve
 /// lambda_max(M^-1 K) from `steps` Lanczos steps started at `q` (any vector with a component along
 /// the top mode: a pseudo-random one). Never above the true value but for round-off.
 template <class V, class Ops> double lanczos_lambda_max(Ops& ops, V q, unsigned int steps) {
+  if (steps == 0) return 0;
   V q_prev(q), w(q);
   ops.scale(q_prev, 0.0);
   const double norm0 = std::sqrt(ops.mass_dot(q, q));

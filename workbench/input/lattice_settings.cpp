@@ -1,5 +1,7 @@
 #include "workbench/input/lattice_settings.hpp"
 
+#include "workbench/base/lanczos.hpp"
+
 #include "workbench/base/error.hpp"
 #include "workbench/input/case_schema.hpp"
 #include "workbench/input/parameters.hpp"
@@ -63,8 +65,9 @@ void LatticeSettings::declare(Schema& s) {
           1e-3, 1.0);
   s.declare(
        "lattice.time_step", T::string, dim::none,
-       "where omega_max comes from: bound (Gershgorin row sums of M^-1 K, 1.6-1.8 x the "
-       "true omega_max on these lattices, no iteration) or measured (30 Lanczos steps on the "
+       "where omega_max comes from: bound (Gershgorin row sums of M^-1 K, 1.5-1.8 x the "
+       "true omega_max on the lattices measured, no iteration) or measured (30 Lanczos steps on "
+       "the "
        "bonded springs at setup, plus a bound of the contact's rows; dt_safety <= 0.95, 0.9 as "
        "the continuum's cfl; README 'Time step')",
        "\"bound\"")
@@ -119,11 +122,12 @@ LatticeSettings LatticeSettings::parse(const ParameterTable& t,
                                  "lattice.time_step = \"bound\" with it)",
                                  t.file_label()));
   // The measured omega is the top frequency itself (from below, by Lanczos), not a bound above it.
-  if (L.time_step == TimeStepMode::measured && L.dt_safety > 0.95)
+  if (L.time_step == TimeStepMode::measured && L.dt_safety > kLanczosMargin)
     throw InputError(fmt::format("{}: key 'lattice.dt_safety': {} with lattice.time_step = "
-                                 "\"measured\" is at the stability limit itself (expected a "
-                                 "value <= 0.95; 0.9 as the continuum's cfl)",
-                                 t.file_label(), L.dt_safety));
+                                 "\"measured\" leaves too little for what the Lanczos estimate "
+                                 "of omega_max, which approaches it from below, may miss "
+                                 "(expected a value <= {}; 0.9 as the continuum's cfl)",
+                                 t.file_label(), L.dt_safety, kLanczosMargin));
   L.porosity = t.number("lattice.porosity");
   L.seed = t.integer("lattice.seed");
   L.realization = t.integer("lattice.realization");
