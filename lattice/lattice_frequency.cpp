@@ -92,22 +92,11 @@ double measured_omega_max(Lattice& lattice, ShearForm form,
 TimeStepBound measured_time_step_bound(double omega_bonded, const std::vector<double>& extra,
                                        const std::vector<int>& extra_index,
                                        const std::vector<double>& mass) {
-  double top = 0;
-  int particle = -1;
-  if (!extra.empty())
-    for (std::size_t p = 0; p < mass.size(); ++p) {
-      const int i = extra_index.empty() ? -1 : extra_index[p];
-      if (i < 0) continue;
-      for (int a = 0; a < 3; ++a)
-        if (extra[3 * i + a] / mass[p] > top) {
-          top = extra[3 * i + a] / mass[p];
-          particle = static_cast<int>(p);
-        }
-    }
+  const RowRatio contact = largest_extra_row_ratio(extra, extra_index, mass);
   TimeStepBound b;
-  b.omega_max = std::sqrt(omega_bonded * omega_bonded + top);
+  b.omega_max = std::sqrt(omega_bonded * omega_bonded + contact.value);
   b.dt_critical = b.omega_max > 0 ? 2.0 / b.omega_max : 0.0;
-  b.critical_particle = particle;
+  b.critical_particle = contact.particle;
   return b;
 }
 

@@ -128,38 +128,55 @@ std::vector<double> bonded_stiffness_bound(const Lattice& L, ShearForm form,
 
 namespace {
 
-// max over rows of (bonded[r] + extra(p, a)) / m_p.
-template <class Extra>
-TimeStepBound bound_with(const std::vector<double>& bonded, const std::vector<double>& mass,
-                         Extra extra) {
-  TimeStepBound t;
-  double worst = 0;
+// max over rows of row(p, a) / m_p.
+template <class Row> RowRatio largest_row_ratio(const std::vector<double>& mass, Row row) {
+  RowRatio t;
   for (std::size_t p = 0; p < mass.size(); ++p)
     for (int a = 0; a < 3; ++a) {
-      const double r = (bonded[3 * p + a] + extra(p, a)) / mass[p];
-      if (r > worst) {
-        worst = r;
-        t.critical_particle = static_cast<int>(p);
+      const double r = row(p, a) / mass[p];
+      if (r > t.value) {
+        t.value = r;
+        t.particle = static_cast<int>(p);
       }
     }
-  t.omega_max = std::sqrt(worst);
-  t.dt_critical = worst > 0 ? 2.0 / t.omega_max : 0.0;
   return t;
+}
+
+TimeStepBound bound_of(const RowRatio& r) {
+  TimeStepBound t;
+  t.critical_particle = r.particle;
+  t.omega_max = std::sqrt(r.value);
+  t.dt_critical = r.value > 0 ? 2.0 / t.omega_max : 0.0;
+  return t;
+}
+
+// Particle p's extra row a (0 where it has none).
+double extra_row(const std::vector<double>& extra, const std::vector<int>& extra_index,
+                 std::size_t p, int a) {
+  const int e = extra_index.empty() ? -1 : extra_index[p];
+  return e < 0 ? 0.0 : extra[3 * static_cast<std::size_t>(e) + a];
 }
 
 } // namespace
 
 TimeStepBound time_step_bound(const std::vector<double>& bonded, const std::vector<double>& mass) {
-  return bound_with(bonded, mass, [](std::size_t, int) { return 0.0; });
+  return bound_of(largest_row_ratio(mass, [&](std::size_t p, int a) { return bonded[3 * p + a]; }));
 }
 
 TimeStepBound time_step_bound(const std::vector<double>& bonded, const std::vector<double>& extra,
                               const std::vector<int>& extra_index,
                               const std::vector<double>& mass) {
-  return bound_with(bonded, mass, [&](std::size_t p, int a) {
-    const int e = extra_index.empty() ? -1 : extra_index[p];
-    return e < 0 ? 0.0 : extra[3 * static_cast<std::size_t>(e) + a];
-  });
+  return bound_of(largest_row_ratio(mass, [&](std::size_t p, int a) {
+    return bonded[3 * p + a] + extra_row(extra, extra_index, p, a);
+  }));
+}
+
+RowRatio largest_extra_row_ratio(const std::vector<double>& extra,
+                                 const std::vector<int>& extra_index,
+                                 const std::vector<double>& mass) {
+  if (extra.empty()) return {};
+  return largest_row_ratio(
+      mass, [&](std::size_t p, int a) { return extra_row(extra, extra_index, p, a); });
 }
 
 double damping_rate_bound(const Lattice& L, const std::vector<double>& dashpot) {

@@ -43,6 +43,17 @@ TimeStepBound time_step_bound(const std::vector<double>& bonded, const std::vect
 TimeStepBound time_step_bound(const std::vector<double>& bonded, const std::vector<double>& extra,
                               const std::vector<int>& extra_index, const std::vector<double>& mass);
 
+/// The largest row / mass ratio, 1/s^2, and its particle (-1: no positive row).
+struct RowRatio {
+  double value = 0;
+  int particle = -1;
+};
+/// max over the particles' extra rows (indexed as above; none where `extra` is empty) of
+/// extra_r / m_p: what those rows add to omega^2 at most (lattice_frequency.hpp).
+RowRatio largest_extra_row_ratio(const std::vector<double>& extra,
+                                 const std::vector<int>& extra_index,
+                                 const std::vector<double>& mass);
+
 /// gamma_max, 1/s: the largest Gershgorin row sum of M^-1 C for bond dashpots c (N s/m, one per
 /// bond): 2 c_b |n_a| |n|_1 per bond end, as the normal springs' rows. 0 without dashpots.
 double damping_rate_bound(const Lattice& lattice, const std::vector<double>& dashpot);
