@@ -63,11 +63,11 @@ void for_each_edge_from(int a, const TetsAroundParticles& T, const std::vector<i
 // that start at a, as (second, third, opposite vertex), sorted; a face listed once is on the
 // boundary. Vertex order and normal such that (b - a) x (c - a) points away from the tet's fourth
 // vertex.
-void add_boundary_faces(const TetsAroundParticles& T, const std::vector<int>& tet_particles,
-                        const std::vector<double>& position, BoundaryFaces& boundary) {
+void add_boundary_faces_from(int a0, int a1, const TetsAroundParticles& T,
+                             const std::vector<int>& tet_particles,
+                             const std::vector<double>& position, BoundaryFaces& boundary) {
   std::vector<std::array<int, 3>> faces;
-  const int n = static_cast<int>(T.row.size()) - 1;
-  for (int a = 0; a < n; ++a) {
+  for (int a = a0; a < a1; ++a) {
     faces.clear();
     for (int q = T.row[a]; q < T.row[a + 1]; ++q) {
       const int* v = &tet_particles[4 * T.tet[q]];
@@ -109,6 +109,30 @@ void add_boundary_faces(const TetsAroundParticles& T, const std::vector<int>& te
   }
 }
 
+// Contiguous ranges of the smallest vertex a, one per thread: their lists, concatenated in order,
+// are the serial walk's (the same lattice for any thread count).
+template <class Part, class Walk> std::vector<Part> walk_in_ranges(int n, int threads, Walk walk) {
+  const int nt = std::max(1, threads);
+  std::vector<Part> part(nt);
+#pragma omp parallel for num_threads(nt) schedule(static, 1)
+  for (int t = 0; t < nt; ++t)
+    walk(static_cast<int>(static_cast<long>(n) * t / nt),
+         static_cast<int>(static_cast<long>(n) * (t + 1) / nt), part[t]);
+  return part;
+}
+
+void add_boundary_faces(const TetsAroundParticles& T, const std::vector<int>& tet_particles,
+                        const std::vector<double>& position, int threads, BoundaryFaces& boundary) {
+  const int n = static_cast<int>(T.row.size()) - 1;
+  const auto part = walk_in_ranges<BoundaryFaces>(n, threads, [&](int a0, int a1, auto& out) {
+    add_boundary_faces_from(a0, a1, T, tet_particles, position, out);
+  });
+  for (const BoundaryFaces& f : part) {
+    boundary.vertex.insert(boundary.vertex.end(), f.vertex.begin(), f.vertex.end());
+    boundary.normal.insert(boundary.normal.end(), f.normal.begin(), f.normal.end());
+  }
+}
+
 // What the edge walk gives beside the bonds: the lattice coefficients' sums (Eq. 5-7) and the
 // volume shares of the bonds between bodies.
 struct EdgeBonds {
@@ -121,23 +145,24 @@ struct EdgeBonds {
 // Unique edges (bonds, a < j) with the volume each body contributes to them. A bond inside one
 // body takes that body's springs; the shares of a bond between bodies are kept for its mix (few:
 // the interfaces' edges).
-EdgeBonds add_bonds_from_edges(const TetsAroundParticles& T, const std::vector<int>& tet_particles,
-                               const std::vector<double>& tet_volume,
-                               const std::vector<int>& cell_body, int nbody, const Particles& P,
-                               Bonds& B) {
-  const std::size_t n = P.mesh_node.size();
-  EdgeBonds e;
-  e.alpha_particle.assign(n, 0.0);
-  e.body_l2.assign(nbody, 0.0);
+struct EdgeWalk {
+  Bonds bonds;      // i, j, geometry, body
+  EdgeBonds shares; // mixed_bond (index in `bonds`), mixed_share
+};
+
+void add_bonds_from(int a0, int a1, const TetsAroundParticles& T,
+                    const std::vector<int>& tet_particles, const std::vector<double>& tet_volume,
+                    const std::vector<int>& cell_body, int nbody, const Particles& P,
+                    std::size_t reserve, EdgeWalk& out) {
+  Bonds& B = out.bonds;
+  EdgeBonds& e = out.shares;
+  B.i.reserve(reserve);
+  B.j.reserve(reserve);
+  B.geometry.reserve(4 * reserve);
+  B.body.reserve(reserve);
   std::vector<std::pair<int, int>> near;
   std::vector<double> share(nbody);
-  const std::size_t ntet = tet_volume.size();
-  const std::size_t expected = ntet + ntet / 4; // a Delaunay mesh has about 1.2 edges per tet
-  B.i.reserve(expected);
-  B.j.reserve(expected);
-  B.geometry.reserve(4 * expected);
-  B.body.reserve(expected);
-  for (int a = 0; a < static_cast<int>(n); ++a)
+  for (int a = a0; a < a1; ++a)
     for_each_edge_from(a, T, tet_particles, near, [&](int j, auto first, auto last) {
       std::fill(share.begin(), share.end(), 0.0);
       for (auto t = first; t != last; ++t)
@@ -164,10 +189,44 @@ EdgeBonds add_bonds_from_edges(const TetsAroundParticles& T, const std::vector<i
         B.geometry.push_back(d[c] / l);
       B.geometry.push_back(l);
       B.body.push_back(body);
-      e.alpha_particle[a] += 0.5 * l * l;
-      e.alpha_particle[j] += 0.5 * l * l;
-      e.body_l2[body] += l * l;
     });
+}
+
+EdgeBonds add_bonds_from_edges(const TetsAroundParticles& T, const std::vector<int>& tet_particles,
+                               const std::vector<double>& tet_volume,
+                               const std::vector<int>& cell_body, int nbody, const Particles& P,
+                               int threads, Bonds& B) {
+  const std::size_t n = P.mesh_node.size();
+  // A Delaunay mesh has about 1.2 edges per tet. The first range's lists become the bonds and
+  // reserve room for all (a reservation touches no memory; the first writes do, once).
+  const std::size_t expected = tet_volume.size() + tet_volume.size() / 4;
+  const int nt = std::max(1, threads);
+  auto part = walk_in_ranges<EdgeWalk>(static_cast<int>(n), nt, [&](int a0, int a1, EdgeWalk& out) {
+    const std::size_t reserve = a0 == 0 ? expected : expected / nt;
+    add_bonds_from(a0, a1, T, tet_particles, tet_volume, cell_body, nbody, P, reserve, out);
+  });
+  EdgeBonds e = std::move(part[0].shares);
+  B = std::move(part[0].bonds);
+  for (std::size_t t = 1; t < part.size(); ++t) {
+    const EdgeWalk& w = part[t];
+    for (std::size_t m : w.shares.mixed_bond)
+      e.mixed_bond.push_back(B.i.size() + m);
+    e.mixed_share.insert(e.mixed_share.end(), w.shares.mixed_share.begin(),
+                         w.shares.mixed_share.end());
+    B.i.insert(B.i.end(), w.bonds.i.begin(), w.bonds.i.end());
+    B.j.insert(B.j.end(), w.bonds.j.begin(), w.bonds.j.end());
+    B.geometry.insert(B.geometry.end(), w.bonds.geometry.begin(), w.bonds.geometry.end());
+    B.body.insert(B.body.end(), w.bonds.body.begin(), w.bonds.body.end());
+  }
+  // The lattice coefficients' sums, bond by bond in the walk's order (the same sums as one thread).
+  e.alpha_particle.assign(n, 0.0);
+  e.body_l2.assign(nbody, 0.0);
+  for (std::size_t b = 0; b < B.i.size(); ++b) {
+    const double l = B.geometry[4 * b + 3];
+    e.alpha_particle[B.i[b]] += 0.5 * l * l;
+    e.alpha_particle[B.j[b]] += 0.5 * l * l;
+    e.body_l2[B.body[b]] += l * l;
+  }
   for (std::size_t p = 0; p < n; ++p)
     e.alpha_particle[p] /= P.volume[p];
   return e;
@@ -204,7 +263,7 @@ void assign_spring_stiffness(const EdgeBonds& e, const std::vector<BodyElastic>&
 } // namespace
 
 Lattice build_lattice(const Mesh& mesh, const std::vector<BodyElastic>& bodies, AlphaMode alpha,
-                      BuildReport* report) {
+                      BuildReport* report, int threads) {
   if (mesh.kind != MeshKind::tetrahedral)
     throw InputError("lattice: the lattice is built from a tetrahedral mesh (got hexahedra)");
   if (bodies.size() != mesh.bodies.size())
@@ -278,10 +337,10 @@ Lattice build_lattice(const Mesh& mesh, const std::vector<BodyElastic>& bodies, 
     std::vector<double>().swap(body_share);
     const TetsAroundParticles T = tets_around(tet_particles, n);
 
-    add_boundary_faces(T, tet_particles, P.position, L.boundary);
+    add_boundary_faces(T, tet_particles, P.position, threads, L.boundary);
 
-    const EdgeBonds edges =
-        add_bonds_from_edges(T, tet_particles, tet_volume_of, mesh.cell_body, nbody, P, L.bonds);
+    const EdgeBonds edges = add_bonds_from_edges(T, tet_particles, tet_volume_of, mesh.cell_body,
+                                                 nbody, P, threads, L.bonds);
     rep.body_alpha.assign(nbody, 0.0);
     for (int b = 0; b < nbody; ++b)
       rep.body_alpha[b] =
@@ -290,7 +349,7 @@ Lattice build_lattice(const Mesh& mesh, const std::vector<BodyElastic>& bodies, 
   }
 
   permute_particles(L, morton_order(P.position));
-  finalize_topology(L);
+  finalize_topology(L, threads);
   if (report) *report = std::move(rep);
   return L;
 }

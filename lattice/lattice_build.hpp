@@ -45,8 +45,9 @@ struct BuildReport {
 };
 
 /// `bodies` is indexed like mesh.bodies. Throws InputError for a mesh that is not tetrahedral,
-/// a body without material, or a degenerate (zero-volume) tet.
+/// a body without material, or a degenerate (zero-volume) tet. The walks over the mesh's faces
+/// and edges run on `threads` (the same lattice for any count).
 Lattice build_lattice(const Mesh& mesh, const std::vector<BodyElastic>& bodies, AlphaMode alpha,
-                      BuildReport* report = nullptr);
+                      BuildReport* report = nullptr, int threads = 1);
 
 } // namespace sb::lattice

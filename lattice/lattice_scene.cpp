@@ -83,7 +83,7 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
       elastic[b].ks_factor = it->second.ks_factor;
     }
   }
-  m.lattice = build_lattice(mesh, elastic, alpha, &m.build);
+  m.lattice = build_lattice(mesh, elastic, alpha, &m.build, threads);
   // The springs' direction dependence, before anything reads them (fabric_correction.hpp).
   if (ls.fabric == FabricMode::axial) m.fabric = correct_axial_fabric(m.lattice);
 

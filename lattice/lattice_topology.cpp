@@ -29,6 +29,38 @@ void apply_bond_order(Bonds& b, const std::vector<int>& order) {
   if (!b.threshold_factor.empty()) b.threshold_factor = gather(b.threshold_factor, order, 1);
 }
 
+// The bonds' order by (body, i, j): by i, then stably by body (two counting sorts), then each run
+// of one (body, i) by j (a few bonds each). The keys are unique (one bond per edge), so this is the
+// one order a comparison sort would give.
+std::vector<int> bond_order(const Bonds& B, std::size_t n) {
+  const std::size_t nb = B.size();
+  int nbody = 0;
+  for (int b : B.body)
+    nbody = std::max(nbody, b + 1);
+  const auto counting_sort = [nb](const std::vector<int>& key, std::size_t nkey,
+                                  const std::vector<int>& in) {
+    std::vector<int> start(nkey + 1, 0), out(nb);
+    for (std::size_t b = 0; b < nb; ++b)
+      ++start[key[b] + 1];
+    for (std::size_t k = 0; k < nkey; ++k)
+      start[k + 1] += start[k];
+    for (int b : in)
+      out[start[key[b]]++] = b;
+    return out;
+  };
+  std::vector<int> order(nb);
+  std::iota(order.begin(), order.end(), 0);
+  order = counting_sort(B.body, nbody, counting_sort(B.i, n, order));
+  for (std::size_t r = 0; r < nb;) {
+    std::size_t e = r + 1;
+    while (e < nb && B.body[order[e]] == B.body[order[r]] && B.i[order[e]] == B.i[order[r]])
+      ++e;
+    std::sort(order.begin() + r, order.begin() + e, [&](int a, int c) { return B.j[a] < B.j[c]; });
+    r = e;
+  }
+  return order;
+}
+
 // Particle fields in the order `order` (a permutation or a subset of the old indices), and every
 // particle index in bonds and faces renumbered through new_index (old -> new).
 void reorder_particles(Lattice& L, const std::vector<int>& order,
@@ -90,7 +122,7 @@ void permute_particles(Lattice& L, const std::vector<int>& order) {
   reorder_particles(L, order, new_index);
 }
 
-void finalize_topology(Lattice& L) {
+void finalize_topology(Lattice& L, int threads) {
   Bonds& B = L.bonds;
   const std::size_t nb = B.size();
   const std::size_t n = L.particles.size();
@@ -101,14 +133,7 @@ void finalize_topology(Lattice& L) {
       for (int a = 0; a < 3; ++a)
         B.geometry[4 * b + a] = -B.geometry[4 * b + a];
     }
-  std::vector<int> order(nb);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int c) {
-    if (B.body[a] != B.body[c]) return B.body[a] < B.body[c];
-    if (B.i[a] != B.i[c]) return B.i[a] < B.i[c];
-    return B.j[a] < B.j[c];
-  });
-  apply_bond_order(B, order);
+  apply_bond_order(B, bond_order(B, n));
 
   L.groups.clear();
   for (std::size_t b = 0; b < nb; ++b) {
@@ -136,9 +161,10 @@ void finalize_topology(Lattice& L) {
     A.neighbour[fill[j]] = i;
     A.bond[fill[j]++] = static_cast<int>(b);
   }
+  std::vector<std::pair<int, int>> entries;
   for (std::size_t p = 0; p < n; ++p) {
     const int r0 = A.row[p], r1 = A.row[p + 1];
-    std::vector<std::pair<int, int>> entries;
+    entries.clear();
     for (int q = r0; q < r1; ++q)
       entries.emplace_back(A.neighbour[q], A.bond[q]);
     std::sort(entries.begin(), entries.end());
@@ -168,10 +194,10 @@ void finalize_topology(Lattice& L) {
   for (int v : L.boundary.vertex)
     L.particles.on_surface[v] = 1;
 
-  L.stencil = build_strain_stencil(L.particles, L.adjacency);
+  L.stencil = build_strain_stencil(L.particles, L.adjacency, kStencilRankTolerance, threads);
 }
 
-std::size_t keep_particles(Lattice& L, const std::vector<unsigned char>& keep) {
+std::size_t keep_particles(Lattice& L, const std::vector<unsigned char>& keep, int threads) {
   const std::size_t n = L.particles.size();
   std::vector<int> order, new_index(n, -1);
   for (std::size_t p = 0; p < n; ++p)
@@ -196,7 +222,7 @@ std::size_t keep_particles(Lattice& L, const std::vector<unsigned char>& keep) {
   }
   L.boundary = std::move(faces);
   reorder_particles(L, order, new_index); // component, on_surface: recomputed below
-  finalize_topology(L);
+  finalize_topology(L, threads);
   return removed;
 }
 

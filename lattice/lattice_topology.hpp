@@ -8,12 +8,14 @@
 namespace sb::lattice {
 
 /// Sorts the bonds by (body, i, j) (i < j enforced), forms the law groups, and rebuilds
-/// adjacency, components, on_surface and the strain stencil.
-void finalize_topology(Lattice& lattice);
+/// adjacency, components, on_surface and the strain stencil (its particles on `threads`: the same
+/// stencil for any count).
+void finalize_topology(Lattice& lattice, int threads = 1);
 
 /// Keeps the particles with keep[p] != 0 (in their order) and the bonds and boundary faces
 /// between kept particles, then calls finalize_topology. Returns the number removed.
-std::size_t keep_particles(Lattice& lattice, const std::vector<unsigned char>& keep);
+std::size_t keep_particles(Lattice& lattice, const std::vector<unsigned char>& keep,
+                           int threads = 1);
 
 /// Applies a permutation to every per-particle array (order[new] = old) and renumbers bonds and
 /// boundary faces accordingly (does not re-finalize).

@@ -212,7 +212,7 @@ PorosityReport remove_random_particles(Lattice& L, double porosity, long seed,
     if (next == count) break;
     count = next;
   }
-  keep_particles(L, keep);
+  keep_particles(L, keep, threads);
   r.achieved = static_cast<double>(r.removed + r.mechanisms + r.indefinite + r.detached) /
                static_cast<double>(r.eligible);
   return r;

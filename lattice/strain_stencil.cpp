@@ -24,43 +24,53 @@ Eigen::Matrix3d stencil_inverse(const Eigen::Matrix3d& A, double rank_tolerance,
 }
 
 StrainStencil build_strain_stencil(const Particles& particles, const Adjacency& adjacency,
-                                   double rank_tolerance) {
-  const std::size_t n = particles.size();
+                                   double rank_tolerance, int threads) {
+  const long n = static_cast<long>(particles.size());
   const auto& X = particles.position;
   StrainStencil s;
   s.grad.assign(3 * adjacency.neighbour.size(), 0.0);
   s.grad_sum.assign(3 * n, 0.0);
-  for (std::size_t p = 0; p < n; ++p) {
-    const int b = adjacency.row[p], e = adjacency.row[p + 1];
-    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-    for (int q = b; q < e; ++q) {
-      const int k = adjacency.neighbour[q];
-      const Eigen::Vector3d d(X[3 * k] - X[3 * p], X[3 * k + 1] - X[3 * p + 1],
-                              X[3 * k + 2] - X[3 * p + 2]);
-      A += d * d.transpose();
-    }
-    int rank = 0;
-    double ratio = 0;
-    const Eigen::Matrix3d Ainv = stencil_inverse(A, rank_tolerance, rank, ratio);
-    if (rank < 3) s.rank_deficient.push_back(static_cast<int>(p));
-    s.min_eigen_ratio = std::min(s.min_eigen_ratio, ratio);
-    for (int q = b; q < e; ++q) {
-      const int k = adjacency.neighbour[q];
-      const Eigen::Vector3d d(X[3 * k] - X[3 * p], X[3 * k + 1] - X[3 * p + 1],
-                              X[3 * k + 2] - X[3 * p + 2]);
-      const Eigen::Vector3d g = Ainv * d;
-      for (int a = 0; a < 3; ++a) {
-        s.grad[3 * q + a] = static_cast<StencilScalar>(g(a));
-        s.grad_sum[3 * p + a] += s.grad[3 * q + a]; // the stored (rounded) gradients' sum
+  // Contiguous particle ranges, one per thread; the rank-deficient lists joined in order.
+  const int nt = std::max(1, threads);
+  std::vector<std::vector<int>> deficient(nt);
+  double min_ratio = s.min_eigen_ratio;
+#pragma omp parallel for num_threads(nt) schedule(static, 1) reduction(min : min_ratio)
+  for (int t = 0; t < nt; ++t)
+    for (long p = n * t / nt; p < n * (t + 1) / nt; ++p) {
+      const int b = adjacency.row[p], e = adjacency.row[p + 1];
+      Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+      for (int q = b; q < e; ++q) {
+        const int k = adjacency.neighbour[q];
+        const Eigen::Vector3d d(X[3 * k] - X[3 * p], X[3 * k + 1] - X[3 * p + 1],
+                                X[3 * k + 2] - X[3 * p + 2]);
+        A += d * d.transpose();
+      }
+      int rank = 0;
+      double ratio = 0;
+      const Eigen::Matrix3d Ainv = stencil_inverse(A, rank_tolerance, rank, ratio);
+      if (rank < 3) deficient[t].push_back(static_cast<int>(p));
+      min_ratio = std::min(min_ratio, ratio);
+      for (int q = b; q < e; ++q) {
+        const int k = adjacency.neighbour[q];
+        const Eigen::Vector3d d(X[3 * k] - X[3 * p], X[3 * k + 1] - X[3 * p + 1],
+                                X[3 * k + 2] - X[3 * p + 2]);
+        const Eigen::Vector3d g = Ainv * d;
+        for (int a = 0; a < 3; ++a) {
+          s.grad[3 * q + a] = static_cast<StencilScalar>(g(a));
+          s.grad_sum[3 * p + a] += s.grad[3 * q + a]; // the stored (rounded) gradients' sum
+        }
       }
     }
-  }
+  s.min_eigen_ratio = min_ratio;
+  for (const auto& d : deficient)
+    s.rank_deficient.insert(s.rank_deficient.end(), d.begin(), d.end());
   // The reverse gradients stored next to the forward ones: the conservative shear force needs
   // g_kp at particle p, and fetching it from the entry (k -> p) would miss the cache. That entry
   // is found in k's row, sorted by neighbour (a search here, not a stored index per entry).
   s.grad_reverse.resize(s.grad.size());
   const auto& nbr = adjacency.neighbour;
-  for (std::size_t p = 0; p < n; ++p)
+#pragma omp parallel for num_threads(nt) schedule(static)
+  for (long p = 0; p < n; ++p)
     for (int q = adjacency.row[p]; q < adjacency.row[p + 1]; ++q) {
       const int k = nbr[q];
       const auto first = nbr.begin() + adjacency.row[k], last = nbr.begin() + adjacency.row[k + 1];

@@ -15,7 +15,11 @@ namespace sb::lattice {
 Eigen::Matrix3d stencil_inverse(const Eigen::Matrix3d& A, double rank_tolerance, int& rank,
                                 double& eigen_ratio);
 
+/// The default rank tolerance of build_strain_stencil.
+constexpr double kStencilRankTolerance = 1e-6;
+
+/// The particles' stencils on `threads` (each particle's own; the same stencil for any count).
 StrainStencil build_strain_stencil(const Particles& particles, const Adjacency& adjacency,
-                                   double rank_tolerance = 1e-6);
+                                   double rank_tolerance = kStencilRankTolerance, int threads = 1);
 
 } // namespace sb::lattice

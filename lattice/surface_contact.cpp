@@ -206,8 +206,6 @@ bool SurfaceContact::update(const double* u, bool force, int threads) {
       comp_hi_[3 * c + a] = std::max(comp_hi_[3 * c + a], x[a] + grow);
     }
   }
-  box_lo_.resize(L_.boundary.vertex.size());
-  box_hi_.resize(L_.boundary.vertex.size());
   const int nt = std::max(1, threads);
   scans_.resize(nt);
   const long nf = static_cast<long>(L_.boundary.vertex.size() / 3);
@@ -217,10 +215,19 @@ bool SurfaceContact::update(const double* u, bool force, int threads) {
   for (int t = 0; t < nt; ++t)
     half_extent =
         std::max(half_extent, scan_faces(u, nf * t / nt, nf * (t + 1) / nt, grow, scans_[t].cells));
-  cells_.clear();
+  cell_faces_.clear();
   for (const auto& scan : scans_)
-    cells_.insert(cells_.end(), scan.cells.begin(), scan.cells.end());
-  std::sort(cells_.begin(), cells_.end());
+    cell_faces_.insert(cell_faces_.end(), scan.cells.begin(), scan.cells.end());
+  std::sort(cell_faces_.begin(), cell_faces_.end());
+  const int ncomp = static_cast<int>(comp_lo_.size() / 3);
+  cell_keys_.resize(cell_faces_.size());
+  component_cells_.assign(ncomp + 1, 0);
+  for (std::size_t e = 0; e < cell_faces_.size(); ++e) {
+    cell_keys_[e] = cell_faces_[e].cell;
+    ++component_cells_[cell_faces_[e].component + 1];
+  }
+  for (int c = 0; c < ncomp; ++c)
+    component_cells_[c + 1] += component_cells_[c];
   if (half_extent > h) {
     // A face larger than the cells (a coarse region): grow the cells and start again.
     cell_size_ = 1.01 * half_extent;
@@ -258,34 +265,37 @@ bool SurfaceContact::update(const double* u, bool force, int threads) {
 // Grown boxes of faces [f0, f1) and, for those near another component, their cell entries;
 // returns the largest half-extent of those boxes.
 double SurfaceContact::scan_faces(const double* u, long f0, long f1, double grow,
-                                  std::vector<std::pair<std::uint64_t, int>>& cells) {
+                                  std::vector<CellFace>& cells) const {
   const double h = cell_size_;
-  double* lo = box_lo_.data();
-  double* hi = box_hi_.data();
   double half_extent = 0;
   cells.clear();
+  CellFace e;
   for (long f = f0; f < f1; ++f) {
     for (int a = 0; a < 3; ++a) {
-      lo[3 * f + a] = std::numeric_limits<double>::max();
-      hi[3 * f + a] = std::numeric_limits<double>::lowest();
+      e.lo[a] = std::numeric_limits<double>::max();
+      e.hi[a] = std::numeric_limits<double>::lowest();
     }
     for (int k = 0; k < 3; ++k) {
       double x[3];
       current(L_, u, L_.boundary.vertex[3 * f + k], x);
       for (int a = 0; a < 3; ++a) {
-        lo[3 * f + a] = std::min(lo[3 * f + a], x[a] - grow);
-        hi[3 * f + a] = std::max(hi[3 * f + a], x[a] + grow);
+        e.lo[a] = std::min(e.lo[a], x[a] - grow);
+        e.hi[a] = std::max(e.hi[a], x[a] + grow);
       }
     }
-    if (!near_other(&lo[3 * f], &hi[3 * f], face_component_[f])) continue;
+    if (!near_other(e.lo, e.hi, face_component_[f])) continue;
     // One entry per face, in the cell of its box centre; slaves look at the 27 cells around
     // theirs, which covers every grown box as long as its half-extent is below the cell size.
     long key[3];
     for (int a = 0; a < 3; ++a) {
-      key[a] = static_cast<long>(std::floor(0.5 * (lo[3 * f + a] + hi[3 * f + a]) / h));
-      half_extent = std::max(half_extent, 0.5 * (hi[3 * f + a] - lo[3 * f + a]));
+      key[a] = static_cast<long>(std::floor(0.5 * (e.lo[a] + e.hi[a]) / h));
+      half_extent = std::max(half_extent, 0.5 * (e.hi[a] - e.lo[a]));
+      e.n[a] = L_.boundary.normal[3 * f + a];
     }
-    cells.emplace_back(cell_key(key[0], key[1], key[2]), static_cast<int>(f));
+    e.component = face_component_[f];
+    e.face = static_cast<int>(f);
+    e.cell = cell_key(key[0], key[1], key[2]);
+    cells.push_back(e);
   }
   return half_extent;
 }
@@ -304,33 +314,52 @@ void SurfaceContact::scan_slaves(const double* u, std::size_t s0, std::size_t s1
   scan.vertex_rows.clear();
   scan.rows.clear();
   const double h = cell_size_;
-  const std::vector<double>& lo = box_lo_;
-  const std::vector<double>& hi = box_hi_;
+  const int ncomp = static_cast<int>(component_cells_.size()) - 1;
+  // The 27 cells' entry ranges of each other component, kept while the slaves (in particle
+  // order, which is spatially sorted) stay in one cell.
+  std::vector<std::pair<int, int>> ranges(27 * static_cast<std::size_t>(ncomp));
+  long cached[3] = {0, 0, 0};
+  int cached_component = -1;
   for (std::size_t s = s0; s < s1; ++s) {
     const int p = slave_[s];
+    const int own = L_.particles.component[p];
     double x[3];
     current(L_, u, p, x);
     double slave_rows[3] = {0, 0, 0};
     const std::size_t first_vertex = scan.vertex.size();
-    if (near_other(x, x, L_.particles.component[p])) {
-      const long ci = std::floor(x[0] / h), cj = std::floor(x[1] / h), ck = std::floor(x[2] / h);
-      for (int cell = 0; cell < 27; ++cell) {
-        const std::uint64_t key =
-            cell_key(ci + cell % 3 - 1, cj + (cell / 3) % 3 - 1, ck + cell / 9 - 1);
-        auto it = std::lower_bound(cells_.begin(), cells_.end(), std::make_pair(key, -1));
-        for (; it != cells_.end() && it->first == key; ++it) {
-          const int f = it->second;
-          if (face_component_[f] == L_.particles.component[p]) continue;
-          const double* nf = &L_.boundary.normal[3 * f];
-          const double* nsl = &slave_normal_[3 * s];
-          if (nf[0] * nsl[0] + nf[1] * nsl[1] + nf[2] * nsl[2] > kFacing) continue;
-          bool inside = true;
-          for (int a = 0; a < 3; ++a)
-            inside = inside && x[a] >= lo[3 * f + a] && x[a] <= hi[3 * f + a];
-          if (!inside) continue;
-          // Only faces the slave can reach before the next rebuild become candidates.
-          if (add_to_bound(s, f, x, u, slave_rows, scan)) scan.faces.push_back(f);
-        }
+    if (near_other(x, x, own)) {
+      const long c3[3] = {static_cast<long>(std::floor(x[0] / h)),
+                          static_cast<long>(std::floor(x[1] / h)),
+                          static_cast<long>(std::floor(x[2] / h))};
+      if (own != cached_component || c3[0] != cached[0] || c3[1] != cached[1] ||
+          c3[2] != cached[2]) {
+        for (int c = 0; c < ncomp; ++c)
+          for (int cell = 0; cell < 27 && c != own; ++cell) {
+            const std::uint64_t key =
+                cell_key(c3[0] + cell % 3 - 1, c3[1] + (cell / 3) % 3 - 1, c3[2] + cell / 9 - 1);
+            const auto first = cell_keys_.begin() + component_cells_[c];
+            const auto last = cell_keys_.begin() + component_cells_[c + 1];
+            const auto [b, e] = std::equal_range(first, last, key);
+            ranges[27 * c + cell] = {static_cast<int>(b - cell_keys_.begin()),
+                                     static_cast<int>(e - cell_keys_.begin())};
+          }
+        cached_component = own;
+        std::copy(c3, c3 + 3, cached);
+      }
+      const double* nsl = &slave_normal_[3 * s];
+      for (int c = 0; c < ncomp; ++c) {
+        if (c == own) continue;
+        for (int cell = 0; cell < 27; ++cell)
+          for (int q = ranges[27 * c + cell].first; q < ranges[27 * c + cell].second; ++q) {
+            const CellFace& e = cell_faces_[q];
+            if (e.n[0] * nsl[0] + e.n[1] * nsl[1] + e.n[2] * nsl[2] > kFacing) continue;
+            bool inside = true;
+            for (int a = 0; a < 3; ++a)
+              inside = inside && x[a] >= e.lo[a] && x[a] <= e.hi[a];
+            if (!inside) continue;
+            // Only faces the slave can reach before the next rebuild become candidates.
+            if (add_to_bound(s, e.face, x, u, slave_rows, scan)) scan.faces.push_back(e.face);
+          }
       }
     }
     scan.face_end.push_back(static_cast<int>(scan.faces.size()));

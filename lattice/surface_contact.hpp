@@ -72,6 +72,19 @@ private:
     double w[3] = {0, 0, 0};
     double n[3] = {0, 0, 0};
   };
+  /// A face's entry in the cell list: what the slaves' scan reads of it, stored in cell order so
+  /// that a scan walks its cells' faces contiguously (component, cell, then face index).
+  struct CellFace {
+    int component = 0, face = -1;
+    std::uint64_t cell = 0;
+    double lo[3], hi[3]; // the face's bounding box grown by depth + skin
+    double n[3];         // its outward normal in the reference configuration
+    bool operator<(const CellFace& o) const {
+      if (component != o.component) return component < o.component;
+      if (cell != o.cell) return cell < o.cell;
+      return face < o.face;
+    }
+  };
   bool find_contact(const double* u, std::size_t slave, Hit& hit) const;
   bool test_face(const double* u, const double* x, int face, double last_gap, bool was_in_contact,
                  Hit& hit, double& jump) const;
@@ -83,14 +96,14 @@ private:
     std::vector<double> vertex_rows, rows; // 3 per touched vertex; 3 per slave
     std::vector<double> scratch_rows;      // 3 per surface particle: one slave's rows per vertex
     std::vector<int> mark;                 // per surface particle: the slave that last touched it
-    std::vector<std::pair<std::uint64_t, int>> cells; // this thread's faces for the cell list
+    std::vector<CellFace> cells;           // this thread's faces for the cell list
   };
   /// Does the box [lo, hi] meet the (grown) box of a component other than `own`?
   bool near_other(const double* lo, const double* hi, int own) const;
-  /// Grown boxes of faces [f0, f1) (into box_lo_, box_hi_) and the cell entries of those near
-  /// another component; returns their largest half-extent.
+  /// The cell entries of faces [f0, f1) near another component; returns the largest half-extent
+  /// of their grown boxes.
   double scan_faces(const double* u, long f0, long f1, double grow,
-                    std::vector<std::pair<std::uint64_t, int>>& cells);
+                    std::vector<CellFace>& cells) const;
   /// Scans slaves [s0, s1) against the cell list into `scan`.
   void scan_slaves(const double* u, std::size_t s0, std::size_t s1, SlaveScan& scan) const;
   /// Adds what slave s touching face f could contribute to the bound (slave_rows, and the
@@ -114,9 +127,11 @@ private:
   std::vector<double> u_at_build_; // 3 per slave
   // Candidate list, CSR over slaves.
   std::vector<int> cand_row_, cand_face_;
-  // Cell list scratch (kept to avoid allocating in the time loop).
-  std::vector<std::pair<std::uint64_t, int>> cells_;
-  std::vector<double> box_lo_, box_hi_;   // grown face bounding boxes, 3 per face
+  // Cell list (kept to avoid allocating in the time loop): the faces in cell order, their cells'
+  // keys alone for the search, and per component its range of both.
+  std::vector<CellFace> cell_faces_;
+  std::vector<std::uint64_t> cell_keys_;
+  std::vector<int> component_cells_;      // component c's entries: [c], [c + 1])
   std::vector<double> comp_lo_, comp_hi_; // grown bounding boxes of the components
   std::vector<double> bound_;             // 3 rows per surface particle
   std::vector<SlaveScan> scans_;          // one per thread of the last rebuild

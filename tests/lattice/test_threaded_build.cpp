@@ -1,0 +1,74 @@
+// The lattice build's walks over the mesh's faces and edges on several threads
+// (lattice_build.hpp): contiguous ranges of particles whose lists are concatenated in order, so
+// the lattice is the one-thread lattice exactly, bond for bond, including the bonds between
+// bodies (their stiffness a mix of the two bodies' springs), the boundary faces and the strain
+// stencils; the bonds' order by (body, i, j) (finalize_topology's counting sorts) checked
+// against its definition.
+#include "lattice/lattice_build.hpp"
+#include "lattice_test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <tuple>
+
+namespace sb::lattice {
+namespace {
+
+// A 6 mm cube whose upper half (cell centroids above z = 3 mm) is a second, stiffer body glued to
+// the first: its interface edges are shared by tets of both.
+Mesh two_body_cube() {
+  Mesh mesh = test::box_mesh(6, 6, 6, 1.0);
+  mesh.bodies = {{3, 1, "soft"}, {3, 2, "stiff"}};
+  for (std::size_t c = 0; c < mesh.n_cells(); ++c) {
+    double z = 0;
+    for (int k = 0; k < 4; ++k)
+      z += 0.25 * mesh.nodes[mesh.cells[4 * c + k]][2];
+    mesh.cell_body[c] = z > 3e-3 ? 1 : 0;
+  }
+  return mesh;
+}
+
+TEST(ThreadedBuild, AnyThreadCountBuildsTheOneThreadLattice) {
+  const Mesh mesh = two_body_cube();
+  const std::vector<BodyElastic> bodies = {{"soft", 2680, 40e9, 0.2}, {"stiff", 2680, 80e9, 0.25}};
+  const Lattice one = build_lattice(mesh, bodies, AlphaMode::local, nullptr, 1);
+  // Bonds between the bodies exist (k_n strictly between the two bodies' springs there is what
+  // the mix gives), so the test covers the shares' bookkeeping across the threads' ranges.
+  std::size_t mixed = 0;
+  for (std::size_t b = 0; b < one.bond_count(); ++b)
+    mixed += one.particles.body[one.bonds.i[b]] != one.particles.body[one.bonds.j[b]];
+  ASSERT_GT(mixed, 10u);
+  for (std::size_t b = 1; b < one.bond_count(); ++b) {
+    const auto key = [&](std::size_t c) {
+      return std::make_tuple(one.bonds.body[c], one.bonds.i[c], one.bonds.j[c]);
+    };
+    ASSERT_LT(key(b - 1), key(b)) << "bond " << b;
+    ASSERT_LT(one.bonds.i[b], one.bonds.j[b]);
+  }
+  for (int threads : {2, 3, 7}) {
+    const Lattice t = build_lattice(mesh, bodies, AlphaMode::local, nullptr, threads);
+    SCOPED_TRACE(threads);
+    // Exact equality: the same walk, in the same order, with the same floating-point sums.
+    EXPECT_EQ(t.particles.position, one.particles.position);
+    EXPECT_EQ(t.particles.mass, one.particles.mass);
+    EXPECT_EQ(t.bonds.i, one.bonds.i);
+    EXPECT_EQ(t.bonds.j, one.bonds.j);
+    EXPECT_EQ(t.bonds.geometry, one.bonds.geometry);
+    EXPECT_EQ(t.bonds.body, one.bonds.body);
+    EXPECT_EQ(t.bonds.kn, one.bonds.kn);
+    EXPECT_EQ(t.bonds.ks, one.bonds.ks);
+    EXPECT_EQ(t.boundary.vertex, one.boundary.vertex);
+    EXPECT_EQ(t.boundary.normal, one.boundary.normal);
+    EXPECT_EQ(t.particles.component, one.particles.component);
+    EXPECT_EQ(t.adjacency.neighbour, one.adjacency.neighbour);
+    EXPECT_EQ(t.adjacency.bond, one.adjacency.bond);
+    EXPECT_EQ(t.stencil.grad, one.stencil.grad);
+    EXPECT_EQ(t.stencil.grad_reverse, one.stencil.grad_reverse);
+    EXPECT_EQ(t.stencil.grad_sum, one.stencil.grad_sum);
+    EXPECT_EQ(t.stencil.rank_deficient, one.stencil.rank_deficient);
+    EXPECT_EQ(t.stencil.min_eigen_ratio, one.stencil.min_eigen_ratio);
+  }
+}
+
+} // namespace
+} // namespace sb::lattice
