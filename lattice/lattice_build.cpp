@@ -109,28 +109,47 @@ void add_boundary_faces_from(int a0, int a1, const TetsAroundParticles& T,
   }
 }
 
-// Contiguous ranges of the smallest vertex a, one per thread: their lists, concatenated in order,
-// are the serial walk's (the same lattice for any thread count).
-template <class Part, class Walk> std::vector<Part> walk_in_ranges(int n, int threads, Walk walk) {
-  const int nt = std::max(1, threads);
-  std::vector<Part> part(nt);
+// A walk in chunks of the smallest vertex a, contiguous and in order: each round the threads walk
+// one chunk each into their own list, then the lists are appended in chunk order, so the result
+// is the serial walk's (the same lattice for any thread count) and the lists in flight stay a
+// small fraction of it (64 chunks per thread). Used for the boundary faces; the edge walk stays
+// serial: on two threads it gained 0.01 s of its 0.24 s on the headline (its output, 44 bytes a
+// bond, is written once either way, and page faults on it are most of its time) and its lists
+// in flight cost memory.
+constexpr int kChunksPerThread = 64;
+
+// `part` holds one list per thread (threads = its size), made by the caller on this thread: what
+// it reserves comes from this thread's heap, which the run then reuses (a list grown on a worker
+// thread would keep its pages in that thread's arena).
+template <class Part, class Walk, class Append>
+void walk_in_chunks(int n, std::vector<Part>& part, Walk walk, Append append) {
+  const int nt = static_cast<int>(part.size());
+  const int chunks = kChunksPerThread * nt;
+  const auto bound = [&](int c) { return static_cast<int>(static_cast<long>(n) * c / chunks); };
+  for (int c0 = 0; c0 < chunks; c0 += nt) {
 #pragma omp parallel for num_threads(nt) schedule(static, 1)
-  for (int t = 0; t < nt; ++t)
-    walk(static_cast<int>(static_cast<long>(n) * t / nt),
-         static_cast<int>(static_cast<long>(n) * (t + 1) / nt), part[t]);
-  return part;
+    for (int t = 0; t < nt; ++t)
+      walk(bound(c0 + t), bound(c0 + t + 1), part[t]);
+    for (int t = 0; t < nt; ++t)
+      append(part[t]);
+  }
 }
 
 void add_boundary_faces(const TetsAroundParticles& T, const std::vector<int>& tet_particles,
                         const std::vector<double>& position, int threads, BoundaryFaces& boundary) {
   const int n = static_cast<int>(T.row.size()) - 1;
-  const auto part = walk_in_ranges<BoundaryFaces>(n, threads, [&](int a0, int a1, auto& out) {
-    add_boundary_faces_from(a0, a1, T, tet_particles, position, out);
-  });
-  for (const BoundaryFaces& f : part) {
-    boundary.vertex.insert(boundary.vertex.end(), f.vertex.begin(), f.vertex.end());
-    boundary.normal.insert(boundary.normal.end(), f.normal.begin(), f.normal.end());
-  }
+  std::vector<BoundaryFaces> part(std::max(1, threads));
+  walk_in_chunks(
+      n, part,
+      [&](int a0, int a1, BoundaryFaces& out) {
+        out.vertex.clear();
+        out.normal.clear();
+        add_boundary_faces_from(a0, a1, T, tet_particles, position, out);
+      },
+      [&](const BoundaryFaces& f) {
+        boundary.vertex.insert(boundary.vertex.end(), f.vertex.begin(), f.vertex.end());
+        boundary.normal.insert(boundary.normal.end(), f.normal.begin(), f.normal.end());
+      });
 }
 
 // What the edge walk gives beside the bonds: the lattice coefficients' sums (Eq. 5-7) and the
@@ -145,24 +164,23 @@ struct EdgeBonds {
 // Unique edges (bonds, a < j) with the volume each body contributes to them. A bond inside one
 // body takes that body's springs; the shares of a bond between bodies are kept for its mix (few:
 // the interfaces' edges).
-struct EdgeWalk {
-  Bonds bonds;      // i, j, geometry, body
-  EdgeBonds shares; // mixed_bond (index in `bonds`), mixed_share
-};
-
-void add_bonds_from(int a0, int a1, const TetsAroundParticles& T,
-                    const std::vector<int>& tet_particles, const std::vector<double>& tet_volume,
-                    const std::vector<int>& cell_body, int nbody, const Particles& P,
-                    std::size_t reserve, EdgeWalk& out) {
-  Bonds& B = out.bonds;
-  EdgeBonds& e = out.shares;
-  B.i.reserve(reserve);
-  B.j.reserve(reserve);
-  B.geometry.reserve(4 * reserve);
-  B.body.reserve(reserve);
+EdgeBonds add_bonds_from_edges(const TetsAroundParticles& T, const std::vector<int>& tet_particles,
+                               const std::vector<double>& tet_volume,
+                               const std::vector<int>& cell_body, int nbody, const Particles& P,
+                               Bonds& B) {
+  const std::size_t n = P.mesh_node.size();
+  EdgeBonds e;
+  e.alpha_particle.assign(n, 0.0);
+  e.body_l2.assign(nbody, 0.0);
   std::vector<std::pair<int, int>> near;
   std::vector<double> share(nbody);
-  for (int a = a0; a < a1; ++a)
+  const std::size_t ntet = tet_volume.size();
+  const std::size_t expected = ntet + ntet / 4; // a Delaunay mesh has about 1.2 edges per tet
+  B.i.reserve(expected);
+  B.j.reserve(expected);
+  B.geometry.reserve(4 * expected);
+  B.body.reserve(expected);
+  for (int a = 0; a < static_cast<int>(n); ++a)
     for_each_edge_from(a, T, tet_particles, near, [&](int j, auto first, auto last) {
       std::fill(share.begin(), share.end(), 0.0);
       for (auto t = first; t != last; ++t)
@@ -189,44 +207,10 @@ void add_bonds_from(int a0, int a1, const TetsAroundParticles& T,
         B.geometry.push_back(d[c] / l);
       B.geometry.push_back(l);
       B.body.push_back(body);
+      e.alpha_particle[a] += 0.5 * l * l;
+      e.alpha_particle[j] += 0.5 * l * l;
+      e.body_l2[body] += l * l;
     });
-}
-
-EdgeBonds add_bonds_from_edges(const TetsAroundParticles& T, const std::vector<int>& tet_particles,
-                               const std::vector<double>& tet_volume,
-                               const std::vector<int>& cell_body, int nbody, const Particles& P,
-                               int threads, Bonds& B) {
-  const std::size_t n = P.mesh_node.size();
-  // A Delaunay mesh has about 1.2 edges per tet. The first range's lists become the bonds and
-  // reserve room for all (a reservation touches no memory; the first writes do, once).
-  const std::size_t expected = tet_volume.size() + tet_volume.size() / 4;
-  const int nt = std::max(1, threads);
-  auto part = walk_in_ranges<EdgeWalk>(static_cast<int>(n), nt, [&](int a0, int a1, EdgeWalk& out) {
-    const std::size_t reserve = a0 == 0 ? expected : expected / nt;
-    add_bonds_from(a0, a1, T, tet_particles, tet_volume, cell_body, nbody, P, reserve, out);
-  });
-  EdgeBonds e = std::move(part[0].shares);
-  B = std::move(part[0].bonds);
-  for (std::size_t t = 1; t < part.size(); ++t) {
-    const EdgeWalk& w = part[t];
-    for (std::size_t m : w.shares.mixed_bond)
-      e.mixed_bond.push_back(B.i.size() + m);
-    e.mixed_share.insert(e.mixed_share.end(), w.shares.mixed_share.begin(),
-                         w.shares.mixed_share.end());
-    B.i.insert(B.i.end(), w.bonds.i.begin(), w.bonds.i.end());
-    B.j.insert(B.j.end(), w.bonds.j.begin(), w.bonds.j.end());
-    B.geometry.insert(B.geometry.end(), w.bonds.geometry.begin(), w.bonds.geometry.end());
-    B.body.insert(B.body.end(), w.bonds.body.begin(), w.bonds.body.end());
-  }
-  // The lattice coefficients' sums, bond by bond in the walk's order (the same sums as one thread).
-  e.alpha_particle.assign(n, 0.0);
-  e.body_l2.assign(nbody, 0.0);
-  for (std::size_t b = 0; b < B.i.size(); ++b) {
-    const double l = B.geometry[4 * b + 3];
-    e.alpha_particle[B.i[b]] += 0.5 * l * l;
-    e.alpha_particle[B.j[b]] += 0.5 * l * l;
-    e.body_l2[B.body[b]] += l * l;
-  }
   for (std::size_t p = 0; p < n; ++p)
     e.alpha_particle[p] /= P.volume[p];
   return e;
@@ -339,8 +323,8 @@ Lattice build_lattice(const Mesh& mesh, const std::vector<BodyElastic>& bodies, 
 
     add_boundary_faces(T, tet_particles, P.position, threads, L.boundary);
 
-    const EdgeBonds edges = add_bonds_from_edges(T, tet_particles, tet_volume_of, mesh.cell_body,
-                                                 nbody, P, threads, L.bonds);
+    const EdgeBonds edges =
+        add_bonds_from_edges(T, tet_particles, tet_volume_of, mesh.cell_body, nbody, P, L.bonds);
     rep.body_alpha.assign(nbody, 0.0);
     for (int b = 0; b < nbody; ++b)
       rep.body_alpha[b] =

@@ -45,8 +45,8 @@ struct BuildReport {
 };
 
 /// `bodies` is indexed like mesh.bodies. Throws InputError for a mesh that is not tetrahedral,
-/// a body without material, or a degenerate (zero-volume) tet. The walks over the mesh's faces
-/// and edges run on `threads` (the same lattice for any count).
+/// a body without material, or a degenerate (zero-volume) tet. The walk over the boundary faces
+/// and the strain stencils run on `threads` (the same lattice for any count).
 Lattice build_lattice(const Mesh& mesh, const std::vector<BodyElastic>& bodies, AlphaMode alpha,
                       BuildReport* report = nullptr, int threads = 1);
 

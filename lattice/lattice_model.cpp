@@ -50,9 +50,7 @@ void LatticeModel::setup() {
     const double critical = solver_->bound().dt_critical;
     const std::string step =
         scene_.lattice.time_step == TimeStepMode::measured
-            ? fmt::format("measured critical step {:.4g} ns (Lanczos; the Gershgorin bound's "
-                          "{:.4g} ns)",
-                          critical * 1e9, solver_->gershgorin_bound().dt_critical * 1e9)
+            ? fmt::format("measured critical step {:.4g} ns (Lanczos)", critical * 1e9)
             : fmt::format("Gershgorin bound {:.4g} ns", critical * 1e9);
     fmt::print(stderr,
                "lattice: {} particles, {} bonds, d = {:.4g} mm; dt = {:.4g} ns = {:.4g} x the "

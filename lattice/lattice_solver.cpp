@@ -50,11 +50,15 @@ Solver::Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
     for (std::size_t b = g->begin(); b < g->end(); ++b)
       tangent[lattice_.bonds.body[b]] = std::max(tangent[lattice_.bonds.body[b]], t);
   }
-  bonded_bound_ =
-      bonded_stiffness_bound(lattice_, settings_.shear_form, tangent, settings_.threads);
-  if (settings_.time_step == TimeStepMode::measured) // (before the CSR rows may be dropped)
+  // Each mode computes what its step needs: the Gershgorin rows, or the measured omega (a
+  // measured run pays nothing for rows it would not use; bench/lattice_time_step sets the two
+  // side by side). Both before the CSR rows may be dropped.
+  if (settings_.time_step == TimeStepMode::measured)
     omega_measured_ =
         measured_omega_max(lattice_, settings_.shear_form, tangent, settings_.threads);
+  else
+    bonded_bound_ =
+        bonded_stiffness_bound(lattice_, settings_.shear_form, tangent, settings_.threads);
   // What the configuration does not use is not kept: without shear springs no strains and no
   // strain stencil; with the fused pass the per-bond forces only when the gauges ask.
   if (settings_.shear_form == ShearForm::none) lattice_.stencil = StrainStencil{};
@@ -65,7 +69,8 @@ Solver::Solver(Lattice lattice, std::vector<std::unique_ptr<BondGroup>> groups,
     network_ = std::make_unique<LinearSpringNetwork>(lattice_);
     lattice_.adjacency = Adjacency{}; // nothing after this point walks the CSR rows
   }
-  gershgorin_ = time_step_bound(bonded_bound_, lattice_.particles.mass);
+  if (settings_.time_step == TimeStepMode::bound)
+    gershgorin_ = time_step_bound(bonded_bound_, lattice_.particles.mass);
   bound_ = step_bound({}, {});
   dt_ = dt_prev_ = dt_initial_ = stable_step(bound_);
   if (!(dt_ > 0))

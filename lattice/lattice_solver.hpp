@@ -90,8 +90,8 @@ public:
   /// The bound dt() is safety x the critical step of (with lattice.time_step = "measured" the
   /// measured omega plus the contact's rows; else the Gershgorin rows, contact included).
   const TimeStepBound& bound() const { return bound_; }
-  /// The Gershgorin bound of the bonded springs alone, whichever mode runs (what "measured" is
-  /// compared with).
+  /// The Gershgorin bound of the bonded springs alone in the "bound" mode; empty (omega_max 0)
+  /// in the "measured" mode, which does not compute the rows.
   const TimeStepBound& gershgorin_bound() const { return gershgorin_; }
   /// The measured bonded omega_max, rad/s (lattice_frequency.hpp); 0 in the "bound" mode.
   double measured_omega() const { return omega_measured_; }

@@ -154,7 +154,8 @@ nlohmann::json time_step_json(const Solver& s) {
           {"bond_viscosity", s.settings().bond_viscosity},
           {"dt_over_bound", s.dt() / s.bound().dt_critical},
           {"mode", enum_name(s.settings().time_step)},
-          {"omega_max_gershgorin_rad_per_s", s.gershgorin_bound().omega_max},
+          {"omega_max_gershgorin_rad_per_s",
+           measured ? nlohmann::json(nullptr) : nlohmann::json(s.gershgorin_bound().omega_max)},
           {"omega_max_measured_rad_per_s",
            measured ? nlohmann::json(s.measured_omega()) : nlohmann::json(nullptr)},
           // (in the measured mode dt_critical_bound_s, omega_max_bound_rad_per_s and

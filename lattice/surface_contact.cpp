@@ -209,15 +209,9 @@ bool SurfaceContact::update(const double* u, bool force, int threads) {
   const int nt = std::max(1, threads);
   scans_.resize(nt);
   const long nf = static_cast<long>(L_.boundary.vertex.size() / 3);
-  double half_extent = 0;
-  // Contiguous face ranges, one per thread: concatenated in order they are in face order.
-#pragma omp parallel for num_threads(nt) schedule(static, 1) reduction(max : half_extent)
-  for (int t = 0; t < nt; ++t)
-    half_extent =
-        std::max(half_extent, scan_faces(u, nf * t / nt, nf * (t + 1) / nt, grow, scans_[t].cells));
-  cell_faces_.clear();
-  for (const auto& scan : scans_)
-    cell_faces_.insert(cell_faces_.end(), scan.cells.begin(), scan.cells.end());
+  // The faces on one thread, straight into the cell list (a few per cent of a rebuild; per-thread
+  // lists and their merge would hold the list twice).
+  const double half_extent = scan_faces(u, 0, nf, grow, cell_faces_);
   std::sort(cell_faces_.begin(), cell_faces_.end());
   const int ncomp = static_cast<int>(comp_lo_.size() / 3);
   cell_keys_.resize(cell_faces_.size());
@@ -290,7 +284,6 @@ double SurfaceContact::scan_faces(const double* u, long f0, long f1, double grow
     for (int a = 0; a < 3; ++a) {
       key[a] = static_cast<long>(std::floor(0.5 * (e.lo[a] + e.hi[a]) / h));
       half_extent = std::max(half_extent, 0.5 * (e.hi[a] - e.lo[a]));
-      e.n[a] = L_.boundary.normal[3 * f + a];
     }
     e.component = face_component_[f];
     e.face = static_cast<int>(f);
@@ -352,11 +345,12 @@ void SurfaceContact::scan_slaves(const double* u, std::size_t s0, std::size_t s1
         for (int cell = 0; cell < 27; ++cell)
           for (int q = ranges[27 * c + cell].first; q < ranges[27 * c + cell].second; ++q) {
             const CellFace& e = cell_faces_[q];
-            if (e.n[0] * nsl[0] + e.n[1] * nsl[1] + e.n[2] * nsl[2] > kFacing) continue;
             bool inside = true;
             for (int a = 0; a < 3; ++a)
               inside = inside && x[a] >= e.lo[a] && x[a] <= e.hi[a];
             if (!inside) continue;
+            const double* nf = &L_.boundary.normal[3 * e.face];
+            if (nf[0] * nsl[0] + nf[1] * nsl[1] + nf[2] * nsl[2] > kFacing) continue;
             // Only faces the slave can reach before the next rebuild become candidates.
             if (add_to_bound(s, e.face, x, u, slave_rows, scan)) scan.faces.push_back(e.face);
           }

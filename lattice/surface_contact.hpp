@@ -78,7 +78,6 @@ private:
     int component = 0, face = -1;
     std::uint64_t cell = 0;
     double lo[3], hi[3]; // the face's bounding box grown by depth + skin
-    double n[3];         // its outward normal in the reference configuration
     bool operator<(const CellFace& o) const {
       if (component != o.component) return component < o.component;
       if (cell != o.cell) return cell < o.cell;
@@ -96,12 +95,11 @@ private:
     std::vector<double> vertex_rows, rows; // 3 per touched vertex; 3 per slave
     std::vector<double> scratch_rows;      // 3 per surface particle: one slave's rows per vertex
     std::vector<int> mark;                 // per surface particle: the slave that last touched it
-    std::vector<CellFace> cells;           // this thread's faces for the cell list
   };
   /// Does the box [lo, hi] meet the (grown) box of a component other than `own`?
   bool near_other(const double* lo, const double* hi, int own) const;
-  /// The cell entries of faces [f0, f1) near another component; returns the largest half-extent
-  /// of their grown boxes.
+  /// The cell entries (into `cells`, cleared first) of faces [f0, f1) near another component;
+  /// returns the largest half-extent of their grown boxes.
   double scan_faces(const double* u, long f0, long f1, double grow,
                     std::vector<CellFace>& cells) const;
   /// Scans slaves [s0, s1) against the cell list into `scan`.

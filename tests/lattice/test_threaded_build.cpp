@@ -2,9 +2,10 @@
 // (lattice_build.hpp): contiguous ranges of particles whose lists are concatenated in order, so
 // the lattice is the one-thread lattice exactly, bond for bond, including the bonds between
 // bodies (their stiffness a mix of the two bodies' springs), the boundary faces and the strain
-// stencils; the bonds' order by (body, i, j) (finalize_topology's counting sorts) checked
-// against its definition.
+// stencils, for both alpha modes and after pores are cut; the bonds' order by (body, i, j)
+// (finalize_topology's counting sorts) checked against its definition.
 #include "lattice/lattice_build.hpp"
+#include "lattice/porosity.hpp"
 #include "lattice_test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -28,45 +29,68 @@ Mesh two_body_cube() {
   return mesh;
 }
 
+// Exact equality of everything the build and finalize_topology make: the same walk, in the same
+// order, with the same floating-point sums.
+void expect_same_lattice(const Lattice& t, const Lattice& one) {
+  EXPECT_EQ(t.particles.position, one.particles.position);
+  EXPECT_EQ(t.particles.mass, one.particles.mass);
+  EXPECT_EQ(t.bonds.i, one.bonds.i);
+  EXPECT_EQ(t.bonds.j, one.bonds.j);
+  EXPECT_EQ(t.bonds.geometry, one.bonds.geometry);
+  EXPECT_EQ(t.bonds.body, one.bonds.body);
+  EXPECT_EQ(t.bonds.kn, one.bonds.kn);
+  EXPECT_EQ(t.bonds.ks, one.bonds.ks);
+  EXPECT_EQ(t.boundary.vertex, one.boundary.vertex);
+  EXPECT_EQ(t.boundary.normal, one.boundary.normal);
+  EXPECT_EQ(t.particles.component, one.particles.component);
+  EXPECT_EQ(t.adjacency.neighbour, one.adjacency.neighbour);
+  EXPECT_EQ(t.adjacency.bond, one.adjacency.bond);
+  EXPECT_EQ(t.stencil.grad, one.stencil.grad);
+  EXPECT_EQ(t.stencil.grad_reverse, one.stencil.grad_reverse);
+  EXPECT_EQ(t.stencil.grad_sum, one.stencil.grad_sum);
+  EXPECT_EQ(t.stencil.rank_deficient, one.stencil.rank_deficient);
+  EXPECT_EQ(t.stencil.min_eigen_ratio, one.stencil.min_eigen_ratio);
+}
+
 TEST(ThreadedBuild, AnyThreadCountBuildsTheOneThreadLattice) {
   const Mesh mesh = two_body_cube();
   const std::vector<BodyElastic> bodies = {{"soft", 2680, 40e9, 0.2}, {"stiff", 2680, 80e9, 0.25}};
-  const Lattice one = build_lattice(mesh, bodies, AlphaMode::local, nullptr, 1);
-  // Bonds between the bodies exist (k_n strictly between the two bodies' springs there is what
-  // the mix gives), so the test covers the shares' bookkeeping across the threads' ranges.
-  std::size_t mixed = 0;
-  for (std::size_t b = 0; b < one.bond_count(); ++b)
-    mixed += one.particles.body[one.bonds.i[b]] != one.particles.body[one.bonds.j[b]];
-  ASSERT_GT(mixed, 10u);
-  for (std::size_t b = 1; b < one.bond_count(); ++b) {
-    const auto key = [&](std::size_t c) {
-      return std::make_tuple(one.bonds.body[c], one.bonds.i[c], one.bonds.j[c]);
-    };
-    ASSERT_LT(key(b - 1), key(b)) << "bond " << b;
-    ASSERT_LT(one.bonds.i[b], one.bonds.j[b]);
+  // Local alpha (each bond's from its particles' sums) and global (each body's sum of l^2).
+  for (AlphaMode alpha : {AlphaMode::local, AlphaMode::global}) {
+    const Lattice one = build_lattice(mesh, bodies, alpha, nullptr, 1);
+    // Bonds between the bodies exist (k_n of such a bond is a mix of the two bodies' springs, so
+    // a wrong offset of the shares between the walk's chunks shows in k_n).
+    std::size_t mixed = 0;
+    for (std::size_t b = 0; b < one.bond_count(); ++b)
+      mixed += one.particles.body[one.bonds.i[b]] != one.particles.body[one.bonds.j[b]];
+    ASSERT_GT(mixed, 10u);
+    for (std::size_t b = 1; b < one.bond_count(); ++b) {
+      const auto key = [&](std::size_t c) {
+        return std::make_tuple(one.bonds.body[c], one.bonds.i[c], one.bonds.j[c]);
+      };
+      ASSERT_LT(key(b - 1), key(b)) << "bond " << b;
+      ASSERT_LT(one.bonds.i[b], one.bonds.j[b]);
+    }
+    for (int threads : {2, 3, 7}) {
+      SCOPED_TRACE(threads);
+      expect_same_lattice(build_lattice(mesh, bodies, alpha, nullptr, threads), one);
+    }
   }
-  for (int threads : {2, 3, 7}) {
-    const Lattice t = build_lattice(mesh, bodies, AlphaMode::local, nullptr, threads);
+}
+
+TEST(ThreadedBuild, PoresOnAnyThreadCountLeaveTheOneThreadLattice) {
+  // keep_particles re-finalizes the topology (stencils included) on the porosity's threads.
+  const Mesh mesh = two_body_cube();
+  const std::vector<BodyElastic> bodies = {{"soft", 2680, 40e9, 0.2}, {"stiff", 2680, 80e9, 0.25}};
+  Lattice one = build_lattice(mesh, bodies, AlphaMode::local);
+  const std::size_t full = one.particle_count();
+  remove_random_particles(one, 0.1, 7, {1, 1}, 1);
+  ASSERT_LT(one.particle_count(), full);
+  for (int threads : {2, 3}) {
     SCOPED_TRACE(threads);
-    // Exact equality: the same walk, in the same order, with the same floating-point sums.
-    EXPECT_EQ(t.particles.position, one.particles.position);
-    EXPECT_EQ(t.particles.mass, one.particles.mass);
-    EXPECT_EQ(t.bonds.i, one.bonds.i);
-    EXPECT_EQ(t.bonds.j, one.bonds.j);
-    EXPECT_EQ(t.bonds.geometry, one.bonds.geometry);
-    EXPECT_EQ(t.bonds.body, one.bonds.body);
-    EXPECT_EQ(t.bonds.kn, one.bonds.kn);
-    EXPECT_EQ(t.bonds.ks, one.bonds.ks);
-    EXPECT_EQ(t.boundary.vertex, one.boundary.vertex);
-    EXPECT_EQ(t.boundary.normal, one.boundary.normal);
-    EXPECT_EQ(t.particles.component, one.particles.component);
-    EXPECT_EQ(t.adjacency.neighbour, one.adjacency.neighbour);
-    EXPECT_EQ(t.adjacency.bond, one.adjacency.bond);
-    EXPECT_EQ(t.stencil.grad, one.stencil.grad);
-    EXPECT_EQ(t.stencil.grad_reverse, one.stencil.grad_reverse);
-    EXPECT_EQ(t.stencil.grad_sum, one.stencil.grad_sum);
-    EXPECT_EQ(t.stencil.rank_deficient, one.stencil.rank_deficient);
-    EXPECT_EQ(t.stencil.min_eigen_ratio, one.stencil.min_eigen_ratio);
+    Lattice t = build_lattice(mesh, bodies, AlphaMode::local, nullptr, threads);
+    remove_random_particles(t, 0.1, 7, {1, 1}, threads);
+    expect_same_lattice(t, one);
   }
 }
 
