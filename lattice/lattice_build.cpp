@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <fmt/format.h>
 
 namespace sb::lattice {
@@ -113,19 +114,16 @@ void add_boundary_faces_from(int a0, int a1, const TetsAroundParticles& T,
 // one chunk each into their own list, then the lists are appended in chunk order, so the result
 // is the serial walk's (the same lattice for any thread count) and the lists in flight stay a
 // small fraction of it (64 chunks per thread). Used for the boundary faces; the edge walk stays
-// serial: on two threads it gained 0.01 s of its 0.24 s on the headline (its output, 44 bytes a
-// bond, is written once either way, and page faults on it are most of its time) and its lists
-// in flight cost memory.
+// serial: on two threads it gained 0.01-0.05 s of its 0.24 s on the headline, and its lists in
+// flight (44 bytes a bond) added 27 MB to the peak memory at d = 0.7 mm.
 constexpr int kChunksPerThread = 64;
 
-// `part` holds one list per thread (threads = its size), made by the caller on this thread: what
-// it reserves comes from this thread's heap, which the run then reuses (a list grown on a worker
-// thread would keep its pages in that thread's arena).
+// `part` holds one list per thread (its size is the thread count); each walk clears its list.
 template <class Part, class Walk, class Append>
 void walk_in_chunks(int n, std::vector<Part>& part, Walk walk, Append append) {
   const int nt = static_cast<int>(part.size());
   const int chunks = kChunksPerThread * nt;
-  const auto bound = [&](int c) { return static_cast<int>(static_cast<long>(n) * c / chunks); };
+  const auto bound = [&](int c) { return static_cast<int>(std::int64_t{n} * c / chunks); };
   for (int c0 = 0; c0 < chunks; c0 += nt) {
 #pragma omp parallel for num_threads(nt) schedule(static, 1)
     for (int t = 0; t < nt; ++t)

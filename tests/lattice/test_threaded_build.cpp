@@ -1,9 +1,9 @@
-// The lattice build's walks over the mesh's faces and edges on several threads
-// (lattice_build.hpp): contiguous ranges of particles whose lists are concatenated in order, so
-// the lattice is the one-thread lattice exactly, bond for bond, including the bonds between
-// bodies (their stiffness a mix of the two bodies' springs), the boundary faces and the strain
-// stencils, for both alpha modes and after pores are cut; the bonds' order by (body, i, j)
-// (finalize_topology's counting sorts) checked against its definition.
+// The lattice build on several threads (lattice_build.hpp): the boundary-face walk in chunks of
+// particles whose lists are appended in order, the strain stencils per particle, the bonds'
+// counting sorts; the lattice is the one-thread lattice exactly, bond for bond, including the
+// bonds between bodies (their stiffness a mix of the two bodies' springs), the boundary faces and
+// the strain stencils, for both alpha modes and after pores are cut; the bonds' order by
+// (body, i, j) checked against its definition.
 #include "lattice/lattice_build.hpp"
 #include "lattice/porosity.hpp"
 #include "lattice_test_support.hpp"
@@ -58,8 +58,8 @@ TEST(ThreadedBuild, AnyThreadCountBuildsTheOneThreadLattice) {
   // Local alpha (each bond's from its particles' sums) and global (each body's sum of l^2).
   for (AlphaMode alpha : {AlphaMode::local, AlphaMode::global}) {
     const Lattice one = build_lattice(mesh, bodies, alpha, nullptr, 1);
-    // Bonds between the bodies exist (k_n of such a bond is a mix of the two bodies' springs, so
-    // a wrong offset of the shares between the walk's chunks shows in k_n).
+    // Bonds between the bodies exist (k_n of such a bond is a mix of the two bodies' springs: a
+    // bond order or a share that depends on the thread count shows in k_n).
     std::size_t mixed = 0;
     for (std::size_t b = 0; b < one.bond_count(); ++b)
       mixed += one.particles.body[one.bonds.i[b]] != one.particles.body[one.bonds.j[b]];
