@@ -208,10 +208,9 @@ bool SurfaceContact::update(const double* u, bool force, int threads) {
   }
   const int nt = std::max(1, threads);
   scans_.resize(nt);
-  const long nf = static_cast<long>(L_.boundary.vertex.size() / 3);
   // The faces on one thread, straight into the cell list (a few per cent of a rebuild; per-thread
   // lists and their merge would hold the list twice).
-  const double half_extent = scan_faces(u, 0, nf, grow, cell_faces_);
+  const double half_extent = scan_faces(u, grow);
   std::sort(cell_faces_.begin(), cell_faces_.end());
   const int ncomp = static_cast<int>(comp_lo_.size() / 3);
   cell_keys_.resize(cell_faces_.size());
@@ -256,15 +255,16 @@ bool SurfaceContact::update(const double* u, bool force, int threads) {
   return true;
 }
 
-// Grown boxes of faces [f0, f1) and, for those near another component, their cell entries;
-// returns the largest half-extent of those boxes.
-double SurfaceContact::scan_faces(const double* u, long f0, long f1, double grow,
-                                  std::vector<CellFace>& cells) const {
+// Grown boxes of the faces and, for those near another component, their cell entries; returns
+// the largest half-extent of those boxes.
+double SurfaceContact::scan_faces(const double* u, double grow) {
   const double h = cell_size_;
+  const long nf = static_cast<long>(L_.boundary.vertex.size() / 3);
   double half_extent = 0;
+  std::vector<CellFace>& cells = cell_faces_;
   cells.clear();
   CellFace e;
-  for (long f = f0; f < f1; ++f) {
+  for (long f = 0; f < nf; ++f) {
     for (int a = 0; a < 3; ++a) {
       e.lo[a] = std::numeric_limits<double>::max();
       e.hi[a] = std::numeric_limits<double>::lowest();

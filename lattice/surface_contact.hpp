@@ -98,10 +98,9 @@ private:
   };
   /// Does the box [lo, hi] meet the (grown) box of a component other than `own`?
   bool near_other(const double* lo, const double* hi, int own) const;
-  /// The cell entries (into `cells`, cleared first) of faces [f0, f1) near another component;
-  /// returns the largest half-extent of their grown boxes.
-  double scan_faces(const double* u, long f0, long f1, double grow,
-                    std::vector<CellFace>& cells) const;
+  /// The cell entries (into cell_faces_, unsorted) of the faces near another component; returns
+  /// the largest half-extent of their grown boxes.
+  double scan_faces(const double* u, double grow);
   /// Scans slaves [s0, s1) against the cell list into `scan`.
   void scan_slaves(const double* u, std::size_t s0, std::size_t s1, SlaveScan& scan) const;
   /// Adds what slave s touching face f could contribute to the bound (slave_rows, and the
