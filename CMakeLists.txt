@@ -148,7 +148,8 @@ set(SB_BENCH_SHORT_ARGS
     "lattice_throughput@10@1@10@1@1"
     "lattice_time_step@${PROJECT_SOURCE_DIR}/cases/verification/confined_bar.toml@1@40"
     "lattice_vs_lammps@${PROJECT_BINARY_DIR}@${PROJECT_SOURCE_DIR}/cases/zhao2021/lgg_385.toml@20"
-    "normal_spring_layouts@${PROJECT_SOURCE_DIR}/cases/zhao2021/lgg_385.toml@5@1")
+    "normal_spring_layouts@${PROJECT_SOURCE_DIR}/cases/zhao2021/lgg_385.toml@5@1"
+    "shear_stencil_layouts@${PROJECT_SOURCE_DIR}/cases/zhao2021/lgg_385.toml@2@1")
 foreach(entry ${SB_BENCH_SHORT_ARGS})
   string(REPLACE "@" ";" words "${entry}")
   list(POP_FRONT words bname)
