@@ -9,12 +9,14 @@
 //    sym(V_p A_p^+), V_p = sum_k (u_k - u_p) (x) d_pk, and the force pass first forms
 //    M_k = H_k A_k^+ per particle, then F_p += sum_k M_k d_pk, d_pk = X_k - X_p (reference
 //    positions read per entry instead of g). The same model in exact arithmetic, with the
-//    gradients in double instead of float.
+//    gradients in double instead of float (here H_p's own term keeps the stored float sum
+//    sum_k g_pk; a layout without entries would form it in double, 1e-7 closer still).
 // Inputs: a smooth displacement field and a smooth H field (fixed), the same for every layout.
 // Printed per layout: ms per step of each pass, ratio to the shipped layout, the stencil's bytes
 // per particle, and the largest difference of strain and force against the shipped layout
 // (reverse index: 0, the same numbers; no entry stencil: float rounding of g). Layouts are
-// interleaved and each figure is its best of `rounds` (the machine may be shared).
+// interleaved (each round in another order) and each figure is its best of `rounds` (the machine
+// may be shared).
 //
 // usage: shear_stencil_layouts [CASE] [steps=20] [rounds=5]
 #include "lattice/force_gather.hpp"
@@ -24,7 +26,7 @@
 #include "lattice/vec4.hpp"
 #include "workbench/input/case_file.hpp"
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 #include <algorithm>
 #include <chrono>
@@ -52,26 +54,18 @@ struct AltStencil {
 
 AltStencil alt_stencil(const Lattice& L) {
   const auto& A = L.adjacency;
-  const auto& X = L.particles.position;
   const std::size_t n = L.particle_count();
   AltStencil s;
   s.reverse.resize(A.neighbour.size());
   s.ainv.resize(9 * n);
   s.M.resize(12 * n);
   for (std::size_t p = 0; p < n; ++p) {
-    Eigen::Matrix3d Ap = Eigen::Matrix3d::Zero();
-    for (int q = A.row[p]; q < A.row[p + 1]; ++q) {
-      const int k = A.neighbour[q];
-      const auto first = A.neighbour.begin() + A.row[k], last = A.neighbour.begin() + A.row[k + 1];
-      s.reverse[q] = static_cast<int>(std::lower_bound(first, last, static_cast<int>(p)) -
-                                      A.neighbour.begin());
-      const Eigen::Vector3d d(X[3 * k] - X[3 * p], X[3 * k + 1] - X[3 * p + 1],
-                              X[3 * k + 2] - X[3 * p + 2]);
-      Ap += d * d.transpose();
-    }
+    for (int q = A.row[p]; q < A.row[p + 1]; ++q)
+      s.reverse[q] = reverse_entry(A, p, q);
     int rank = 0;
     double ratio = 0;
-    const Eigen::Matrix3d Ai = stencil_inverse(Ap, kStencilRankTolerance, rank, ratio);
+    const Eigen::Matrix3d Ai = stencil_inverse(stencil_matrix(L.particles.position.data(), A, p),
+                                               kStencilRankTolerance, rank, ratio);
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c)
         s.ainv[9 * p + 3 * r + c] = Ai(r, c);
@@ -142,7 +136,9 @@ SB_INLINE void strains_no_entries(const Lattice& L, const AltStencil& S, const d
     const double* xp = X + 3 * p;
     v4d V0 = splat(0.0), V1 = splat(0.0), V2 = splat(0.0);
     for (int q = row[p]; q < row[p + 1]; ++q) {
-      __builtin_prefetch(u + 3 * nbr[std::min(q + kNeighbourPrefetch, last)]);
+      const int ahead = nbr[std::min(q + kNeighbourPrefetch, last)];
+      __builtin_prefetch(u + 3 * ahead);
+      __builtin_prefetch(X + 3 * ahead);
       const int k = nbr[q];
       const v4d du = load3(u + 3 * k) - up;
       const double* xk = X + 3 * k;
@@ -178,7 +174,10 @@ SB_INLINE void force_no_entries(const Lattice& L, AltStencil& S, const double* H
     v4d F = splat(0.0);
     const double* xp = X + 3 * p;
     for (int q = row[p]; q < row[p + 1]; ++q) {
-      __builtin_prefetch(M + 12 * nbr[std::min(q + kNeighbourPrefetch, last)]);
+      const int ahead = nbr[std::min(q + kNeighbourPrefetch, last)];
+      __builtin_prefetch(M + 12 * ahead);
+      __builtin_prefetch(M + 12 * ahead + 8);
+      __builtin_prefetch(X + 3 * ahead);
       const int k = nbr[q];
       const double* m = M + 12 * k;
       const double* xk = X + 3 * k;
@@ -189,7 +188,8 @@ SB_INLINE void force_no_entries(const Lattice& L, AltStencil& S, const double* H
   }
 }
 
-// Both builds of the bench's kernels, as the library has them (vec4.hpp).
+// The bench's kernels for AVX2, picked at run time as the library's are (vec4.hpp); the other
+// build is this program's own baseline (x86-64, where the library's is x86-64-v2).
 __attribute__((target("avx2"))) void force_reverse_avx2(const Lattice& L, const AltStencil& S,
                                                         const double* H, double* f) {
   force_reverse(L, S, H, f);
@@ -218,11 +218,11 @@ void time_layout(Layout& lay, int steps, std::size_t n, Strain strain, Force for
   for (int k = 0; k < steps; ++k) {
     const double t0 = now();
     strain(lay.e.data());
-    const double t1 = now();
+    ts += now() - t0;
     std::fill(lay.f.begin(), lay.f.end(), 0.0);
+    const double t1 = now();
     force(lay.f.data());
     tf += now() - t1;
-    ts += t1 - t0;
   }
   lay.strain_s = std::min(lay.strain_s, ts / steps);
   lay.force_s = std::min(lay.force_s, tf / steps);
@@ -247,14 +247,16 @@ double max_diff(const std::vector<double>& a, const std::vector<double>& b) {
 int main(int argc, char** argv) {
   const std::string case_file =
       argc > 1 && *argv[1] ? argv[1] : SB_SOURCE_DIR "/cases/zhao2021/lgg_385.toml";
-  const int steps = argc > 2 ? std::atoi(argv[2]) : 20, rounds = argc > 3 ? std::atoi(argv[3]) : 5;
+  const int steps = std::max(1, argc > 2 ? std::atoi(argv[2]) : 20),
+            rounds = std::max(1, argc > 3 ? std::atoi(argv[3]) : 5);
   const auto cache = default_cache_dir();
   const Scene scene = load_scene(case_file, {}, cache);
   const SceneModel model = build_scene_model(scene, cache, 1);
   const Lattice& L = model.lattice;
   const std::size_t n = L.particle_count();
   AltStencil S = alt_stencil(L);
-  // Smooth fields (6 mm wavelength): u ~ 1 um, H ~ 1 MPa m^3 scale is irrelevant (linear passes).
+  // Smooth fields (6 and 12 mm wavelengths): u of order 1 um, H of order 1 (both passes are
+  // linear, so the scale is irrelevant).
   std::vector<double> u(3 * n), H(6 * n);
   for (std::size_t p = 0; p < n; ++p) {
     const double* X = &L.particles.position[3 * p];
@@ -283,20 +285,26 @@ int main(int argc, char** argv) {
     compute_local_strains(L.adjacency, L.stencil, u.data(), e, nullptr, nullptr, n, 1);
   };
   const auto shipped_force = [&](double* f) { add_multibody_shear_forces(L, H.data(), f, 1); };
-  for (int r = 0; r < rounds; ++r) {
-    time_layout(layouts[0], steps, n, shipped_strain, shipped_force);
-    time_layout(layouts[1], steps, n, shipped_strain, [&](double* f) {
-      avx2 ? force_reverse_avx2(L, S, H.data(), f) : force_reverse(L, S, H.data(), f);
-    });
-    time_layout(
-        layouts[2], steps, n,
-        [&](double* e) {
-          avx2 ? strains_no_entries_avx2(L, S, u.data(), e) : strains_no_entries(L, S, u.data(), e);
-        },
-        [&](double* f) {
-          avx2 ? force_no_entries_avx2(L, S, H.data(), f) : force_no_entries(L, S, H.data(), f);
-        });
-  }
+  const auto run = [&](int which) {
+    if (which == 0) time_layout(layouts[0], steps, n, shipped_strain, shipped_force);
+    if (which == 1)
+      time_layout(layouts[1], steps, n, shipped_strain, [&](double* f) {
+        avx2 ? force_reverse_avx2(L, S, H.data(), f) : force_reverse(L, S, H.data(), f);
+      });
+    if (which == 2)
+      time_layout(
+          layouts[2], steps, n,
+          [&](double* e) {
+            avx2 ? strains_no_entries_avx2(L, S, u.data(), e)
+                 : strains_no_entries(L, S, u.data(), e);
+          },
+          [&](double* f) {
+            avx2 ? force_no_entries_avx2(L, S, H.data(), f) : force_no_entries(L, S, H.data(), f);
+          });
+  };
+  for (int r = 0; r < rounds; ++r)
+    for (int k = 0; k < 3; ++k)
+      run((r + k) % 3);
   const Layout& base = layouts[0];
   const double emax = max_abs(base.e), fmax = max_abs(base.f);
   int status = 0;
@@ -307,9 +315,12 @@ int main(int argc, char** argv) {
                 "B/particle  (vs shipped: strain %.1e, force %.1e of max)\n",
                 lay.name.c_str(), lay.strain_s * 1e3, lay.force_s * 1e3, total * 1e3,
                 base_total / total, lay.bytes_per_particle, de, df);
-    // The layouts compute one model: the reverse index the same numbers, A^+ the float rounding
-    // of g (relative 2^-24 per gradient, summed over ~13 entries: 1e-5 of the maximum is ample).
-    if (!(de <= 1e-5 && df <= 1e-5)) status = 1;
+    // The layouts compute one model: the reverse index the very same numbers (the same floats in
+    // the same order), A^+ the float rounding of g (relative 2^-24 per gradient, summed over ~13
+    // entries: about 1e-6 of a term, and 1e-5 of the maximum is ample; a wrong index or sign
+    // gives differences of order 1).
+    const double tolerance = &lay == &layouts[1] ? 0.0 : 1e-5;
+    if (!(de <= tolerance && df <= tolerance)) status = 1;
   }
   if (status) std::printf("FAILED: a layout disagrees with the shipped one\n");
   return status;

@@ -23,6 +23,24 @@ Eigen::Matrix3d stencil_inverse(const Eigen::Matrix3d& A, double rank_tolerance,
   return Ainv;
 }
 
+Eigen::Matrix3d stencil_matrix(const double* X, const Adjacency& adjacency, std::size_t p) {
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  for (int q = adjacency.row[p]; q < adjacency.row[p + 1]; ++q) {
+    const int k = adjacency.neighbour[q];
+    const Eigen::Vector3d d(X[3 * k] - X[3 * p], X[3 * k + 1] - X[3 * p + 1],
+                            X[3 * k + 2] - X[3 * p + 2]);
+    A += d * d.transpose();
+  }
+  return A;
+}
+
+int reverse_entry(const Adjacency& adjacency, std::size_t p, int q) {
+  const auto& nbr = adjacency.neighbour;
+  const int k = nbr[q];
+  const auto first = nbr.begin() + adjacency.row[k], last = nbr.begin() + adjacency.row[k + 1];
+  return static_cast<int>(std::lower_bound(first, last, static_cast<int>(p)) - nbr.begin());
+}
+
 StrainStencil build_strain_stencil(const Particles& particles, const Adjacency& adjacency,
                                    double rank_tolerance, int threads) {
   const long n = static_cast<long>(particles.size());
@@ -38,13 +56,7 @@ StrainStencil build_strain_stencil(const Particles& particles, const Adjacency& 
   for (int t = 0; t < nt; ++t)
     for (long p = n * t / nt; p < n * (t + 1) / nt; ++p) {
       const int b = adjacency.row[p], e = adjacency.row[p + 1];
-      Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-      for (int q = b; q < e; ++q) {
-        const int k = adjacency.neighbour[q];
-        const Eigen::Vector3d d(X[3 * k] - X[3 * p], X[3 * k + 1] - X[3 * p + 1],
-                                X[3 * k + 2] - X[3 * p + 2]);
-        A += d * d.transpose();
-      }
+      const Eigen::Matrix3d A = stencil_matrix(X.data(), adjacency, p);
       int rank = 0;
       double ratio = 0;
       const Eigen::Matrix3d Ainv = stencil_inverse(A, rank_tolerance, rank, ratio);
@@ -68,13 +80,10 @@ StrainStencil build_strain_stencil(const Particles& particles, const Adjacency& 
   // g_kp at particle p, and fetching it from the entry (k -> p) would miss the cache. That entry
   // is found in k's row, sorted by neighbour (a search here, not a stored index per entry).
   s.grad_reverse.resize(s.grad.size());
-  const auto& nbr = adjacency.neighbour;
 #pragma omp parallel for num_threads(nt) schedule(static)
   for (long p = 0; p < n; ++p)
     for (int q = adjacency.row[p]; q < adjacency.row[p + 1]; ++q) {
-      const int k = nbr[q];
-      const auto first = nbr.begin() + adjacency.row[k], last = nbr.begin() + adjacency.row[k + 1];
-      const std::size_t back = std::lower_bound(first, last, static_cast<int>(p)) - nbr.begin();
+      const int back = reverse_entry(adjacency, p, q);
       for (int a = 0; a < 3; ++a)
         s.grad_reverse[3 * q + a] = s.grad[3 * back + a];
     }

@@ -15,6 +15,12 @@ namespace sb::lattice {
 Eigen::Matrix3d stencil_inverse(const Eigen::Matrix3d& A, double rank_tolerance, int& rank,
                                 double& eigen_ratio);
 
+/// A_p = sum_k d_pk (x) d_pk over p's bonded neighbours, d_pk = X_k - X_p (X: 3 per particle).
+Eigen::Matrix3d stencil_matrix(const double* X, const Adjacency& adjacency, std::size_t p);
+
+/// The entry (k -> p) of p's entry q = (p -> k) (found in k's row, which is sorted by neighbour).
+int reverse_entry(const Adjacency& adjacency, std::size_t p, int q);
+
 /// The default rank tolerance of build_strain_stencil.
 constexpr double kStencilRankTolerance = 1e-6;
 
