@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <string>
@@ -29,31 +30,44 @@ namespace sb::lattice {
 /// Per-bond results of a sweep: normal force f_n (tension > 0) and shear force f_s = k_s s
 /// (3 per bond), both as acting on the bond's first particle i.
 /// Stored packed, 4 per recorded bond (f_n, f_s): every bond in bond order (resize), or only the
-/// bonds record() names (a run's gauges: the sweep then stores 32 bytes per step for those alone,
-/// not for every bond, and holds 4 bytes per bond for the map; none: no map at all).
+/// bonds record() names, in bond order (a run's gauges: the sweep then stores 32 bytes per step
+/// for those alone, not for every bond, and holds one bit per bond for the map, with each 64-bond
+/// word's count of rows before it; none: no map at all).
 struct BondForces {
   std::vector<double> packed;
-  std::vector<int> slot; // with `every` false: per bond its row, -1 not recorded (empty: none)
-  bool every = true;     // every bond recorded, bond b in row b
+  std::vector<std::uint64_t>
+      recorded;                 // with `every` false: bit b % 64 of word b / 64 (empty: none)
+  std::vector<int> rows_before; // per word of `recorded`, the rows of the bonds before it
+  std::size_t mapped = 0;       // bonds the map covers (0: none recorded)
+  bool every = true;            // every bond recorded, bond b in row b
   void resize(std::size_t bonds) {
     every = true;
-    slot.clear();
+    recorded.clear();
+    rows_before.clear();
+    mapped = 0;
     packed.assign(4 * bonds, 0.0);
   }
   void record(std::size_t bonds, const std::vector<int>& which);
   /// True when the rows are laid out for a lattice of `bonds` bonds.
   bool sized_for(std::size_t bonds) const {
-    return every ? packed.size() == 4 * bonds : slot.empty() || slot.size() == bonds;
+    return every ? packed.size() == 4 * bonds : recorded.empty() || mapped == bonds;
   }
   /// Bond -> row in packed, -1 when not recorded; a copy a sweep keeps in registers.
   struct RowMap {
     bool every;
-    const int* slot; // null: none recorded
+    const std::uint64_t* recorded; // null: none recorded
+    const int* rows_before;
     long operator()(std::size_t b) const {
-      return every ? static_cast<long>(b) : slot ? slot[b] : -1;
+      if (every) return static_cast<long>(b);
+      if (!recorded) return -1;
+      const std::uint64_t word = recorded[b / 64], below = (std::uint64_t{1} << (b % 64)) - 1;
+      if (!((word >> (b % 64)) & 1)) return -1;
+      return rows_before[b / 64] + __builtin_popcountll(word & below);
     }
   };
-  RowMap row_map() const { return {every, slot.empty() ? nullptr : slot.data()}; }
+  RowMap row_map() const {
+    return {every, recorded.empty() ? nullptr : recorded.data(), rows_before.data()};
+  }
   /// The row of bond b; throws std::logic_error for a bond that is not recorded.
   std::size_t row(std::size_t b) const;
   double fn(std::size_t b) const { return packed[4 * row(b)]; }

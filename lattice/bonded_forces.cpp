@@ -10,20 +10,30 @@ namespace sb::lattice {
 
 void BondForces::record(std::size_t bonds, const std::vector<int>& which) {
   every = false;
-  slot.clear();
-  if (!which.empty()) slot.assign(bonds, -1);
-  int rows = 0;
-  for (int b : which) {
+  recorded.clear();
+  rows_before.clear();
+  mapped = 0;
+  for (int b : which)
     if (b < 0 || static_cast<std::size_t>(b) >= bonds)
       throw std::logic_error(fmt::format("BondForces::record: bond {} of {}", b, bonds));
-    if (slot[b] < 0) slot[b] = rows++;
+  int rows = 0;
+  if (!which.empty()) {
+    mapped = bonds;
+    recorded.assign((bonds + 63) / 64, 0);
+    for (int b : which)
+      recorded[b / 64] |= std::uint64_t{1} << (b % 64);
+    rows_before.resize(recorded.size());
+    for (std::size_t w = 0; w < recorded.size(); ++w) {
+      rows_before[w] = rows;
+      rows += __builtin_popcountll(recorded[w]);
+    }
   }
   packed.assign(4 * static_cast<std::size_t>(rows), 0.0);
 }
 
 std::size_t BondForces::row(std::size_t b) const {
   // (every bond: rows exist once a sweep laid them out; before that, none)
-  const long r = b < (every ? packed.size() / 4 : slot.size()) ? row_map()(b) : -1;
+  const long r = b < (every ? packed.size() / 4 : mapped) ? row_map()(b) : -1;
   if (r < 0)
     throw std::logic_error(fmt::format("BondForces: the forces of bond {} are not recorded", b));
   return static_cast<std::size_t>(r);

@@ -276,7 +276,8 @@ std::size_t Solver::state_bytes() const {
                                                        &work_.force};
   for (const auto* v : all)
     b += v->capacity() * sizeof(double);
-  b += work_.forces.slot.capacity() * sizeof(int);
+  b += work_.forces.recorded.capacity() * sizeof(std::uint64_t) +
+       work_.forces.rows_before.capacity() * sizeof(int);
   return b + (network_ ? network_->bytes() : 0);
 }
 

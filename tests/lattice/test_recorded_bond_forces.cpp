@@ -99,8 +99,27 @@ TEST(RecordedBondForces, ABondNotRecordedIsRefused) {
   EXPECT_THROW(f.fs(10), std::logic_error);
   EXPECT_THROW(f.record(10, {10}), std::logic_error);
   f.record(10, {}); // nothing recorded: no map held, every bond refused
-  EXPECT_TRUE(f.slot.empty());
+  EXPECT_TRUE(f.recorded.empty());
   EXPECT_THROW(f.fn(0), std::logic_error);
+}
+
+TEST(RecordedBondForces, RowsFollowBondOrderAcrossTheMapsWords) {
+  // Bonds named out of order and twice, across three 64-bond words: one row each, in bond order
+  // (by hand: 3 -> 0, 64 -> 1, 130 -> 2, 199 -> 3), and their neighbours refused.
+  BondForces f;
+  f.record(200, {130, 3, 64, 3, 199});
+  EXPECT_EQ(f.packed.size(), 16u);
+  EXPECT_TRUE(f.sized_for(200));
+  EXPECT_FALSE(f.sized_for(201));
+  EXPECT_EQ(f.row(3), 0u);
+  EXPECT_EQ(f.row(64), 1u);
+  EXPECT_EQ(f.row(130), 2u);
+  EXPECT_EQ(f.row(199), 3u);
+  for (std::size_t b : {0u, 2u, 4u, 63u, 65u, 129u, 131u, 198u, 200u})
+    EXPECT_THROW(f.row(b), std::logic_error) << b;
+  const BondForces::RowMap map = f.row_map();
+  EXPECT_EQ(map(63), -1);
+  EXPECT_EQ(map(130), 2);
 }
 
 } // namespace
