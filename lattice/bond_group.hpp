@@ -35,8 +35,8 @@ namespace sb::lattice {
 /// word's count of rows before it; none: no map at all).
 struct BondForces {
   std::vector<double> packed;
-  std::vector<std::uint64_t>
-      recorded;                 // with `every` false: bit b % 64 of word b / 64 (empty: none)
+  // With `every` false: bond b recorded when bit b % 64 of word b / 64 is set (empty: none).
+  std::vector<std::uint64_t> recorded;
   std::vector<int> rows_before; // per word of `recorded`, the rows of the bonds before it
   std::size_t mapped = 0;       // bonds the map covers (0: none recorded)
   bool every = true;            // every bond recorded, bond b in row b

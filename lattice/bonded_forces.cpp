@@ -9,13 +9,13 @@
 namespace sb::lattice {
 
 void BondForces::record(std::size_t bonds, const std::vector<int>& which) {
+  for (int b : which) // (before anything changes: a refused list leaves the map as it was)
+    if (b < 0 || static_cast<std::size_t>(b) >= bonds)
+      throw std::logic_error(fmt::format("BondForces::record: bond {} of {}", b, bonds));
   every = false;
   recorded.clear();
   rows_before.clear();
   mapped = 0;
-  for (int b : which)
-    if (b < 0 || static_cast<std::size_t>(b) >= bonds)
-      throw std::logic_error(fmt::format("BondForces::record: bond {} of {}", b, bonds));
   int rows = 0;
   if (!which.empty()) {
     mapped = bonds;

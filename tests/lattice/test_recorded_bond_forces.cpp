@@ -104,22 +104,23 @@ TEST(RecordedBondForces, ABondNotRecordedIsRefused) {
 }
 
 TEST(RecordedBondForces, RowsFollowBondOrderAcrossTheMapsWords) {
-  // Bonds named out of order and twice, across three 64-bond words: one row each, in bond order
-  // (by hand: 3 -> 0, 64 -> 1, 130 -> 2, 199 -> 3), and their neighbours refused.
+  // Bonds named out of order and twice, over four 64-bond words, with words holding several
+  // recorded bonds and the first and last bit of a word set: one row each, in bond order (by
+  // hand: 0 -> 0, 3 -> 1, 63 -> 2, 64 -> 3, 127 -> 4, 128 -> 5, 130 -> 6, 199 -> 7), and their
+  // neighbours refused.
   BondForces f;
-  f.record(200, {130, 3, 64, 3, 199});
-  EXPECT_EQ(f.packed.size(), 16u);
+  f.record(200, {130, 3, 64, 3, 199, 63, 127, 128, 0});
+  EXPECT_EQ(f.packed.size(), 32u);
   EXPECT_TRUE(f.sized_for(200));
   EXPECT_FALSE(f.sized_for(201));
-  EXPECT_EQ(f.row(3), 0u);
-  EXPECT_EQ(f.row(64), 1u);
-  EXPECT_EQ(f.row(130), 2u);
-  EXPECT_EQ(f.row(199), 3u);
-  for (std::size_t b : {0u, 2u, 4u, 63u, 65u, 129u, 131u, 198u, 200u})
+  const std::size_t bonds[] = {0, 3, 63, 64, 127, 128, 130, 199};
+  for (std::size_t r = 0; r < 8; ++r)
+    EXPECT_EQ(f.row(bonds[r]), r) << bonds[r];
+  for (std::size_t b : {1u, 2u, 4u, 62u, 65u, 126u, 129u, 131u, 198u, 200u})
     EXPECT_THROW(f.row(b), std::logic_error) << b;
   const BondForces::RowMap map = f.row_map();
-  EXPECT_EQ(map(63), -1);
-  EXPECT_EQ(map(130), 2);
+  EXPECT_EQ(map(62), -1);
+  EXPECT_EQ(map(130), 6);
 }
 
 } // namespace
