@@ -73,26 +73,10 @@ AltStencil alt_stencil(const Lattice& L) {
   return s;
 }
 
-// Symmetric H (xx yy zz yz xz xy) at h as its three columns.
-SB_INLINE void columns(const double* h, v4d& c0, v4d& c1, v4d& c2) {
-  c0 = v4d{h[0], h[5], h[4], 0.0};
-  c1 = v4d{h[5], h[1], h[3], 0.0};
-  c2 = v4d{h[4], h[3], h[2], 0.0};
-}
-
-SB_INLINE void store_sym(double* e, v4d C0, v4d C1, v4d C2) {
-  e[0] = C0[0];
-  e[1] = C1[1];
-  e[2] = C2[2];
-  e[3] = 0.5 * (C2[1] + C1[2]);
-  e[4] = 0.5 * (C2[0] + C0[2]);
-  e[5] = 0.5 * (C1[0] + C0[1]);
-}
-
 // f_p += F + H_p sum_k g_pk (the particle's own term, with the stored sum).
 SB_INLINE void add_own_term(const double* H, const double* gsum, long p, v4d F, double* f) {
   v4d c0, c1, c2;
-  columns(H + 6 * p, c0, c1, c2);
+  sym_columns(H + 6 * p, c0, c1, c2);
   const double* a = gsum + 3 * p;
   const v4d total = F + c0 * splat(a[0]) + c1 * splat(a[1]) + c2 * splat(a[2]);
   for (int c = 0; c < 3; ++c)
@@ -115,7 +99,7 @@ SB_INLINE void force_reverse(const Lattice& L, const AltStencil& S, const double
       __builtin_prefetch(H + 6 * nbr[ahead]);
       __builtin_prefetch(g + 3 * rev[ahead]);
       v4d c0, c1, c2;
-      columns(H + 6 * nbr[q], c0, c1, c2);
+      sym_columns(H + 6 * nbr[q], c0, c1, c2);
       const float* gk = g + 3 * rev[q];
       F -= c0 * splat(gk[0]) + c1 * splat(gk[1]) + c2 * splat(gk[2]);
     }
@@ -164,7 +148,7 @@ SB_INLINE void force_no_entries(const Lattice& L, AltStencil& S, const double* H
   double* M = S.M.data();
   for (long p = 0; p < n; ++p) {
     v4d c0, c1, c2;
-    columns(H + 6 * p, c0, c1, c2);
+    sym_columns(H + 6 * p, c0, c1, c2);
     const double* Ai = &S.ainv[9 * p];
     store4(M + 12 * p, c0 * splat(Ai[0]) + c1 * splat(Ai[3]) + c2 * splat(Ai[6]));
     store4(M + 12 * p + 4, c0 * splat(Ai[1]) + c1 * splat(Ai[4]) + c2 * splat(Ai[7]));

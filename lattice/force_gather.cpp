@@ -73,13 +73,6 @@ struct GatherArrays {
   int last; // the last adjacency entry (prefetches stop there)
 };
 
-// The columns of the symmetric H = (xx yy zz yz xz xy) at h: H g = c0 g_x + c1 g_y + c2 g_z.
-SB_INLINE void h_columns(const double* h, v4d& c0, v4d& c1, v4d& c2) {
-  c0 = v4d{h[0], h[5], h[4], 0.0};
-  c1 = v4d{h[5], h[1], h[3], 0.0};
-  c2 = v4d{h[4], h[3], h[2], 0.0};
-}
-
 // Particles [p0, p1): F_p = H_p sum_k g_pk - sum_k H_k g_kp, with H_k g_kp as three vector
 // multiplies and adds over H_k's columns (lanes x, y, z), in the order of the scalar expression
 // ((H_x g_x + H_y g_y) + H_z g_z per component: the same bits).
@@ -97,13 +90,13 @@ SB_INLINE void multibody_of(const GatherArrays& A, long p0, long p1) {
     for (int q = row[p]; q < row[p + 1]; ++q) {
       __builtin_prefetch(H + 6 * nbr[std::min(q + kNeighbourPrefetch, last)]);
       v4d c0, c1, c2;
-      h_columns(H + 6 * nbr[q], c0, c1, c2);
+      sym_columns(H + 6 * nbr[q], c0, c1, c2);
       const StencilScalar* gk = grev + 3 * q; // g_kp
       F -= c0 * splat(gk[0]) + c1 * splat(gk[1]) + c2 * splat(gk[2]);
     }
     // H_p sum_k g_pk: one tensor-vector product with the precomputed sum.
     v4d c0, c1, c2;
-    h_columns(H + 6 * p, c0, c1, c2);
+    sym_columns(H + 6 * p, c0, c1, c2);
     const double* a = gsum + 3 * p;
     const v4d total = F + c0 * splat(a[0]) + c1 * splat(a[1]) + c2 * splat(a[2]);
     double* f = force + 3 * p;

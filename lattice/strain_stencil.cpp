@@ -23,12 +23,18 @@ Eigen::Matrix3d stencil_inverse(const Eigen::Matrix3d& A, double rank_tolerance,
   return Ainv;
 }
 
+namespace {
+// d_pk = X_k - X_p for adjacency entry q of p.
+Eigen::Vector3d entry_offset(const double* X, const Adjacency& adjacency, std::size_t p, int q) {
+  const int k = adjacency.neighbour[q];
+  return {X[3 * k] - X[3 * p], X[3 * k + 1] - X[3 * p + 1], X[3 * k + 2] - X[3 * p + 2]};
+}
+} // namespace
+
 Eigen::Matrix3d stencil_matrix(const double* X, const Adjacency& adjacency, std::size_t p) {
   Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
   for (int q = adjacency.row[p]; q < adjacency.row[p + 1]; ++q) {
-    const int k = adjacency.neighbour[q];
-    const Eigen::Vector3d d(X[3 * k] - X[3 * p], X[3 * k + 1] - X[3 * p + 1],
-                            X[3 * k + 2] - X[3 * p + 2]);
+    const Eigen::Vector3d d = entry_offset(X, adjacency, p, q);
     A += d * d.transpose();
   }
   return A;
@@ -63,10 +69,7 @@ StrainStencil build_strain_stencil(const Particles& particles, const Adjacency& 
       if (rank < 3) deficient[t].push_back(static_cast<int>(p));
       min_ratio = std::min(min_ratio, ratio);
       for (int q = b; q < e; ++q) {
-        const int k = adjacency.neighbour[q];
-        const Eigen::Vector3d d(X[3 * k] - X[3 * p], X[3 * k + 1] - X[3 * p + 1],
-                                X[3 * k + 2] - X[3 * p + 2]);
-        const Eigen::Vector3d g = Ainv * d;
+        const Eigen::Vector3d g = Ainv * entry_offset(X.data(), adjacency, p, q);
         for (int a = 0; a < 3; ++a) {
           s.grad[3 * q + a] = static_cast<StencilScalar>(g(a));
           s.grad_sum[3 * p + a] += s.grad[3 * q + a]; // the stored (rounded) gradients' sum

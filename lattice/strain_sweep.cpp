@@ -43,14 +43,7 @@ SB_INLINE void strains_of(const StrainArrays& A, long p0, long p1) {
       C1 += d * splat(g[3 * q + 1]);
       C2 += d * splat(g[3 * q + 2]);
     }
-    // sym(G) as xx yy zz yz xz xy, G_ab = C_b[a].
-    double* e = strain + 6 * p;
-    e[0] = C0[0];
-    e[1] = C1[1];
-    e[2] = C2[2];
-    e[3] = 0.5 * (C2[1] + C1[2]);
-    e[4] = 0.5 * (C2[0] + C0[2]);
-    e[5] = 0.5 * (C1[0] + C0[1]);
+    store_sym(strain + 6 * p, C0, C1, C2);
     if (force_to_clear)
       for (int a = 0; a < 3; ++a)
         force_to_clear[3 * p + a] = 0.0;

@@ -41,6 +41,24 @@ SB_INLINE double dot3(v4d a, v4d b) {
   return (p[0] + p[1]) + p[2];
 }
 
+/// The columns of a symmetric tensor stored as (xx yy zz yz xz xy): T g = c0 g_x + c1 g_y + c2 g_z
+/// (lane 3 zero).
+SB_INLINE void sym_columns(const double* t, v4d& c0, v4d& c1, v4d& c2) {
+  c0 = v4d{t[0], t[5], t[4], 0.0};
+  c1 = v4d{t[5], t[1], t[3], 0.0};
+  c2 = v4d{t[4], t[3], t[2], 0.0};
+}
+
+/// sym(G) stored as (xx yy zz yz xz xy), for G given by its columns (G_ab = C_b[a]).
+SB_INLINE void store_sym(double* e, v4d C0, v4d C1, v4d C2) {
+  e[0] = C0[0];
+  e[1] = C1[1];
+  e[2] = C2[2];
+  e[3] = 0.5 * (C2[1] + C1[2]);
+  e[4] = 0.5 * (C2[0] + C0[2]);
+  e[5] = 0.5 * (C1[0] + C0[1]);
+}
+
 /// True when the CPU runs AVX2 (asked once) and the baseline is not forced.
 bool cpu_has_avx2();
 /// Makes every kernel take its baseline build from here on (tests compare the two; not thread
