@@ -17,6 +17,7 @@ void SnapshotWriter::write(const Solver& solver) {
   VtkField disp{"displacement", 3, u};
   VtkField vel{"velocity", 3, solver.velocity()};
   VtkField body{"body", 1, std::vector<double>(n)};
+  VtkField mass{"mass", 1, L.particles.mass};
   VtkField damage{"damage", 1, std::vector<double>(n, 0.0)};
   VtkField broken{"broken_bonds", 1, std::vector<double>(n, 0.0)};
   for (std::size_t p = 0; p < n; ++p) {
@@ -35,7 +36,7 @@ void SnapshotWriter::write(const Solver& solver) {
     }
   const std::string name = fmt::format("lattice_{:04d}.vtu", files_.size());
   std::filesystem::create_directories(dir_ / "fields");
-  write_points_vtu(dir_ / "fields" / name, points, {disp, vel, body, damage, broken});
+  write_points_vtu(dir_ / "fields" / name, points, {disp, vel, body, damage, broken, mass});
   files_.emplace_back(solver.time(), "fields/" + name);
   write_pvd(dir_ / "lattice.pvd", files_);
 }

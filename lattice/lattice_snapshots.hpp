@@ -1,6 +1,6 @@
 // VTU/PVD field output of the lattice for ParaView: particles at their current positions with
-// displacement, velocity, body, damage (the largest damage of the particle's bonds) and the
-// number of its broken bonds.
+// displacement, velocity, body, damage (the largest damage of the particle's bonds), the
+// number of its broken bonds and its mass (for momentum balances over a region of the files).
 #pragma once
 
 #include "lattice/lattice_solver.hpp"
