@@ -4,6 +4,7 @@
 // smaller particles as much as the interior's).
 #include "lattice/lattice_snapshots.hpp"
 #include "lattice_test_support.hpp"
+#include "tests/common/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,9 +13,6 @@
 #include <vtkPointData.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
-
-#include <filesystem>
-#include <random>
 
 namespace sb::lattice {
 namespace {
@@ -26,17 +24,16 @@ TEST(Snapshots, CarryEachParticlesMassSoTheMomentumAddsUpFromTheFile) {
   auto groups = make_bond_groups(L, {"elastic", "elastic"}, {LawParameters{}, LawParameters{}});
   Solver solver(std::move(L), std::move(groups), {}, SolverSettings{});
   solver.start(v);
-  // Past the gap's closure (0.5 mm at 50 m/s: 10 us), so the blocks push on each other.
-  while (solver.time() < 12e-6)
+  // Just past the gap's closure (0.5 mm at 50 m/s: 10 us), while the blocks push on each other.
+  while (solver.time() < 10.5e-6)
     solver.step();
-  ASSERT_GT(solver.first_contact_time(), 0.0);
+  ASSERT_GT(solver.active_contacts(), 0u);
 
-  std::random_device device;
-  const auto dir = std::filesystem::temp_directory_path() / ("sb_snap_" + std::to_string(device()));
-  SnapshotWriter writer(dir);
+  const sb::test::TempDir dir("sb_snapshots_");
+  SnapshotWriter writer(dir.path);
   writer.write(solver);
   vtkNew<vtkXMLUnstructuredGridReader> reader;
-  reader->SetFileName((dir / "fields" / "lattice_0000.vtu").c_str());
+  reader->SetFileName((dir.path / "fields" / "lattice_0000.vtu").c_str());
   reader->Update();
   vtkUnstructuredGrid* grid = reader->GetOutput();
   ASSERT_EQ(grid->GetNumberOfPoints(), static_cast<vtkIdType>(n));
@@ -44,24 +41,21 @@ TEST(Snapshots, CarryEachParticlesMassSoTheMomentumAddsUpFromTheFile) {
   vtkDataArray* vel = grid->GetPointData()->GetArray("velocity");
   ASSERT_NE(m, nullptr);
   ASSERT_NE(vel, nullptr);
-  // The file's doubles are the solver's (binary, double precision): the momentum summed from the
-  // file in particle order is the solver's own sum in the same order, bit for bit.
-  double p_file = 0, p_solver = 0;
+  // The file stores doubles (Float64, compressed without loss): each particle's mass and velocity
+  // come back as the lattice and the solver hold them, bit for bit.
+  const std::vector<double>& v_now = solver.velocity();
+  double p_file = 0, p0 = 0;
   for (std::size_t p = 0; p < n; ++p) {
-    EXPECT_EQ(m->GetTuple1(static_cast<vtkIdType>(p)), mass[p]) << p;
-    p_file +=
-        m->GetTuple1(static_cast<vtkIdType>(p)) * vel->GetComponent(static_cast<vtkIdType>(p), 2);
-    p_solver += mass[p] * solver.velocity()[3 * p + 2];
-  }
-  EXPECT_EQ(p_file, p_solver);
-  // And that sum is the initial momentum (contact forces come in pairs; test_contact.cpp): the
-  // first block's mass at 50 m/s.
-  double p0 = 0;
-  for (std::size_t p = 0; p < n; ++p)
+    const auto id = static_cast<vtkIdType>(p);
+    EXPECT_EQ(m->GetTuple1(id), mass[p]) << p;
+    for (int a = 0; a < 3; ++a)
+      EXPECT_EQ(vel->GetComponent(id, a), v_now[3 * p + a]) << p << " " << a;
+    p_file += m->GetTuple1(id) * vel->GetComponent(id, 2);
     p0 += mass[p] * v[3 * p + 2];
+  }
+  // The momentum summed from the file is the initial one, the first block's mass at 50 m/s:
+  // contact forces come in pairs (test_contact.cpp), to rounding.
   EXPECT_NEAR(p_file / p0, 1.0, 1e-10);
-  std::error_code ec;
-  std::filesystem::remove_all(dir, ec);
 }
 
 } // namespace

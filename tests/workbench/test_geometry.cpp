@@ -5,13 +5,14 @@
 #include "workbench/geometry/geometry.hpp"
 #include "workbench/geometry/mesh_cache.hpp"
 
+#include "tests/common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
-#include <random>
 #include <set>
 
 namespace sb {
@@ -26,19 +27,6 @@ constexpr double mm = 1e-3;
 // The documented defaults of both files (mm): flyer 5, marble 2 + 6, PMMA 12, gap 0.5.
 constexpr double kFlyer = 5, kMarble1 = 2, kMarble2 = 6, kPmma = 12, kGap = 0.5;
 constexpr double kDiameter = 74, kWidth = 6;
-
-struct TempDir {
-  std::filesystem::path path;
-  TempDir() {
-    std::random_device device;
-    path = std::filesystem::temp_directory_path() / ("sb_geometry_" + std::to_string(device()));
-    std::filesystem::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path, ec);
-  }
-};
 
 std::string error_of(const std::function<void()>& f) {
   try {
@@ -230,7 +218,7 @@ TEST(Geometry, FlyerDiameterOverrideChangesOnlyTheFlyer) {
 }
 
 TEST(Geometry, CacheHitReturnsTheStoredMeshWithoutMeshing) {
-  TempDir dir;
+  const test::TempDir dir("sb_geometry_");
   const Mesh first = generate_mesh(kBar, {{"gap", 1}}, 1 * mm, MeshKind::tetrahedral, dir.path);
   std::vector<std::filesystem::path> files;
   for (const auto& e : std::filesystem::directory_iterator(dir.path))
@@ -297,15 +285,16 @@ TEST(Geometry, RealizationsAreOtherLatticesOfTheSameSizeAndReproduce) {
   for (const Mesh* m : {&r1, &r2}) {
     const int s = m->surface_index("gauge_plane_1");
     for (std::size_t f = 0; f < m->face_surface.size(); ++f)
-      if (m->face_surface[f] == s)
+      if (m->face_surface[f] == s) {
         for (int k = 0; k < 3; ++k)
           EXPECT_NEAR(m->nodes[m->faces[3 * f + k]][2], 2 * mm, 1e-15);
+      }
     for (std::size_t b = 0; b < m->bodies.size(); ++b)
       EXPECT_NEAR(body_volume(*m, static_cast<int>(b)) / body_volume(r0, static_cast<int>(b)), 1,
                   1e-12);
   }
   // A realization is part of the cache key, and hexahedra have none.
-  TempDir dir;
+  const test::TempDir dir("sb_geometry_");
   const Mesh c1 = generate_mesh(kBar, {}, 1 * mm, MeshKind::tetrahedral, dir.path, 1);
   const Mesh c2 = generate_mesh(kBar, {}, 1 * mm, MeshKind::tetrahedral, dir.path, 2);
   EXPECT_EQ(c1.nodes, r1.nodes);
@@ -337,7 +326,7 @@ TEST(Geometry, BadInputIsOneClearLine) {
   e = error_of([&] { generate_mesh(kBar, {}, -1, MeshKind::tetrahedral, ""); });
   EXPECT_NE(e.find("expected a positive length"), std::string::npos) << e;
 
-  TempDir dir;
+  const test::TempDir dir("sb_geometry_");
   const std::string header = "DefineConstant[ h = {1, Name \"P/h\"}, kind = {0, Name \"P/k\"} ];\n";
   // A volume in no physical group.
   const auto unnamed = dir.path / "unnamed.geo";

@@ -4,6 +4,8 @@
 #include "workbench/geometry/geometry.hpp"
 #include "workbench/output/vtk_output.hpp"
 
+#include "tests/common/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <vtkCellData.h>
@@ -17,24 +19,10 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
-#include <random>
 #include <sstream>
 
 namespace sb {
 namespace {
-
-struct TempDir {
-  std::filesystem::path path;
-  TempDir() {
-    std::random_device device;
-    path = std::filesystem::temp_directory_path() / ("sb_vtk_" + std::to_string(device()));
-    std::filesystem::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path, ec);
-  }
-};
 
 vtkUnstructuredGrid* read(vtkXMLUnstructuredGridReader* reader, const std::filesystem::path& f) {
   reader->SetFileName(f.c_str());
@@ -46,7 +34,7 @@ const std::filesystem::path kBar =
     std::filesystem::path(SB_SOURCE_DIR) / "meshes" / "confined_bar.geo";
 
 TEST(VtkOutput, MeshVtuReadsBackWithItsCellsAndBodies) {
-  TempDir dir;
+  const test::TempDir dir("sb_vtk_");
   for (MeshKind kind : {MeshKind::tetrahedral, MeshKind::hexahedral}) {
     const Mesh mesh = generate_mesh(kBar, {}, 1e-3, kind, "");
     std::vector<double> z(mesh.nodes.size());
@@ -85,7 +73,7 @@ TEST(VtkOutput, MeshVtuReadsBackWithItsCellsAndBodies) {
 }
 
 TEST(VtkOutput, PointsVtuCarriesScalarAndVectorFields) {
-  TempDir dir;
+  const test::TempDir dir("sb_vtk_");
   const std::vector<Vec3> points = {{0, 0, 0}, {1e-3, 0, 0}, {0, 2e-3, 0}, {0, 0, 3e-3}};
   const std::vector<double> mass = {1, 2, 3, 4};
   std::vector<double> velocity;
@@ -120,7 +108,7 @@ TEST(VtkOutput, PointsVtuCarriesScalarAndVectorFields) {
 }
 
 TEST(VtkOutput, PvdListsEverySnapshotWithItsTime) {
-  TempDir dir;
+  const test::TempDir dir("sb_vtk_");
   const auto file = dir.path / "series.pvd";
   write_pvd(file, {{0.0, "s0.vtu"}, {2.5e-7, "s1.vtu"}, {1e-6, "a&b.vtu"}});
   std::ifstream in(file);
