@@ -58,6 +58,14 @@ nlohmann::json exact_figures(const Scene& s, const SceneReference& ref) {
              {"wave_speed_m_per_s", wave_speed(a.z, a.arrival_time, b.z, b.arrival_time)},
              {"from_exact_arrivals", true}});
     }
+  // The impact face: a step to the matched state at the impact (the flyer's round trip later
+  // the release arrives; the methods' window plateau ends before it). None where the scene is
+  // not confined: the face is then compared between the methods alone.
+  if (const double face = ref.impact_face_stress(); face > 0)
+    f["impact_face"] = {{"arrival_s", ref.impact_time},
+                        {"peak_Pa", face},
+                        {"plateau_Pa", face},
+                        {"plateau_window_Pa", face}};
   return f;
 }
 
@@ -223,6 +231,19 @@ struct ExactGauges {
   nlohmann::json figures;
 };
 
+// The impact face's figures (the gauge figures of its record) beside the driver's area and file,
+// and the window plateau's error against the exact face stress where there is one.
+nlohmann::json impact_face_figures(const Scene& s, const MethodResult& r,
+                                   const std::optional<ExactGauges>& exact) {
+  nlohmann::json face = r.summary["impact_face"];
+  face.update(gauge_figures(s, r.impact_face)["gauges"]["impact_face"]);
+  if (exact && exact->figures.contains("impact_face") && face.contains("plateau_window_Pa"))
+    face["plateau_window_error"] = face["plateau_window_Pa"].get<double>() /
+                                       exact->figures["impact_face"]["plateau_Pa"].get<double>() -
+                                   1;
+  return face;
+}
+
 struct MethodRun {
   GaugeRecord gauges;
   nlohmann::json summary; // the method's own keys, its gauge figures and history errors
@@ -247,6 +268,7 @@ MethodRun run_one(const Scene& s, const Options& o, const std::string& name, con
   const nlohmann::json fig = gauge_figures(s, r.gauges);
   j["gauges"] = fig["gauges"];
   j["between_gauges"] = fig["between_gauges"];
+  if (!r.impact_face.names.empty()) j["impact_face"] = impact_face_figures(s, r, exact);
   if (exact) {
     j["history_error"] = history_errors(exact->record, r.gauges);
     j["figure_error"] = figure_errors(exact->figures, fig);
@@ -270,7 +292,7 @@ nlohmann::json run_realizations(const Scene& s, const Options& o,
                                  "is, not one of a family; set lattice.realization >= 1",
                                  o.realizations, r0));
   std::vector<GaugeRecord> histories;
-  std::vector<nlohmann::json> gauges, pairs, errors, figure_errs, runs;
+  std::vector<nlohmann::json> gauges, pairs, errors, figure_errs, faces, runs;
   double wall = 0;
   for (long r = r0; r < r0 + o.realizations && !interrupt_requested(); ++r) {
     std::vector<std::string> overrides = o.overrides;
@@ -286,6 +308,7 @@ nlohmann::json run_realizations(const Scene& s, const Options& o,
     pairs.push_back(run.summary["between_gauges"]);
     if (run.summary.contains("history_error")) errors.push_back(run.summary["history_error"]);
     if (run.summary.contains("figure_error")) figure_errs.push_back(run.summary["figure_error"]);
+    if (run.summary.contains("impact_face")) faces.push_back(run.summary["impact_face"]);
     wall += run.summary.value("wall_time_s", 0.0);
     run.summary["realization"] = r;
     runs.push_back(run.summary);
@@ -306,6 +329,10 @@ nlohmann::json run_realizations(const Scene& s, const Options& o,
   if (figure_errs.size() == runs.size()) {
     e["figure_error"] = ensemble_figures(figure_errs);
     j["figure_error"] = ensemble_means(e["figure_error"]);
+  }
+  if (!faces.empty() && faces.size() == runs.size()) {
+    e["impact_face"] = ensemble_figures(faces);
+    j["impact_face"] = ensemble_means(e["impact_face"]);
   }
   j["ensemble"] = e;
   j["runs"] = runs;

@@ -84,6 +84,19 @@ void SurfaceContact::build(const NodeTable& table, const dealii::Mapping<3>& map
   std::sort(flyer.begin(), flyer.end(),
             [](const FlyerNode& a, const FlyerNode& b) { return a.dof < b.dof; });
 
+  flyer_face_area_ = 0;
+  for (const auto& cell : dof_handler.active_cell_iterators()) {
+    if (!cell->is_locally_owned() || cell->material_id() != flyer_body) continue;
+    for (const unsigned int f : cell->face_indices())
+      if (cell->face(f)->at_boundary() && (cell->face(f)->center() - cell->center())[2] > 0) {
+        const auto a = cell->face(f)->vertex(1) - cell->face(f)->vertex(0);
+        const auto b = cell->face(f)->vertex(2) - cell->face(f)->vertex(0);
+        const auto n = dealii::cross_product_3d(a, b);
+        if (std::abs(n[2]) > 0.99 * n.norm()) flyer_face_area_ += cell->face(f)->measure();
+      }
+  }
+  flyer_face_area_ = dealii::Utilities::MPI::sum(flyer_face_area_, comm);
+
   // The target's facing surface: boundary faces of the other bodies with outward normal -z,
   // bucketed by their bounding boxes in (x, y).
   const double tol = 1e-6 * h_min, bucket = h_min;
@@ -204,6 +217,13 @@ void SurfaceContact::build(const NodeTable& table, const dealii::Mapping<3>& map
   velocity_.resize(nodes_.size());
   force_.resize(nodes_.size());
   lambda_.resize(constraints_.size());
+}
+
+double SurfaceContact::flyer_force() const {
+  double sum = 0;
+  for (const double l : lambda_)
+    sum += l;
+  return sum;
 }
 
 SurfaceContact::Work SurfaceContact::add_forces(const Vector& u, const Vector& v, Vector& r,

@@ -61,6 +61,11 @@ public:
   std::size_t n_free_flyer_nodes() const { return free_flyer_nodes_; }
   /// Largest number of target nodes one constraint ties (1: the meshes match node for node).
   std::size_t max_target_nodes() const { return max_target_nodes_; }
+  /// The total contact force on the flyer from the last add_forces, N (sum of the multipliers,
+  /// against the impact direction +z; the same on every rank).
+  double flyer_force() const;
+  /// Area of the flyer's front faces (outward normal +z), m^2.
+  double flyer_face_area() const { return flyer_face_area_; }
   /// Sum of the constraints' effective masses 1 / (1/m_f + sum_k w_k^2 / m_k), kg: 1/2 (this) v^2
   /// is the energy a uniform impact at v loses in the node collisions (matching meshes).
   double reduced_mass() const { return reduced_mass_; }
@@ -85,7 +90,7 @@ private:
   std::vector<Node> nodes_;             // every DoF a constraint touches, the same on every rank
   std::vector<Constraint> constraints_; // the same on every rank
   std::size_t free_flyer_nodes_ = 0, max_target_nodes_ = 0;
-  double reduced_mass_ = 0, gap_tolerance_ = 0;
+  double reduced_mass_ = 0, gap_tolerance_ = 0, flyer_face_area_ = 0;
   MPI_Comm comm_ = MPI_COMM_SELF;
   mutable std::vector<double> buffer_, velocity_, force_, lambda_;
 };

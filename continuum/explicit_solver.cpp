@@ -76,6 +76,8 @@ public:
   bool writes_files() const override { return rank_ == 0; }
   nlohmann::json summary(double loop_seconds) const override;
   unsigned int closed_pairs() const override { return closed_pairs_; }
+  double impact_force() const override { return has_contact_ ? contact_.flyer_force() : 0.0; }
+  double impact_area() const override { return has_contact_ ? contact_.flyer_face_area() : 0.0; }
   void set_energy_weight(std::function<double(const dealii::Point<3>&)> weight) override {
     energy_weight_ = std::move(weight);
   }

@@ -230,6 +230,14 @@ void CoupledModel::sample(std::vector<double>& values) {
     values[g] = side[gauge_side_[g]][static_cast<std::size_t>(gauge_index_[g])];
 }
 
+double CoupledModel::impact_force() const {
+  return lattice_->impact_force();
+}
+
+double CoupledModel::impact_area() const {
+  return lattice_->impact_area();
+}
+
 sb::EnergyBalance CoupledModel::energy() const {
   const sb::EnergyBalance a = lattice_->energy(), b = continuum_->energy();
   sb::EnergyBalance e;

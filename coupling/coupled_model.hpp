@@ -64,6 +64,8 @@ public:
   unsigned int fields_written() const override { return fields_written_; }
   std::vector<std::string> warnings() const override { return warnings_; }
   nlohmann::json summary(double loop_seconds) const override;
+  double impact_force() const override; // the flyer is the lattice's
+  double impact_area() const override;
 
   /// The ties' largest displacement mismatch |u_particle - N u_nodes| now, m: round-off, since
   /// both sides start at rest and every step's v(n+1/2) is tied.

@@ -3,11 +3,31 @@
 #include "lattice/energy_weights.hpp"
 #include "lattice/lattice_checks.hpp"
 #include "lattice/lattice_summary.hpp"
+#include "workbench/base/vec3.hpp"
 #include "workbench/run/progress.hpp"
+
+#include <algorithm>
 
 #include <fmt/format.h>
 
 namespace sb::lattice {
+
+namespace {
+/// Area of the boundary faces of component c whose reference outward normal faces +z (within
+/// 8 degrees), m^2: the flyer's impact face.
+double facing_area(const Lattice& L, int c) {
+  double area = 0;
+  const auto& F = L.boundary;
+  const auto& X = L.particles.position;
+  for (std::size_t f = 0; f < F.size(); ++f) {
+    const int* v = &F.vertex[3 * f];
+    if (F.normal[3 * f + 2] < 0.99 || L.particles.component[v[0]] != c) continue;
+    const auto at = [&](int p) { return Vec3{X[3 * p], X[3 * p + 1], X[3 * p + 2]}; };
+    area += 0.5 * norm(cross(sub(at(v[1]), at(v[0])), sub(at(v[2]), at(v[0]))));
+  }
+  return area;
+}
+} // namespace
 
 LatticeModel::LatticeModel(const Scene& scene, std::filesystem::path cache_dir, int threads,
                            std::filesystem::path out_dir, bool progress,
@@ -43,6 +63,15 @@ void LatticeModel::setup() {
   solver_ = std::make_unique<Solver>(std::move(model.lattice), std::move(groups),
                                      std::move(model.rollers), model.settings);
   solver_->record_bond_forces(gauges_->bonds()); // nothing else of the run reads bond forces
+  const Lattice& L = solver_->lattice();
+  const auto flyer = std::find(L.body_names.begin(), L.body_names.end(), scene_.flyer);
+  if (solver_->settings().contact && solver_->contact().enabled() && flyer != L.body_names.end())
+    for (std::size_t p = 0; p < L.particle_count(); ++p)
+      if (L.particles.body[p] == flyer - L.body_names.begin()) {
+        flyer_component_ = L.particles.component[p];
+        impact_area_ = facing_area(L, flyer_component_);
+        break;
+      }
   snapshots_.emplace(out_dir_);
   warnings_ = run_length_warnings(scene_, *solver_);
   setup_seconds_ = seconds_since(t0);
@@ -78,6 +107,13 @@ void LatticeModel::sample(std::vector<double>& values) {
   // Throws with the particle's story before a NaN reaches a row.
   max_speed_ = std::max(max_speed_, solver_->check_stability());
   gauges_->evaluate(solver_->lattice(), solver_->bond_forces(), values);
+}
+
+double LatticeModel::impact_force() const {
+  // The specimen pushes the flyer back, along -z.
+  if (flyer_component_ < 0) return 0.0;
+  const double f = solver_->contact().force_on(flyer_component_, 2);
+  return f == 0 ? 0.0 : -f; // (no -0 in the file)
 }
 
 sb::EnergyBalance LatticeModel::energy() const {

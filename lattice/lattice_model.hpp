@@ -55,6 +55,8 @@ public:
   unsigned int fields_written() const override;
   std::vector<std::string> warnings() const override { return warnings_; }
   nlohmann::json summary(double loop_seconds) const override;
+  double impact_force() const override;
+  double impact_area() const override { return impact_area_; }
 
   /// What `check` shows: the summary's setup part with the time step, the step estimate and the
   /// step once in contact.
@@ -76,6 +78,8 @@ private:
   std::optional<SnapshotWriter> snapshots_;
   std::vector<std::string> warnings_;
   double setup_seconds_ = 0, max_speed_ = 0;
+  int flyer_component_ = -1; // the flyer's bonded component (-1: no flyer contact)
+  double impact_area_ = 0;   // m^2, the flyer's boundary faces facing +z
 };
 
 } // namespace sb::lattice

@@ -504,6 +504,20 @@ std::size_t SurfaceContact::add_forces(const double* u, double* force, int threa
   return active;
 }
 
+double SurfaceContact::force_on(int component, int axis) const {
+  if (!enabled_) return 0.0;
+  double sum = 0;
+  for (std::size_t s = 0; s < hits_.size(); ++s) {
+    const Hit& hit = hits_[s];
+    if (hit.face < 0) continue;
+    // The slave gets F = -k g n, the face's vertices -F between them.
+    const double F = -pair_stiffness(s, hit.face) * hit.g * hit.n[axis];
+    if (L_.particles.component[slave_[s]] == component) sum += F;
+    if (face_component_[hit.face] == component) sum -= F;
+  }
+  return sum;
+}
+
 double SurfaceContact::energy(const double* u) const {
   if (!enabled_) return 0.0;
   double e = 0;

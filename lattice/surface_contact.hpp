@@ -48,6 +48,10 @@ public:
   std::size_t add_forces(const double* u, double* force, int threads = 1);
   /// Penalty energy of the active contacts, J.
   double energy(const double* u) const;
+  /// Component `axis` of the total contact force on the particles of bonded component
+  /// `component`, N, from the contacts of the last add_forces (each slave's force and its
+  /// face's reaction, in slave order).
+  double force_on(int component, int axis) const;
   /// Gershgorin row sums of the contact stiffness, N/m, 3 rows per surface particle (indexed by
   /// surface_row()), valid until the next rebuild (each slave touches at most one face at a
   /// time; see add_to_bound).

@@ -294,6 +294,39 @@ TEST(Cli, ShearNoneIsTheNormalSpringLatticeAndCheckSaysItsPoissonRatio) {
   EXPECT_LT(std::abs(s["energy"]["balance_error"].get<double>()), 0.01);
 }
 
+// The impact face (workbench/run/model.hpp): each method's contact force over the flyer's face,
+// written as impact_face.csv on the gauges' rows and reduced by the same gauge analysis.
+TEST(Cli, RunRecordsTheImpactFaceAndTheContinuumMatchesTheHandValue) {
+  const fs::path out = sb::test::fresh_dir("cli", "impact-face");
+  const Result r = shockbench("run " + bar + " --method all --quiet --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("impact_face plateau_window_Pa"), std::string::npos) << r.out;
+  const auto j = sb::test::read_json(out / "summary.json");
+  // Exact: the elastic match at the face, sigma = v Z1 Z2 / (Z1 + Z2) = 3.30 GPa (hand values of
+  // AnalyticMatchesHandValues, 3 figures), from the impact at gap / v = 0.5 mm / 385 m/s.
+  const auto& exact = j["exact"]["figures"]["impact_face"];
+  EXPECT_NEAR(exact["plateau_Pa"].get<double>(), 3.30e9, 0.01e9);
+  EXPECT_NEAR(exact["arrival_s"].get<double>(), 0.5e-3 / 385.0, 1e-12);
+  for (const char* method : {"lattice", "continuum"}) {
+    const auto& f = j["methods"][method]["impact_face"];
+    // The flyer's face is the bar's 6 mm x 6 mm section, flat: its triangles (lattice) and
+    // quadrilaterals (continuum) sum to it, to the meshes' node coordinates (the hex mesh's are
+    // 1.7e-8 off in relative terms: 1e-6).
+    EXPECT_NEAR(f["area_m2"].get<double>(), 36e-6, 36e-6 * 1e-6) << method;
+    const auto face = sb::read_gauge_csv(out / method / "impact_face.csv");
+    const auto gauges = sb::read_gauge_csv(out / method / "gauges.csv");
+    ASSERT_EQ(face.names, std::vector<std::string>{"impact_face"}) << method;
+    EXPECT_EQ(face.time, gauges.time) << method;      // the same rows
+    EXPECT_EQ(face.stress[0].front(), 0.0) << method; // the gap is open at t = 0
+  }
+  // The continuum's face (h = 0.5 mm, no viscosity) holds the match within 1 %, the tolerance of
+  // its gauges' plateaus on this bar (tests/continuum/test_confined_bar.cpp).
+  const auto& c = j["methods"]["continuum"]["impact_face"];
+  EXPECT_NEAR(c["plateau_window_Pa"].get<double>(), 3.305e9, 0.033e9);
+  EXPECT_NEAR(c["plateau_window_error"].get<double>(),
+              c["plateau_window_Pa"].get<double>() / exact["plateau_Pa"].get<double>() - 1, 1e-12);
+}
+
 TEST(Cli, AnalyticMatchesHandValues) {
   const fs::path out = fs::temp_directory_path() / "sb_cli_analytic";
   fs::remove_all(out);

@@ -55,7 +55,31 @@ const nlohmann::json* ensemble_of(const nlohmann::json* figures, const std::stri
   return &(*figures)["ensemble"][part];
 }
 
-// Value formatting by quantity: times in us, stresses in GPa, speeds in m/s.
+/// The stations a source's figures cover: its gauges, then the impact face where it has one.
+std::vector<std::string> stations(const nlohmann::json* figures) {
+  std::vector<std::string> names;
+  if (!figures) return names;
+  if (figures->contains("gauges"))
+    for (const auto& [g, unused] : (*figures)["gauges"].items())
+      names.push_back(g);
+  if (figures->contains("impact_face")) names.push_back("impact_face");
+  return names;
+}
+
+/// Station g's figures (a gauge's, or the impact face's), or null.
+const nlohmann::json* station(const nlohmann::json* figures, const std::string& g) {
+  if (!figures) return nullptr;
+  if (g == "impact_face")
+    return figures->contains("impact_face") ? &(*figures)["impact_face"] : nullptr;
+  if (!figures->contains("gauges") || !(*figures)["gauges"].contains(g)) return nullptr;
+  return &(*figures)["gauges"][g];
+}
+
+/// The ensemble block of station g (ensemble.hpp) of a source that has one.
+const nlohmann::json* station_ensemble(const nlohmann::json* figures, const std::string& g) {
+  if (!figures || !figures->contains("ensemble")) return nullptr;
+  return station(&(*figures)["ensemble"], g);
+}
 
 } // namespace
 
@@ -103,13 +127,12 @@ nlohmann::json differences(const nlohmann::json& summary) {
     const auto* fa = figures_of(summary, a);
     const auto* fb = figures_of(summary, b);
     const std::string label = a + "-" + b;
-    const nlohmann::json* ea = ensemble_of(fa, "gauges");
-    for (const auto& [g, ja] : (*fa)["gauges"].items()) {
-      if (!(*fb)["gauges"].contains(g)) continue;
-      const auto& jb = (*fb)["gauges"][g];
-      const nlohmann::json* eg = ea && ea->contains(g) ? &(*ea)[g] : nullptr;
+    for (const auto& g : stations(fa)) {
+      const nlohmann::json *ja = station(fa, g), *jb = station(fb, g);
+      if (!jb) continue;
+      const nlohmann::json* eg = station_ensemble(fa, g);
       for (const auto& q : compared_gauge_quantities()) {
-        const auto va = number_at(ja, q), vb = number_at(jb, q);
+        const auto va = number_at(*ja, q), vb = number_at(*jb, q);
         if (va && vb) out["gauges"][g][q][label] = diff(*va, *vb, ensemble_ci(eg, q));
       }
     }
@@ -136,21 +159,24 @@ std::string comparison_table(const nlohmann::json& summary) {
   const auto src = sources(summary);
   const auto d = summary.contains("differences") ? summary["differences"] : differences(summary);
   const auto pairs = pairs_of(src);
-  std::string s = fmt::format("{:<8} {:<18}", "gauge", "quantity");
+  std::string s = fmt::format("{:<11} {:<18}", "gauge", "quantity");
   for (const auto& name : src)
     s += fmt::format(" {:>14}", name);
   for (const auto& [a, b] : pairs)
     s += fmt::format(" {:>22}", a + " - " + b);
   s += "\n";
-  const auto* first = figures_of(summary, src.empty() ? "" : src.front());
-  if (!first) return s;
-  for (const auto& [g, unused] : (*first)["gauges"].items()) {
+  // Every station any source has, in the first order met (the exact reference first).
+  std::vector<std::string> rows;
+  for (const auto& name : src)
+    for (const auto& g : stations(figures_of(summary, name)))
+      if (std::find(rows.begin(), rows.end(), g) == rows.end()) rows.push_back(g);
+  for (const auto& g : rows) {
     for (const auto& q : compared_gauge_quantities()) {
-      std::string row = fmt::format("{:<8} {:<18}", g, q);
+      std::string row = fmt::format("{:<11} {:<18}", g, q);
       bool any = false;
       for (const auto& name : src) {
-        const auto v =
-            number_at((*figures_of(summary, name))["gauges"].value(g, nlohmann::json{}), q);
+        const nlohmann::json* at = station(figures_of(summary, name), g);
+        const auto v = at ? number_at(*at, q) : std::nullopt;
         row += fmt::format(" {:>14}", v ? display_quantity(q, *v) : "-");
         any = any || v.has_value();
       }

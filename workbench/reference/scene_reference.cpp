@@ -212,6 +212,7 @@ SceneReference scene_reference(const Scene& scene, double dt_out) {
   // than hypot(R - r_g, z) / c_max later (c_max: the fastest longitudinal speed of any layer).
   const bool confined = std::find(scene.roller_surfaces.begin(), scene.roller_surfaces.end(),
                                   "lateral") != scene.roller_surfaces.end();
+  ref.confined = confined;
   ref.lateral_release_time = std::numeric_limits<double>::infinity();
   if (!confined) {
     double c_max = 0, rim = std::numeric_limits<double>::max();

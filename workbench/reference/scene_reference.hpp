@@ -44,6 +44,14 @@ struct SceneReference {
   std::string kind; // "layered_elastic" | "elastic_plastic_shock" | "hugoniot_shock" | "none"
   std::string why;  // what the reference is, or why there is none
   bool available() const { return kind != "none"; }
+  /// The mean stress over the flyer's impact face from the impact until the flyer's back release
+  /// returns to it (its round trip), Pa: the matched state, the plastic one where the target
+  /// takes two waves (both leave the face at once). 0 when the reference is not available or the
+  /// scene is not confined (then the release from the face's rim starts at the impact).
+  double impact_face_stress() const {
+    if (!available() || !confined) return 0;
+    return elastic_plastic ? elastic_plastic->target.stress : history.impact_stress;
+  }
   std::optional<ElasticPlasticImpact> elastic_plastic;
   std::vector<std::string> layer_bodies; // flyer first, then the bodies it meets along +z
   std::vector<ElasticLayer> layers;
@@ -51,6 +59,7 @@ struct SceneReference {
   double valid_until = 0; // s, lab time up to which `record` is exact
   std::string valid_until_reason;
   double lateral_release_time = 0; // s, lab; +inf with rollers on the lateral faces
+  bool confined = false;           // rollers on the lateral faces: uniaxial strain throughout
   LayeredHistory history;          // in time since impact
   std::vector<GaugeExpectation> gauges;
   GaugeRecord record;              // lab time, 0 .. min(end, valid_until), gauge names of the scene

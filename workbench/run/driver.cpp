@@ -79,19 +79,35 @@ MethodResult run_model(Model& model, const RunSettings& settings) {
   if (model.writes_files())
     for (const auto& w : warnings)
       fmt::print(stderr, "shockbench: warning: {}\n", w);
-  std::unique_ptr<GaugeCsvStream> csv;
-  if (model.writes_files() && !settings.out_dir.empty())
+  // The impact face rides along with the gauges (the same rows): its stress is appended to each
+  // sample and split off again at each row.
+  const double face_area = model.impact_area();
+  const bool face = face_area > 0;
+  const std::size_t n_gauges = result.gauges.names.size();
+  if (face) result.impact_face.names = {"impact_face"};
+  std::unique_ptr<GaugeCsvStream> csv, face_csv;
+  if (model.writes_files() && !settings.out_dir.empty()) {
     csv = std::make_unique<GaugeCsvStream>(settings.out_dir / "gauges.csv", result.gauges.names);
+    if (face)
+      face_csv = std::make_unique<GaugeCsvStream>(settings.out_dir / "impact_face.csv",
+                                                  result.impact_face.names);
+  }
 
   Cadence cadence(settings, model.dt());
-  std::vector<double> values;
+  std::vector<double> values, gauge_row, face_row(1);
   long sampled_step = -2;
   const auto sample = [&] {
     model.sample(values);
+    if (face) values.push_back(model.impact_force() / face_area);
     cadence.rows().add(model.time(), model.dt(), values, sampled_step == model.steps() - 1,
                        [&](double t, const std::vector<double>& row) {
-                         result.gauges.add_row(t, row);
-                         if (csv) csv->write_row(t, row);
+                         gauge_row.assign(row.begin(), row.begin() + n_gauges);
+                         result.gauges.add_row(t, gauge_row);
+                         if (csv) csv->write_row(t, gauge_row);
+                         if (!face) return;
+                         face_row[0] = row[n_gauges];
+                         result.impact_face.add_row(t, face_row);
+                         if (face_csv) face_csv->write_row(t, face_row);
                        });
     sampled_step = model.steps();
   };
@@ -159,6 +175,7 @@ MethodResult run_model(Model& model, const RunSettings& settings) {
   s["energy"] = energy;
   s["snapshots"] = model.fields_written();
   s["warnings"] = warnings;
+  if (face) s["impact_face"] = {{"area_m2", face_area}, {"file", "impact_face.csv"}};
   result.summary = s;
   return result;
 }

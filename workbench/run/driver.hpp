@@ -1,7 +1,8 @@
 // The one time loop every method runs through (model.hpp): start, steps to the end time, the
 // gauge rows at the output cadence (resampled to exact times, gauge_record.hpp), snapshots, the
 // energy history, the progress line, SIGINT / SIGTERM, gauges.csv (streamed once, a flushed row at
-// a time, so an interrupted run stays readable) and the summary's common keys.
+// a time, so an interrupted run stays readable), impact_face.csv (the same rows, when the model has
+// a flyer contact) and the summary's common keys.
 #pragma once
 
 #include "workbench/input/scene.hpp"

@@ -20,7 +20,8 @@ struct RunContext {
 struct MethodResult {
   std::string method; // "lattice" | "continuum" | "exact"
   GaugeRecord gauges;
-  nlohmann::json summary; // wall_time_s, steps, dt_s, sizes, energy balance ...
+  GaugeRecord impact_face; // one column, "impact_face": contact force / face area (model.hpp)
+  nlohmann::json summary;  // wall_time_s, steps, dt_s, sizes, energy balance ...
 };
 
 } // namespace sb

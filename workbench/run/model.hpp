@@ -66,6 +66,14 @@ public:
   virtual void write_fields(unsigned int index) = 0;
   virtual unsigned int fields_written() const = 0;
 
+  /// The flyer's impact face, an interface gauge that needs no cut bonds or quadrature points:
+  /// the contact force the specimen exerts on the flyer (N, compressive positive, against the
+  /// impact direction +z) at time(), and the area of the face (m^2, the flyer's boundary facing
+  /// +z). Their ratio is the mean normal stress over the face. An area of 0 means the model has
+  /// no flyer contact (no impact_face.csv).
+  virtual double impact_force() const { return 0; }
+  virtual double impact_area() const { return 0; }
+
   /// True when the run should end after the current step (SIGINT / SIGTERM); collective where
   /// the model runs on several ranks.
   virtual bool stop_requested();
