@@ -20,8 +20,7 @@ namespace {
 const LinearHugoniot kMarble{2680.0, 2620.0, 3.319};
 const TriLinearStrains kTri{0.03, 0.10, 0.1, 0.0};
 
-double tri(double e) {
-  const TriLinearStrains& t = kTri;
+double tri(double e, const TriLinearStrains& t = kTri) {
   if (e <= t.c1) return e;
   if (e <= t.c2) return t.c1 + t.b1 * (e - t.c1);
   return t.c1 + t.b1 * (t.c2 - t.c1) + t.b2 * (e - t.c2);
@@ -70,6 +69,41 @@ TEST(HugoniotStiffening, IsotropicSpringsFollowTheHugoniotBeyondTheOnset) {
       (h.springs_uniaxial_stress(e + de) - h.springs_uniaxial_stress(e - de)) / (2 * de);
   EXPECT_NEAR(h.pressure_tangent_ratio(), 1.0 + (kMarble.slope_at_compression(e) - sb_slope) / M,
               1e-3);
+}
+
+// A card with negative shear springs (copper: nu = 0.31, B < 0) whose springs go flat at the
+// first yield (the seed's ideal elasto-plastic copper: u_c1 = 0.001 mm, beta 0). Both methods
+// switch the negative shear springs off once a spring near them yields (law_hydro.hpp,
+// law_rock.hpp), which in uniaxial strain is at eta = c1: the quadrature drops the B term there,
+// and the stiffened springs follow the card's Hugoniot (LASL: 3.94 km/s, 1.49).
+TEST(HugoniotStiffening, NegativeShearSpringsOffBeyondTheYieldAreLeftOutOfTheCalibration) {
+  const LinearHugoniot copper{8930.0, 3940.0, 1.49};
+  const TriLinearStrains t{0.001, 0.2, 0.0, 0.0};
+  const auto b = BundleConstants::from_young(130.8e9, 0.31);
+  ASSERT_LT(b.B, 0.0);
+  const HugoniotStiffening h(copper, b, t, 12e9, "test");
+  const auto stress = [&](double eta) {
+    const int n = 200000;
+    double sum = 0;
+    for (int i = 0; i < n; ++i) {
+      const double mu = (i + 0.5) / n, e = eta * mu * mu;
+      sum += mu * mu * (tri(e, t) + h.force(e));
+    }
+    return b.A * sum / n + (eta <= t.c1 ? 2.0 * b.B / 15.0 * eta : 0.0);
+  };
+  // The springs alone carry at most about A c1 / 3 = 0.24 GPa: sigma_H overtakes them at 0.22 %.
+  EXPECT_NEAR(h.crossing(), copper.compression_at_stress(h.springs_uniaxial_stress(h.crossing())),
+              1e-9);
+  EXPECT_LT(h.crossing(), 0.0025);
+  // Beyond the ramp (1.05 x 0.22 %) and up to 12 GPa (eta = 6.5 %) within 0.1 %: the calibration's
+  // own error is O(w^2 G') at the ramp and falls off beyond it as for marble (test above); with the
+  // B term left in, the lattice's copper block in `shockbench material` came out 22 % above sigma_H
+  // at eta = 2 %.
+  ASSERT_GT(h.end(), 0.06);
+  for (double eta : {0.005, 0.01, 0.02, 0.04, 0.06}) {
+    const double sH = copper.stress_at_compression(eta);
+    EXPECT_NEAR(stress(eta) / sH, 1.0, 1e-3) << "eta " << eta;
+  }
 }
 
 TEST(HugoniotStiffening, StoredEnergyIsTheIntegralOfTheForce) {

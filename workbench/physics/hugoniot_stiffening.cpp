@@ -98,7 +98,14 @@ double HugoniotStiffening::springs_uniaxial_stress(double eta) const {
     avg += tri_.c1 * (1.0 - tri_.b1) * p3(m.m1, m.m2) + tri_.b1 * eta * p5(m.m1, m.m2);
   if (m.m2 < 1.0)
     avg += (c2_force - tri_.b2 * tri_.c2) * p3(m.m2, 1.0) + tri_.b2 * eta * p5(m.m2, 1.0);
-  return bundle_.A * avg + 2.0 * bundle_.B / 15.0 * eta;
+  return bundle_.A * avg + shear_modulus(eta) * eta;
+}
+
+double HugoniotStiffening::shear_modulus(double eta) const {
+  // Negative shear springs (B < 0, nu > 1/4) are switched off once a spring near them has
+  // yielded, in the lattice (law_hydro.hpp) and in the continuum's rock (law_rock.hpp): in
+  // uniaxial strain the spring along z yields first, at eta = c1.
+  return bundle_.B >= 0 || eta <= tri_.c1 ? 2.0 * bundle_.B / 15.0 : 0.0;
 }
 
 double HugoniotStiffening::excess(double eta) const {
@@ -110,7 +117,7 @@ double HugoniotStiffening::excess_slope(double eta) const {
   const PieceBounds m(tri_, eta);
   const double slope =
       (pow5(m.m1) + tri_.b1 * (pow5(m.m2) - pow5(m.m1)) + tri_.b2 * (1.0 - pow5(m.m2))) / 5.0;
-  return hugoniot_.slope_at_compression(eta) - bundle_.A * slope - 2.0 * bundle_.B / 15.0;
+  return hugoniot_.slope_at_compression(eta) - bundle_.A * slope - shear_modulus(eta);
 }
 
 double HugoniotStiffening::closed_form_force(double e) const {

@@ -7,7 +7,11 @@
 // the normal springs' constant and B the shear springs' of the spring bundle (the continuum image
 // of the lattice, continuum/spring_bundle.hpp: A = 9 lambda + 6 mu, B = 6 (mu - lambda)) the
 // stress is
-//   sigma_zz(eta) = A <n_z^2 f(eta n_z^2)> + 2 B / 15 eta,   <.> over the sphere = int_0^1 . dmu.
+//   sigma_zz(eta) = A <n_z^2 f(eta n_z^2)> + 2 B / 15 eta,   <.> over the sphere = int_0^1 . dmu,
+// without the B term beyond the first yield (eta > c1) where B < 0: both methods switch negative
+// shear springs off there (a copper card's springs, capped at c1, would otherwise pull the curve
+// below zero, and the calibration would add that pull to G: the lattice's copper came out 22 %
+// above its Hugoniot at eta = 2 %).
 // For a force law T(eta) = <n_z^2 F(eta n_z^2)> the inverse is exact (differentiate
 // 2 eta^(3/2) T = int_0^eta y^(1/2) F(y) dy):  F(e) = 3 T(e) + 2 e T'(e).
 // So with sigma_b(eta) the uniaxial stress of the tri-linear springs and shear springs alone
@@ -131,8 +135,9 @@ public:
   double springs_uniaxial_stress(double eta) const;
 
 private:
-  double excess(double eta) const;       // X(eta) = sigma_H - sigma_b, Pa
-  double excess_slope(double eta) const; // X'(eta), Pa
+  double excess(double eta) const;        // X(eta) = sigma_H - sigma_b, Pa
+  double excess_slope(double eta) const;  // X'(eta), Pa
+  double shear_modulus(double eta) const; // the shear springs' 2 B / 15 at eta (0 once off), Pa
   double closed_form_force(double e) const;
 
   LinearHugoniot hugoniot_;
