@@ -294,6 +294,31 @@ TEST(Cli, ShearNoneIsTheNormalSpringLatticeAndCheckSaysItsPoissonRatio) {
   EXPECT_LT(std::abs(s["energy"]["balance_error"].get<double>()), 0.01);
 }
 
+// The seed's ideal elasto-plastic copper (hydro, u_c1 = 0.001 mm, beta 0) caps its springs, and so
+// its uniaxial-strain stress, at A c1 / 3 (workbench/physics/hugoniot_stiffening.hpp) with
+// A = 9 lambda + 6 mu = 1032.6 GPa (E 130.8 GPa, nu 0.31) and c1 = 0.001 mm / 1.28 mm (the
+// lattice's mean bond length at d = 1 mm): 0.269 GPa, hand computed (a lattice block in
+// `shockbench material --body flyer` levels off at 0.253 GPa). The impact's elastic match is
+// 385 m/s x Z_Cu Z_m / (Z_Cu + Z_m) = 3.31 GPa (AnalyticMatchesHandValues). check says so, and
+// stops saying so once the card's Hugoniot backs the springs.
+TEST(Cli, CheckWarnsWhenAFlyersSpringsCapItBelowTheImpactStress) {
+  const std::string headline = (root / "cases/zhao2021/lgg_385.toml").string();
+  const Result r = shockbench("check " + headline);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("warning: bodies.flyer: the springs of lattice law 'hydro' go flat at "
+                       "their yield (beta_c2 = 0, no positive shear springs), so it carries at "
+                       "most 0.269 GPa in uniaxial strain, below the impact's elastic match of "
+                       "3.31 GPa"),
+            std::string::npos)
+      << r.out;
+  // Marble's positive shear springs keep its curve rising: no warning for the target.
+  EXPECT_EQ(r.out.find("warning: bodies.marble1: the springs"), std::string::npos) << r.out;
+  const Result backed =
+      shockbench("check " + headline + " --set 'bodies.flyer.lattice.hugoniot_stress=\"12 GPa\"'");
+  ASSERT_EQ(backed.code, 0) << backed.out;
+  EXPECT_EQ(backed.out.find("go flat at their yield"), std::string::npos) << backed.out;
+}
+
 // The impact face (workbench/run/model.hpp): each method's contact force over the flyer's face,
 // written as impact_face.csv on the gauges' rows and reduced by the same gauge analysis.
 TEST(Cli, RunRecordsTheImpactFaceAndTheContinuumMatchesTheHandValue) {

@@ -31,8 +31,11 @@ TEST(LawPairs, OneKeyChoosesBothLawsAndPerMethodKeysOverride) {
   EXPECT_NE(s.resolved_toml.find("[from bodies.marble1.law]"), std::string::npos);
 
   const auto w = law_pair_warnings(s);
-  // The copper flyer (hydro / eos_j2) and marble2 (hydro_rate / rock) are not counterparts.
-  ASSERT_EQ(w.size(), 2u);
+  // The copper flyer (hydro / eos_j2) and marble2 (hydro_rate / rock) are not counterparts; the
+  // flyer's springs also cap it below the impact stress (tests/cli/test_cli.cpp, the figures).
+  ASSERT_EQ(w.size(), 3u);
+  EXPECT_NE(w[2].find("bodies.flyer: the springs of lattice law 'hydro' go flat"),
+            std::string::npos);
   EXPECT_NE(w[0].find("bodies.flyer: lattice law 'hydro' and continuum law 'eos_j2' are not "
                       "counterparts (the lattice law's is 'rock')"),
             std::string::npos);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <limits>
 
 namespace sb {
 namespace {
@@ -85,27 +86,42 @@ HugoniotStiffening::HugoniotStiffening(const LinearHugoniot& hugoniot, BundleCon
   pressure_tangent_ratio_ = 1.0 + std::max(0.0, excess_slope(end_)) / elastic;
 }
 
+namespace {
+// The shear springs' 2 B / 15 at eta: negative shear springs (B < 0, nu > 1/4) are switched off
+// once a spring near them has yielded, in the lattice (law_hydro.hpp) and in the continuum's rock
+// (law_rock.hpp); in uniaxial strain the spring along z yields first, at eta = c1.
+double shear_modulus(const BundleConstants& bundle, const TriLinearStrains& tri, double eta) {
+  return bundle.B >= 0 || eta <= tri.c1 ? 2.0 * bundle.B / 15.0 : 0.0;
+}
+} // namespace
+
+double bundle_uniaxial_cap(const BundleConstants& bundle, const TriLinearStrains& tri) {
+  const bool rising = bundle.B > 0 || tri.b2 > 0 || (std::isinf(tri.c2) && tri.b1 > 0);
+  if (rising) return std::numeric_limits<double>::infinity();
+  // Flat beyond u_c2 (or u_c1): as eta grows every spring carries its envelope's top F_top, and
+  // <n_z^2> = 1/3 (the shear term is gone: B = 0, or B < 0 switched off).
+  const double top = std::isinf(tri.c2) ? tri.c1 : tri.c1 + tri.b1 * (tri.c2 - tri.c1);
+  return bundle.A * top / 3.0;
+}
+
 double HugoniotStiffening::springs_uniaxial_stress(double eta) const {
+  return bundle_uniaxial_stress(bundle_, tri_, eta);
+}
+
+double bundle_uniaxial_stress(const BundleConstants& bundle, const TriLinearStrains& tri,
+                              double eta) {
   if (!(eta > 0)) return 0.0;
   // <n_z^2 F(eta n_z^2)> of the tri-linear F over its three pieces (closed form in mu).
-  const PieceBounds m(tri_, eta);
-  const double c2_force = tri_.c1 + tri_.b1 * (tri_.c2 - tri_.c1);
+  const PieceBounds m(tri, eta);
+  const double c2_force = tri.c1 + tri.b1 * (tri.c2 - tri.c1);
   const auto p3 = [](double a, double b) { return (b * b * b - a * a * a) / 3.0; };
   const auto p5 = [](double a, double b) { return (pow5(b) - pow5(a)) / 5.0; };
   // A piece no spring reaches is skipped (u_c2 may be infinite: 0 x infinity would be NaN).
   double avg = eta * p5(0.0, m.m1);
-  if (m.m1 < 1.0)
-    avg += tri_.c1 * (1.0 - tri_.b1) * p3(m.m1, m.m2) + tri_.b1 * eta * p5(m.m1, m.m2);
+  if (m.m1 < 1.0) avg += tri.c1 * (1.0 - tri.b1) * p3(m.m1, m.m2) + tri.b1 * eta * p5(m.m1, m.m2);
   if (m.m2 < 1.0)
-    avg += (c2_force - tri_.b2 * tri_.c2) * p3(m.m2, 1.0) + tri_.b2 * eta * p5(m.m2, 1.0);
-  return bundle_.A * avg + shear_modulus(eta) * eta;
-}
-
-double HugoniotStiffening::shear_modulus(double eta) const {
-  // Negative shear springs (B < 0, nu > 1/4) are switched off once a spring near them has
-  // yielded, in the lattice (law_hydro.hpp) and in the continuum's rock (law_rock.hpp): in
-  // uniaxial strain the spring along z yields first, at eta = c1.
-  return bundle_.B >= 0 || eta <= tri_.c1 ? 2.0 * bundle_.B / 15.0 : 0.0;
+    avg += (c2_force - tri.b2 * tri.c2) * p3(m.m2, 1.0) + tri.b2 * eta * p5(m.m2, 1.0);
+  return bundle.A * avg + shear_modulus(bundle, tri, eta) * eta;
 }
 
 double HugoniotStiffening::excess(double eta) const {
@@ -117,7 +133,8 @@ double HugoniotStiffening::excess_slope(double eta) const {
   const PieceBounds m(tri_, eta);
   const double slope =
       (pow5(m.m1) + tri_.b1 * (pow5(m.m2) - pow5(m.m1)) + tri_.b2 * (1.0 - pow5(m.m2))) / 5.0;
-  return hugoniot_.slope_at_compression(eta) - bundle_.A * slope - shear_modulus(eta);
+  return hugoniot_.slope_at_compression(eta) - bundle_.A * slope -
+         shear_modulus(bundle_, tri_, eta);
 }
 
 double HugoniotStiffening::closed_form_force(double e) const {

@@ -102,6 +102,16 @@ TabulatedCurve::TabulatedCurve(double a, double b, std::size_t n, F f)
   end_slope = (values[n] - values[n - 1]) / step;
 }
 
+/// Uniaxial-strain stress (Pa, compression > 0) of the isotropic bundle of tri-linear normal
+/// springs and shear springs at compression eta (header comment): what a body's hydro springs
+/// carry without the stiffening. Where B < 0 the shear term is gone beyond the first yield.
+double bundle_uniaxial_stress(const BundleConstants& bundle, const TriLinearStrains& tri,
+                              double eta);
+
+/// The most that bundle carries in uniaxial strain, Pa, where its curve goes flat (beta_c2 = 0,
+/// or no u_c2 and beta_c1 = 0, and no positive shear springs); +infinity where it keeps rising.
+double bundle_uniaxial_cap(const BundleConstants& bundle, const TriLinearStrains& tri);
+
 class HugoniotStiffening {
 public:
   /// Throws InputError (naming `where`) when the Hugoniot never rises above the springs' own
@@ -135,9 +145,8 @@ public:
   double springs_uniaxial_stress(double eta) const;
 
 private:
-  double excess(double eta) const;        // X(eta) = sigma_H - sigma_b, Pa
-  double excess_slope(double eta) const;  // X'(eta), Pa
-  double shear_modulus(double eta) const; // the shear springs' 2 B / 15 at eta (0 once off), Pa
+  double excess(double eta) const;       // X(eta) = sigma_H - sigma_b, Pa
+  double excess_slope(double eta) const; // X'(eta), Pa
   double closed_form_force(double e) const;
 
   LinearHugoniot hugoniot_;
