@@ -350,6 +350,11 @@ TEST(Cli, RunRecordsTheImpactFaceAndTheContinuumMatchesTheHandValue) {
   EXPECT_NEAR(c["plateau_window_Pa"].get<double>(), 3.305e9, 0.033e9);
   EXPECT_NEAR(c["plateau_window_error"].get<double>(),
               c["plateau_window_Pa"].get<double>() / exact["plateau_Pa"].get<double>() - 1, 1e-12);
+  // The lattice's face (one lattice, d = 1 mm, 6 particles across) lies within 10 % of the
+  // match: realizations 1-8 of this bar give +2.9 ... +6.4 % (README "Impact face"; the lattice
+  // is stiffer along z than the cards), and a sign, area or missing-half error would not.
+  EXPECT_NEAR(j["methods"]["lattice"]["impact_face"]["plateau_window_Pa"].get<double>(), 3.305e9,
+              0.33e9);
 }
 
 TEST(Cli, AnalyticMatchesHandValues) {

@@ -91,14 +91,15 @@ TEST(HugoniotStiffening, NegativeShearSpringsOffBeyondTheYieldAreLeftOutOfTheCal
     }
     return b.A * sum / n + (eta <= t.c1 ? 2.0 * b.B / 15.0 * eta : 0.0);
   };
-  // The springs alone carry at most about A c1 / 3 = 0.24 GPa: sigma_H overtakes them at 0.22 %.
+  // The springs alone level off at A c1 / 3 = 0.344 GPa (A = 1032.6 GPa): sigma_H overtakes them
+  // at 0.22 %, well beyond c1 = 0.1 % (the switch-off).
   EXPECT_NEAR(h.crossing(), copper.compression_at_stress(h.springs_uniaxial_stress(h.crossing())),
               1e-9);
   EXPECT_LT(h.crossing(), 0.0025);
-  // Beyond the ramp (1.05 x 0.22 %) and up to 12 GPa (eta = 6.5 %) within 0.1 %: the calibration's
-  // own error is O(w^2 G') at the ramp and falls off beyond it as for marble (test above); with the
-  // B term left in, the lattice's copper block in `shockbench material` came out 22 % above sigma_H
-  // at eta = 2 %.
+  // Beyond the ramp (1.05 x 0.22 %) and up to 6 % (10 GPa; 12 GPa is at 6.96 %) within 0.1 %: the
+  // calibration's own error is O(w^2 G') at the ramp and falls off beyond it as for marble (test
+  // above). With the B term left in, G is too large by the switched-off term: the lattice's copper
+  // block in `shockbench material` is then 22 % above sigma_H at eta = 2 %.
   ASSERT_GT(h.end(), 0.06);
   for (double eta : {0.005, 0.01, 0.02, 0.04, 0.06}) {
     const double sH = copper.stress_at_compression(eta);

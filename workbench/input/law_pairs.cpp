@@ -83,7 +83,9 @@ namespace {
 // The seed's ideal elasto-plastic springs (copper: beta 0) cap each spring's force, and so the
 // stress the body carries in uniaxial strain (its pressure too: a spring's yield is a volume
 // change): a flyer or target whose cap lies below the impact's elastic match flows at the impact.
-// The flyer and the body it strikes, with the acoustic match v Z_f Z_t / (Z_f + Z_t).
+// The flyer and the body it strikes, with the acoustic match v Z_f Z_t / (Z_f + Z_t). The static
+// `hydro` law only: the rate law's yield rises with the strain rate. `bond_length`: the length the
+// card's raw deformations refer to.
 void warn_capped_springs(const Scene& s, double bond_length, std::vector<std::string>& w) {
   const int f = s.body_index(s.flyer);
   if (f < 0 || !(s.impact_velocity > 0)) return;
@@ -98,9 +100,7 @@ void warn_capped_springs(const Scene& s, double bond_length, std::vector<std::st
   const double zf = impedance(flyer), zt = impedance(*target);
   const double match = s.impact_velocity * zf * zt / (zf + zt);
   for (const Body* b : {&flyer, target}) {
-    if (!(b->lattice_law == "hydro" || b->lattice_law == "hydro_rate") ||
-        b->material.law_constant("lattice.hugoniot_stress"))
-      continue;
+    if (b->lattice_law != "hydro" || b->material.law_constant("lattice.hugoniot_stress")) continue;
     double cap = 0;
     try {
       const TriLinearStrains tri = hydro_strains(*b, bond_length, "");
@@ -110,12 +110,12 @@ void warn_capped_springs(const Scene& s, double bond_length, std::vector<std::st
     }
     if (cap < match)
       w.push_back(fmt::format(
-          "bodies.{}: the springs of lattice law '{}' go flat at their yield (beta_c2 = 0, no "
+          "bodies.{}: the springs of lattice law 'hydro' go flat at their yield (beta_c2 = 0, no "
           "positive shear springs), so it carries at most {:.3g} GPa in uniaxial strain, below "
           "the impact's elastic match of {:.3g} GPa: it flows at the impact (its pressure is "
           "capped too); lattice.hugoniot_stress on its card gives its springs the card's "
           "Hugoniot",
-          b->name, b->lattice_law, cap * 1e-9, match * 1e-9));
+          b->name, cap * 1e-9, match * 1e-9));
   }
 }
 } // namespace
@@ -144,7 +144,8 @@ std::vector<std::string> law_pair_warnings(const Scene& s) {
   // divides them by the lattice's mean bond length; with strain thresholds the lattice refers
   // them to continuum.bond_length itself (lattice/law_parameters.hpp), so they always agree.
   const double lattice_bond = mean_bond_length(s.lattice.particle_size);
-  warn_capped_springs(s, lattice_bond, w);
+  warn_capped_springs(
+      s, strain_thresholds(s.lattice.thresholds) ? s.continuum.bond_length : lattice_bond, w);
   if (!strain_thresholds(s.lattice.thresholds) &&
       std::abs(s.continuum.bond_length / lattice_bond - 1) > 1e-3)
     for (const auto& b : s.bodies) {

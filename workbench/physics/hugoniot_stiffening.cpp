@@ -73,6 +73,15 @@ HugoniotStiffening::HugoniotStiffening(const LinearHugoniot& hugoniot, BundleCon
   // moves the force it misses just above eta_x to just below it, so T (which integrates G) is
   // exact again beyond the ramp to O(w^2 G'), and no particle has to settle on a step.
   crossing_ = lo > 0 ? hi : 0.0;
+  // Where B < 0 the springs' curve drops at c1 (the negative shear springs switch off): an
+  // excess that starts below it would have to follow that drop, which G (a force of the
+  // compression alone) cannot.
+  if (bundle_.B < 0 && crossing_ < tri_.c1 / (1.0 - 0.5 * kRampWidth))
+    throw InputError(fmt::format("{}: lattice.hugoniot_stress: the card's Hugoniot overtakes the "
+                                 "springs at {:.3g} %, before their first yield at {:.3g} % "
+                                 "(after it their negative shear springs switch off): no "
+                                 "stiffening follows it there",
+                                 where, 100 * crossing_, 100 * tri_.c1));
   const double w = kRampWidth * crossing_, foot = crossing_ - 0.5 * w;
   const double ramp_end = crossing_ + 0.5 * w, ramp_top = closed_form_force(ramp_end);
   force_ = TabulatedCurve(foot, end_, kIntervals, [&](double e) {
@@ -96,7 +105,8 @@ double shear_modulus(const BundleConstants& bundle, const TriLinearStrains& tri,
 } // namespace
 
 double bundle_uniaxial_cap(const BundleConstants& bundle, const TriLinearStrains& tri) {
-  const bool rising = bundle.B > 0 || tri.b2 > 0 || (std::isinf(tri.c2) && tri.b1 > 0);
+  const bool rising =
+      bundle.B > 0 || (std::isfinite(tri.c2) && tri.b2 > 0) || (std::isinf(tri.c2) && tri.b1 > 0);
   if (rising) return std::numeric_limits<double>::infinity();
   // Flat beyond u_c2 (or u_c1): as eta grows every spring carries its envelope's top F_top, and
   // <n_z^2> = 1/3 (the shear term is gone: B = 0, or B < 0 switched off).

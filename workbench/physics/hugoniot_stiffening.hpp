@@ -10,8 +10,8 @@
 //   sigma_zz(eta) = A <n_z^2 f(eta n_z^2)> + 2 B / 15 eta,   <.> over the sphere = int_0^1 . dmu,
 // without the B term beyond the first yield (eta > c1) where B < 0: both methods switch negative
 // shear springs off there (a copper card's springs, capped at c1, would otherwise pull the curve
-// below zero, and the calibration would add that pull to G: the lattice's copper came out 22 %
-// above its Hugoniot at eta = 2 %).
+// below zero, and the calibration would add that pull to G: with the term kept, the lattice's
+// copper block is 22 % above its Hugoniot at eta = 2 %).
 // For a force law T(eta) = <n_z^2 F(eta n_z^2)> the inverse is exact (differentiate
 // 2 eta^(3/2) T = int_0^eta y^(1/2) F(y) dy):  F(e) = 3 T(e) + 2 e T'(e).
 // So with sigma_b(eta) the uniaxial stress of the tri-linear springs and shear springs alone
