@@ -60,6 +60,16 @@ std::vector<FlyerNode> flyer_front_nodes(const NodeTable& table, const dealii::M
   return out;
 }
 
+/// The outward normal (not normalised) of boundary face f of a cell: deal.II's face vertex order
+/// gives it up to the face's orientation flag; the cell's centre tells the side instead.
+dealii::Tensor<1, 3> outward_normal(const NodeTable::Cell& cell, unsigned int f) {
+  const auto a = cell->face(f)->vertex(1) - cell->face(f)->vertex(0);
+  const auto b = cell->face(f)->vertex(2) - cell->face(f)->vertex(0);
+  auto n = dealii::cross_product_3d(a, b);
+  if ((cell->center() - cell->face(f)->center()) * n > 0) n = -n;
+  return n;
+}
+
 struct TargetFace {
   NodeTable::Cell cell;
   double z = 0, x0 = 0, x1 = 0, y0 = 0, y1 = 0; // plane and bounding box, m
@@ -88,11 +98,9 @@ void SurfaceContact::build(const NodeTable& table, const dealii::Mapping<3>& map
   for (const auto& cell : dof_handler.active_cell_iterators()) {
     if (!cell->is_locally_owned() || cell->material_id() != flyer_body) continue;
     for (const unsigned int f : cell->face_indices())
-      if (cell->face(f)->at_boundary() && (cell->face(f)->center() - cell->center())[2] > 0) {
-        const auto a = cell->face(f)->vertex(1) - cell->face(f)->vertex(0);
-        const auto b = cell->face(f)->vertex(2) - cell->face(f)->vertex(0);
-        const auto n = dealii::cross_product_3d(a, b);
-        if (std::abs(n[2]) > 0.99 * n.norm()) flyer_face_area_ += cell->face(f)->measure();
+      if (cell->face(f)->at_boundary()) {
+        const auto n = outward_normal(cell, f);
+        if (n[2] > 0.99 * n.norm()) flyer_face_area_ += cell->face(f)->measure();
       }
   }
   flyer_face_area_ = dealii::Utilities::MPI::sum(flyer_face_area_, comm);
@@ -105,12 +113,7 @@ void SurfaceContact::build(const NodeTable& table, const dealii::Mapping<3>& map
     if (!cell->is_locally_owned() || cell->material_id() == flyer_body) continue;
     for (const unsigned int f : cell->face_indices()) {
       if (!cell->face(f)->at_boundary()) continue;
-      const auto a = cell->face(f)->vertex(1) - cell->face(f)->vertex(0);
-      const auto b = cell->face(f)->vertex(2) - cell->face(f)->vertex(0);
-      auto n = dealii::cross_product_3d(a, b);
-      // deal.II's face vertex order gives the outward normal up to the face's orientation flag;
-      // the cell's centre tells the side instead.
-      if ((cell->center() - cell->face(f)->center()) * n > 0) n = -n;
+      const auto n = outward_normal(cell, f);
       if (n.norm() == 0 || n[2] / n.norm() > -0.99) continue;
       TargetFace t{cell, cell->face(f)->center()[2], 1e300, -1e300, 1e300, -1e300};
       for (unsigned int v = 0; v < cell->face(f)->n_vertices(); ++v) {
