@@ -9,7 +9,7 @@
 namespace sb::lattice {
 
 BondGauges::BondGauges(const Lattice& L, const std::vector<GaugeDefinition>& gauges, double slab,
-                       GaugeKind kind, const std::vector<double>& bond_weight) {
+                       GaugeKind kind, const std::vector<double>& bond_weight, GaugeForce force) {
   if (kind == GaugeKind::plane) slab = 0;
   if (kind == GaugeKind::virial && !(slab > 0))
     throw InputError("lattice.gauge = \"virial\" needs a slab of positive thickness");
@@ -71,7 +71,18 @@ BondGauges::BondGauges(const Lattice& L, const std::vector<GaugeDefinition>& gau
       if (sign == 0) continue;
       const double w = bond_weight.empty() ? 1.0 : bond_weight[b];
       if (!(w > 0)) continue;
+      if (force == GaugeForce::pair && w != 1.0)
+        throw InputError(fmt::format(
+            "gauge '{}': lattice.gauge_force = \"pair\" cannot read bonds of a coupling's overlap "
+            "(bond {} has energy weight {}); use \"spring\" or a gauge outside the overlap",
+            g.name, b, w));
       bond_.push_back(static_cast<int>(b));
+      if (force == GaugeForce::pair && !L.stencil.grad.empty()) { // i's row sorted by neighbour
+        const auto& nbr = L.adjacency.neighbour;
+        const auto first = nbr.begin() + L.adjacency.row[i],
+                   last = nbr.begin() + L.adjacency.row[i + 1];
+        entry_.push_back(static_cast<int>(std::lower_bound(first, last, j) - nbr.begin()));
+      }
       weight_.push_back(sign * fraction / w);
     }
     if (kind == GaugeKind::virial) // V = the particles' own volumes, not A_g h
@@ -84,17 +95,30 @@ BondGauges::BondGauges(const Lattice& L, const std::vector<GaugeDefinition>& gau
   }
 }
 
-void BondGauges::evaluate(const Lattice& L, const BondForces& f, std::vector<double>& out) const {
+void BondGauges::evaluate(const Lattice& L, const BondForces& f, std::vector<double>& out,
+                          const double* H) const {
   out.resize(names_.size());
+  const bool pair = H != nullptr && !entry_.empty();
   for (std::size_t g = 0; g < names_.size(); ++g) {
     const double* n = &normal_[3 * g];
+    const auto n_dot_Hg = [n](const double* t, const StencilScalar* v) {
+      const double x = t[0] * v[0] + t[5] * v[1] + t[4] * v[2];
+      const double y = t[5] * v[0] + t[1] * v[1] + t[3] * v[2];
+      const double z = t[4] * v[0] + t[3] * v[1] + t[2] * v[2];
+      return x * n[0] + y * n[1] + z * n[2];
+    };
     double sum = 0;
     for (std::size_t q = row_[g]; q < row_[g + 1]; ++q) {
       const int b = bond_[q];
       const double* nb = L.bonds.normal(b);
       const double* fs = f.fs(b);
-      const double Fn = f.fn(b) * (nb[0] * n[0] + nb[1] * n[1] + nb[2] * n[2]) + fs[0] * n[0] +
-                        fs[1] * n[1] + fs[2] * n[2];
+      double Fn = f.fn(b) * (nb[0] * n[0] + nb[1] * n[1] + nb[2] * n[2]);
+      if (pair) { // n . (H_i g_ij - H_j g_ji), H stored as (xx yy zz yz xz xy)
+        const int e = entry_[q];
+        Fn += n_dot_Hg(H + 6 * L.bonds.i[b], &L.stencil.grad[3 * e]) -
+              n_dot_Hg(H + 6 * L.bonds.j[b], &L.stencil.grad_reverse[3 * e]);
+      } else
+        Fn += fs[0] * n[0] + fs[1] * n[1] + fs[2] * n[2];
       sum += weight_[q] * Fn;
     }
     out[g] = -sum / area_[g];

@@ -19,6 +19,16 @@
 // particles' own (nodal) volumes, i.e. each bond with weight (ends inside) / 2 x
 // |(x_j - x_i) . n_A| / h over an area V / h. For a homogeneous stress all three
 // agree; they differ in which bonds count near the slab's faces.
+//
+// Force (lattice.gauge_force): `spring` sums each cut bond's own F_b = f_n n_b + f_s (Eq. 8 as
+// the seed writes it); `pair` the force the bond's two particles exchange in the equations of
+// motion. The two differ with the conservative shear, whose shear force is not f_s on the bond's
+// ends but the multi-body sum F_p += sum_k (H_p g_pk - H_k g_kp) over p's stencil
+// (force_gather.hpp): entry (i, j) and its reverse make the pair force F_b = f_n n_b + H_i g_ij -
+// H_j g_ji on i, and every pair force is equal and opposite, so a plane's `pair` gauge over a disk
+// that takes in all its cut bonds is exactly the force one side exerts on the other (a test checks
+// it to 1e-12). With the paper's shear (f_s applied as a pair) and without shear springs the two
+// are the same.
 #pragma once
 
 #include "lattice/bond_group.hpp"
@@ -46,8 +56,11 @@ public:
   /// (energy_weights.hpp; empty: none). A weighted bond's force is that weight times the
   /// material's, so the gauge divides it out: it reads the material's stress, which the lattice
   /// and the continuum share across the overlap; bonds of weight 0 carry nothing and are skipped.
+  /// `pair` with a weighted bond among a gauge's throws InputError (H mixes the weights of every
+  /// bond at a particle, so no one weight divides it out).
   BondGauges(const Lattice& lattice, const std::vector<GaugeDefinition>& gauges, double slab,
-             GaugeKind kind = GaugeKind::slab, const std::vector<double>& bond_weight = {});
+             GaugeKind kind = GaugeKind::slab, const std::vector<double>& bond_weight = {},
+             GaugeForce force = GaugeForce::spring);
 
   std::size_t size() const { return names_.size(); }
   const std::vector<std::string>& names() const { return names_; }
@@ -55,8 +68,11 @@ public:
   /// The bonds the gauges read (of every gauge, a bond once per gauge that cuts it).
   const std::vector<int>& bonds() const { return bond_; }
 
-  /// Gauge stresses (Pa, compression positive) for the current bond forces.
-  void evaluate(const Lattice& lattice, const BondForces& forces, std::vector<double>& out) const;
+  /// Gauge stresses (Pa, compression positive) for the current bond forces. `hstress`: H of the
+  /// same force evaluation (6 per particle, Solver::hstress()), read by `pair` where it is not
+  /// null (null: no conservative shear, and the pair force is the spring's).
+  void evaluate(const Lattice& lattice, const BondForces& forces, std::vector<double>& out,
+                const double* hstress = nullptr) const;
 
 private:
   std::vector<std::string> names_;
@@ -64,6 +80,7 @@ private:
   std::vector<double> area_;
   std::vector<std::size_t> row_;
   std::vector<int> bond_;
+  std::vector<int> entry_;     // `pair`: each gauge bond's adjacency entry (i -> j); else empty
   std::vector<double> weight_; // sign(n_b . n_A) x slab fraction
 };
 

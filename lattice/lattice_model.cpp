@@ -57,7 +57,8 @@ void LatticeModel::setup() {
     model.settings.single_pass_network = false; // the coupling hooks into the step
   }
   auto groups = make_bond_groups(model.lattice, model.laws, model.parameters);
-  gauges_.emplace(model.lattice, model.gauges, model.gauge_slab, model.gauge_kind, bond_weight);
+  gauges_.emplace(model.lattice, model.gauges, model.gauge_slab, model.gauge_kind, bond_weight,
+                  model.gauge_force);
   gauge_slab_ = model.gauge_slab;
   initial_velocity_ = std::move(model.initial_velocity);
   solver_ = std::make_unique<Solver>(std::move(model.lattice), std::move(groups),
@@ -106,7 +107,7 @@ void LatticeModel::step(const StepOutputs&) {
 void LatticeModel::sample(std::vector<double>& values) {
   // Throws with the particle's story before a NaN reaches a row.
   max_speed_ = std::max(max_speed_, solver_->check_stability());
-  gauges_->evaluate(solver_->lattice(), solver_->bond_forces(), values);
+  gauges_->evaluate(solver_->lattice(), solver_->bond_forces(), values, solver_->hstress());
 }
 
 double LatticeModel::impact_force() const {
@@ -173,6 +174,7 @@ nlohmann::json LatticeModel::summary(double loop_seconds) const {
     gauge_setup.push_back({{"name", gauges_->names()[g]},
                            {"bonds_cut", gauges_->bonds_cut(g)},
                            {"kind", enum_name(scene_.lattice.gauge_kind)},
+                           {"force", enum_name(scene_.lattice.gauge_force)},
                            {"slab_m", gauge_slab_}});
   s["gauge_setup"] = gauge_setup;
   return s;

@@ -30,6 +30,7 @@ SceneModel build_scene_model(const Scene& scene, const std::filesystem::path& ca
   const AlphaMode alpha = ls.alpha_mode; // the case schema checked every setting's range
   m.settings.shear_form = ls.shear_form;
   m.gauge_kind = ls.gauge_kind;
+  m.gauge_force = ls.gauge_force;
   m.settings.dt_safety = ls.dt_safety;
   m.settings.time_step = ls.time_step;
   m.settings.damping = ls.damping;

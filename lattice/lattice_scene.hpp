@@ -35,6 +35,7 @@ struct SceneModel {
   std::vector<GaugeDefinition> gauges;
   double gauge_slab = 0; // m (bond_gauge.hpp)
   GaugeKind gauge_kind = GaugeKind::slab;
+  GaugeForce gauge_force = GaugeForce::spring;
   std::vector<double> relaxation_kappa; // per lattice body: kappa_M ("relaxed" alpha; else 1)
   std::vector<std::pair<double, double>> spring_factors; // per lattice body: k_n, k_s factors
                                                          // ("matched" alpha; else 1, 1)

@@ -106,6 +106,8 @@ public:
   /// f_n, f_s of every bond at the current step (computed here on demand when the fused
   /// linear-spring pass skipped the per-bond sweep), or of the bonds record_bond_forces named.
   const BondForces& bond_forces() const;
+  /// H of the last force evaluation (6 per particle), null without the conservative shear.
+  const double* hstress() const { return work_.hstress.empty() ? nullptr : work_.hstress.data(); }
   /// From now on the sweeps store the per-bond forces of `bonds` only (a run's gauge bonds;
   /// bond_forces() then throws std::logic_error for any other bond). Call before start() so the
   /// every-bond rows are never allocated (after start() it throws std::logic_error).

@@ -70,6 +70,9 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
        "key 'coupling.lattice_region.z_max': the interface plane z = 90 mm leaves one region "
        "empty"},
       {"check " + bar + " --set coupling.overlap=0", "coupling.overlap"},
+      {"check " + (root / "cases/verification/confined_bar_coupled.toml").string() +
+           " --set 'lattice.gauge_force=\"pair\"'",
+       "key 'lattice.gauge_force' = \"pair\": a case with [coupling] weights the lattice's bonds"},
       {"check " + bar + " --set 'lattice.time_step=\"measured\"' --set lattice.dt_safety=0.97",
        "key 'lattice.dt_safety': 0.97 with lattice.time_step = \"measured\" leaves too little "
        "for what the Lanczos estimate of omega_max, which approaches it from below, may miss "

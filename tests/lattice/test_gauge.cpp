@@ -3,6 +3,8 @@
 // positive), with the slab average and with the literal half-open cut.
 #include "lattice/bond_gauge.hpp"
 #include "lattice/elasticity_measure.hpp"
+#include "lattice/lattice_solver.hpp"
+#include "lattice/law_registry.hpp"
 #include "lattice/rollers.hpp"
 #include "lattice_test_support.hpp"
 
@@ -39,6 +41,45 @@ TEST(Gauge, ReadsTheVirialStressOfAHomogeneousCompression) {
   EXPECT_GT(slab[0], 0);
   EXPECT_NEAR(slab[0] / -virial[2], 1.0, 0.03);
   EXPECT_NEAR(plane[0] / -virial[2], 1.0, 0.06);
+}
+
+// The force one side of a plane exerts on the other is the sum of the bonded forces on the
+// particles beyond it (their forces on each other cancel in pairs). After 40 steps from random
+// velocities the field is far from affine, so the conservative shear's many-body forces differ
+// from the bonds' own shear spring forces: the `pair` gauge of a disk that takes in every cut bond
+// reads that sum to round-off (1e-12 of the largest particle force: two sums of a few hundred
+// terms of that size, each exact to ~1e-16 of them), the
+// `spring` gauge does not (its error is asserted above 1e-4, so the check has shear to see).
+TEST(Gauge, ThePairForceGaugeOfAWholePlaneIsTheForceAcrossIt) {
+  Lattice L = test::box_lattice(6, 6, 6, 1.0, 40e9, 0.2, 2680);
+  const std::size_t n = L.particle_count();
+  const double z0 = 3.1e-3;
+  const GaugeDefinition g{"plane", {3e-3, 3e-3, z0}, {0, 0, 1}, 1.0}; // 1 m: every cut bond
+  const BondGauges pair(L, {g}, 0.0, GaugeKind::plane, {}, GaugeForce::pair);
+  const BondGauges spring(L, {g}, 0.0, GaugeKind::plane, {}, GaugeForce::spring);
+  const std::vector<double> z(L.particles.position.begin(), L.particles.position.end());
+  SolverSettings s;
+  s.shear_form = ShearForm::conservative;
+  auto groups = make_bond_groups(L, {"elastic"}, {LawParameters{}});
+  Solver solver(std::move(L), std::move(groups), {}, s);
+  solver.start(test::random_velocities(n, 7));
+  for (int k = 0; k < 40; ++k)
+    solver.step();
+  double across = 0, scale = 0; // z-force on the particles above the plane
+  for (std::size_t p = 0; p < n; ++p) {
+    scale = std::max(scale, std::abs(solver.force()[3 * p + 2]));
+    if (z[3 * p + 2] > z0) across += solver.force()[3 * p + 2];
+  }
+  ASSERT_NE(solver.hstress(), nullptr);
+  std::vector<double> by_pair, by_spring;
+  pair.evaluate(solver.lattice(), solver.bond_forces(), by_pair, solver.hstress());
+  spring.evaluate(solver.lattice(), solver.bond_forces(), by_spring, solver.hstress());
+  const double area = M_PI * 1.0 * 1.0;
+  std::printf("[gauge] force across z = %.1f mm: %.6g N; pair gauge x area - that %.2g N, spring "
+              "%.6g N (largest particle force %.3g N)\n",
+              z0 * 1e3, across, by_pair[0] * area - across, by_spring[0] * area, scale);
+  EXPECT_NEAR(by_pair[0] * area, across, 1e-12 * scale);
+  EXPECT_GT(std::abs(by_spring[0] * area - across), 1e-4 * std::abs(across));
 }
 
 TEST(Gauge, RejectsAPlaneThatCutsNoBond) {

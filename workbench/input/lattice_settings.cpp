@@ -53,6 +53,14 @@ void LatticeSettings::declare(Schema& s) {
             "plane (the literal Eq. 8) or virial (particle virial of the slab's particles)",
             "\"slab\"")
       .choices = enum_choices<GaugeKind>();
+  s.declare("lattice.gauge_force", T::string, dim::none,
+            "the force of a cut bond the gauge sums: spring (the bond's own normal and shear "
+            "spring forces, the seed's Eq. 8) or pair (the force the bond's two particles exchange "
+            "in the equations of motion: with the conservative shear the multi-body shear's "
+            "H_i g_ij - H_j g_ji in place of the shear spring's force, so that a plane's gauge is "
+            "exactly the force one side exerts on the other)",
+            "\"spring\"")
+      .choices = enum_choices<GaugeForce>();
   s.declare("lattice.shear", T::string, dim::none,
             "multi-body shear force form: conservative (energy-keeping), paper (the seed's "
             "Eq. 3-4 as written) or none (the classic normal-spring lattice: nu = 1/4 whatever "
@@ -106,6 +114,7 @@ LatticeSettings LatticeSettings::parse(const ParameterTable& t,
   L.alpha_mode = enum_value<AlphaMode>(t.string("lattice.alpha"));
   L.shear_form = enum_value<ShearForm>(t.string("lattice.shear"));
   L.gauge_kind = enum_value<GaugeKind>(t.string("lattice.gauge"));
+  L.gauge_force = enum_value<GaugeForce>(t.string("lattice.gauge_force"));
   L.thresholds = enum_value<ThresholdMode>(t.string("lattice.thresholds"));
   L.fabric = enum_value<FabricMode>(t.string("lattice.fabric"));
   // The match fits the conservative form's energies; the paper's pair-applied shear has none.

@@ -77,11 +77,21 @@ template <> struct EnumNames<GaugeKind> {
       {"slab", GaugeKind::slab}, {"plane", GaugeKind::plane}, {"virial", GaugeKind::virial}};
 };
 
+/// Which force of a cut bond the gauge sums (lattice.gauge_force; bond_gauge.hpp): `spring`, the
+/// bond's own f_n n + f_s (the seed's Eq. 8), or `pair`, the force the two particles exchange in
+/// the equations of motion (with the conservative shear f_n n + H_i g_ij - H_j g_ji).
+enum class GaugeForce { spring, pair };
+template <> struct EnumNames<GaugeForce> {
+  static constexpr NamedValue<GaugeForce> values[] = {{"spring", GaugeForce::spring},
+                                                      {"pair", GaugeForce::pair}};
+};
+
 struct LatticeSettings {
   double particle_size = 1e-3; // m
   AlphaMode alpha_mode = AlphaMode::relaxed;
   ShearForm shear_form = ShearForm::conservative;
   GaugeKind gauge_kind = GaugeKind::slab;
+  GaugeForce gauge_force = GaugeForce::spring;
   ThresholdMode thresholds = ThresholdMode::displacement;
   FabricMode fabric = FabricMode::as_built;
   double dt_safety = 0.5;

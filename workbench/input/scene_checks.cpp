@@ -17,6 +17,13 @@ double smallest_dimension(const Body& b) {
 
 void refuse_impossible_scene(const Scene& s) {
   const std::string label = s.case_file.string();
+  // The coupled run weights the lattice's bonds in the overlap, and a pair force (H_i g_ij) mixes
+  // the weights of every bond at a particle, so no one weight divides it out (bond_gauge.hpp).
+  if (s.coupling && s.lattice.gauge_force == GaugeForce::pair)
+    throw InputError(fmt::format("{}: key 'lattice.gauge_force' = \"pair\": a case with "
+                                 "[coupling] weights the lattice's bonds in the overlap, which a "
+                                 "pair force cannot divide out; expected \"spring\"",
+                                 label));
   const int fi = s.body_index(s.flyer);
   if (fi >= 0) {
     const Body& f = s.bodies[static_cast<size_t>(fi)];
