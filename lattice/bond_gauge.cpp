@@ -11,6 +11,10 @@ namespace sb::lattice {
 BondGauges::BondGauges(const Lattice& L, const std::vector<GaugeDefinition>& gauges, double slab,
                        GaugeKind kind, const std::vector<double>& bond_weight, GaugeForce force) {
   if (kind == GaugeKind::plane) slab = 0;
+  // H_i mixes the weights of every bond at i, so no bond's weight divides a pair force out.
+  if (force == GaugeForce::pair && !bond_weight.empty())
+    throw InputError("lattice.gauge_force = \"pair\" cannot read a lattice whose bonds carry a "
+                     "coupling's energy weights; expected \"spring\"");
   if (kind == GaugeKind::virial && !(slab > 0))
     throw InputError("lattice.gauge = \"virial\" needs a slab of positive thickness");
   const auto& X = L.particles.position;
@@ -71,11 +75,6 @@ BondGauges::BondGauges(const Lattice& L, const std::vector<GaugeDefinition>& gau
       if (sign == 0) continue;
       const double w = bond_weight.empty() ? 1.0 : bond_weight[b];
       if (!(w > 0)) continue;
-      if (force == GaugeForce::pair && w != 1.0)
-        throw InputError(fmt::format(
-            "gauge '{}': lattice.gauge_force = \"pair\" cannot read bonds of a coupling's overlap "
-            "(bond {} has energy weight {}); use \"spring\" or a gauge outside the overlap",
-            g.name, b, w));
       bond_.push_back(static_cast<int>(b));
       if (force == GaugeForce::pair && !L.stencil.grad.empty()) { // i's row sorted by neighbour
         const auto& nbr = L.adjacency.neighbour;

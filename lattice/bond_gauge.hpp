@@ -27,8 +27,8 @@
 // (force_gather.hpp): entry (i, j) and its reverse make the pair force F_b = f_n n_b + H_i g_ij -
 // H_j g_ji on i, and every pair force is equal and opposite, so a plane's `pair` gauge over a disk
 // that takes in all its cut bonds is exactly the force one side exerts on the other (a test checks
-// it to 1e-12). With the paper's shear (f_s applied as a pair) and without shear springs the two
-// are the same.
+// it to 1e-12 of the largest particle force). With the paper's shear (f_s applied as a pair) and
+// without shear springs the two are the same.
 #pragma once
 
 #include "lattice/bond_group.hpp"
@@ -56,8 +56,8 @@ public:
   /// (energy_weights.hpp; empty: none). A weighted bond's force is that weight times the
   /// material's, so the gauge divides it out: it reads the material's stress, which the lattice
   /// and the continuum share across the overlap; bonds of weight 0 carry nothing and are skipped.
-  /// `pair` with a weighted bond among a gauge's throws InputError (H mixes the weights of every
-  /// bond at a particle, so no one weight divides it out).
+  /// `pair` with bond weights throws InputError (H mixes the weights of every bond at a particle,
+  /// so no one weight divides it out; a case with [coupling] is refused before, scene_checks.cpp).
   BondGauges(const Lattice& lattice, const std::vector<GaugeDefinition>& gauges, double slab,
              GaugeKind kind = GaugeKind::slab, const std::vector<double>& bond_weight = {},
              GaugeForce force = GaugeForce::spring);

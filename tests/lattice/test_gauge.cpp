@@ -47,9 +47,11 @@ TEST(Gauge, ReadsTheVirialStressOfAHomogeneousCompression) {
 // particles beyond it (their forces on each other cancel in pairs). After 40 steps from random
 // velocities the field is far from affine, so the conservative shear's many-body forces differ
 // from the bonds' own shear spring forces: the `pair` gauge of a disk that takes in every cut bond
-// reads that sum to round-off (1e-12 of the largest particle force: two sums of a few hundred
-// terms of that size, each exact to ~1e-16 of them), the
-// `spring` gauge does not (its error is asserted above 1e-4, so the check has shear to see).
+// reads that sum to round-off, the `spring` gauge does not. Tolerance 1e-12 of the largest
+// particle force: both sides sum a few hundred pair terms (each a few times that force at most),
+// so their round-off is ~1e-14 of it. The normal springs alone (the `pair` gauge with H = 0) and
+// the `spring` gauge must both miss by more than 1e-4 of the sum, so the shear's share is there to
+// be read (a gauge dropping or mis-signing it fails).
 TEST(Gauge, ThePairForceGaugeOfAWholePlaneIsTheForceAcrossIt) {
   Lattice L = test::box_lattice(6, 6, 6, 1.0, 40e9, 0.2, 2680);
   const std::size_t n = L.particle_count();
@@ -60,6 +62,7 @@ TEST(Gauge, ThePairForceGaugeOfAWholePlaneIsTheForceAcrossIt) {
   const std::vector<double> z(L.particles.position.begin(), L.particles.position.end());
   SolverSettings s;
   s.shear_form = ShearForm::conservative;
+  s.contact = false; // one body: only the bonds act
   auto groups = make_bond_groups(L, {"elastic"}, {LawParameters{}});
   Solver solver(std::move(L), std::move(groups), {}, s);
   solver.start(test::random_velocities(n, 7));
@@ -71,15 +74,19 @@ TEST(Gauge, ThePairForceGaugeOfAWholePlaneIsTheForceAcrossIt) {
     if (z[3 * p + 2] > z0) across += solver.force()[3 * p + 2];
   }
   ASSERT_NE(solver.hstress(), nullptr);
-  std::vector<double> by_pair, by_spring;
+  std::vector<double> by_pair, by_spring, by_normal;
+  const std::vector<double> no_shear(6 * n, 0.0);
   pair.evaluate(solver.lattice(), solver.bond_forces(), by_pair, solver.hstress());
   spring.evaluate(solver.lattice(), solver.bond_forces(), by_spring, solver.hstress());
+  pair.evaluate(solver.lattice(), solver.bond_forces(), by_normal, no_shear.data());
   const double area = M_PI * 1.0 * 1.0;
   std::printf("[gauge] force across z = %.1f mm: %.6g N; pair gauge x area - that %.2g N, spring "
-              "%.6g N (largest particle force %.3g N)\n",
-              z0 * 1e3, across, by_pair[0] * area - across, by_spring[0] * area, scale);
+              "%.6g N, normal springs alone %.6g N (largest particle force %.3g N)\n",
+              z0 * 1e3, across, by_pair[0] * area - across, by_spring[0] * area,
+              by_normal[0] * area, scale);
   EXPECT_NEAR(by_pair[0] * area, across, 1e-12 * scale);
   EXPECT_GT(std::abs(by_spring[0] * area - across), 1e-4 * std::abs(across));
+  EXPECT_GT(std::abs(by_normal[0] * area - across), 1e-4 * std::abs(across));
 }
 
 TEST(Gauge, RejectsAPlaneThatCutsNoBond) {
