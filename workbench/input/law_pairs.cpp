@@ -5,6 +5,7 @@
 #include "workbench/input/law_catalog.hpp"
 #include "workbench/input/material.hpp"
 #include "workbench/physics/hugoniot_stiffening.hpp"
+#include "workbench/reference/impedance.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -83,7 +84,7 @@ namespace {
 // The seed's ideal elasto-plastic springs (copper: beta 0) cap each spring's force, and so the
 // stress the body carries in uniaxial strain (its pressure too: a spring's yield is a volume
 // change): a flyer or target whose cap lies below the impact's elastic match flows at the impact.
-// The flyer and the body it strikes, with the acoustic match v Z_f Z_t / (Z_f + Z_t). The static
+// The flyer and the body it strikes, with their elastic impact stress. The static
 // `hydro` law only: the rate law's yield rises with the strain rate. `bond_length`: the length the
 // card's raw deformations refer to.
 void warn_capped_springs(const Scene& s, double bond_length, std::vector<std::string>& w) {
@@ -95,10 +96,11 @@ void warn_capped_springs(const Scene& s, double bond_length, std::vector<std::st
     if (b.name != s.flyer && (!target || b.z_min < target->z_min)) target = &b;
   if (!target) return;
   const auto impedance = [](const Body& b) {
-    return b.material.density * longitudinal_wave_speed(b.elastic, b.material.density);
+    return acoustic_impedance(b.material.density,
+                              longitudinal_wave_speed(b.elastic, b.material.density));
   };
-  const double zf = impedance(flyer), zt = impedance(*target);
-  const double match = s.impact_velocity * zf * zt / (zf + zt);
+  const double match =
+      elastic_impact(impedance(flyer), impedance(*target), s.impact_velocity).stress;
   for (const Body* b : {&flyer, target}) {
     if (b->lattice_law != "hydro" || b->material.law_constant("lattice.hugoniot_stress")) continue;
     double cap = 0;

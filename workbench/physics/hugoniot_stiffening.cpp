@@ -1,6 +1,7 @@
 #include "workbench/physics/hugoniot_stiffening.hpp"
 
 #include "workbench/base/error.hpp"
+#include "workbench/physics/hydro_compressive.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -96,6 +97,11 @@ HugoniotStiffening::HugoniotStiffening(const LinearHugoniot& hugoniot, BundleCon
 }
 
 namespace {
+// A spring's force (strain units) at u_c2, where its second slope starts.
+double force_at_c2(const TriLinearStrains& tri) {
+  return tri_linear_envelope(tri.c2, tri.c1, tri.c2, tri.b1, tri.b2);
+}
+
 // The shear springs' 2 B / 15 at eta: negative shear springs (B < 0, nu > 1/4) are switched off
 // once a spring near them has yielded, in the lattice (law_hydro.hpp) and in the continuum's rock
 // (law_rock.hpp); in uniaxial strain the spring along z yields first, at eta = c1.
@@ -110,7 +116,7 @@ double bundle_uniaxial_cap(const BundleConstants& bundle, const TriLinearStrains
   if (rising) return std::numeric_limits<double>::infinity();
   // Flat beyond u_c2 (or u_c1): as eta grows every spring carries its envelope's top F_top, and
   // <n_z^2> = 1/3 (the shear term is gone: B = 0, or B < 0 switched off).
-  const double top = std::isinf(tri.c2) ? tri.c1 : tri.c1 + tri.b1 * (tri.c2 - tri.c1);
+  const double top = std::isinf(tri.c2) ? tri.c1 : force_at_c2(tri);
   return bundle.A * top / 3.0;
 }
 
@@ -123,7 +129,7 @@ double bundle_uniaxial_stress(const BundleConstants& bundle, const TriLinearStra
   if (!(eta > 0)) return 0.0;
   // <n_z^2 F(eta n_z^2)> of the tri-linear F over its three pieces (closed form in mu).
   const PieceBounds m(tri, eta);
-  const double c2_force = tri.c1 + tri.b1 * (tri.c2 - tri.c1);
+  const double c2_force = force_at_c2(tri);
   const auto p3 = [](double a, double b) { return (b * b * b - a * a * a) / 3.0; };
   const auto p5 = [](double a, double b) { return (pow5(b) - pow5(a)) / 5.0; };
   // A piece no spring reaches is skipped (u_c2 may be infinite: 0 x infinity would be NaN).
