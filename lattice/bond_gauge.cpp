@@ -69,7 +69,7 @@ BondGauges::BondGauges(const Lattice& L, const std::vector<GaugeDefinition>& gau
       else
         fraction = (lo <= 0 && hi > 0) ? 1.0 : 0.0;
       if (fraction <= 0) continue;
-      const double* nb = L.bonds.normal(b);
+      const auto nb = L.bonds.normal(b);
       const double dot = nb[0] * n[0] + nb[1] * n[1] + nb[2] * n[2];
       const double sign = dot > 0 ? 1.0 : (dot < 0 ? -1.0 : 0.0); // Eq. 9
       if (sign == 0) continue;
@@ -109,7 +109,7 @@ void BondGauges::evaluate(const Lattice& L, const BondForces& f, std::vector<dou
     double sum = 0;
     for (std::size_t q = row_[g]; q < row_[g + 1]; ++q) {
       const int b = bond_[q];
-      const double* nb = L.bonds.normal(b);
+      const auto nb = L.bonds.normal(b);
       const double* fs = f.fs(b);
       double Fn = f.fn(b) * (nb[0] * n[0] + nb[1] * n[1] + nb[2] * n[2]);
       if (pair) { // n . (H_i g_ij - H_j g_ji), H stored as (xx yy zz yz xz xy)

@@ -146,7 +146,7 @@ protected:
 /// load those again for every bond.
 struct BondArrays {
   const int *i, *j;
-  const double *geometry, *kn, *ks;
+  const BondScalar *geometry, *kn, *ks;
   const float* threshold_factor; // null: every factor 1
   const double *u, *strain;
   double time, dt;
@@ -361,7 +361,7 @@ private:
     const BondArrays A = BondArrays::of(in);
     const int* bi = A.i;
     const int* bj = A.j;
-    const double* ks = A.ks;
+    const BondScalar* ks = A.ks;
     const LawParameters p = params_; // a local: no store of the sweep can alias it (one copy,
     // with its shared_ptr's count, per segment: a few per step)
     // The group's histories (state_for()'s, as a local pointer; null for a stateless law).
@@ -387,7 +387,7 @@ private:
         if (!list && k + kPrefetch < k1) prefetch_particle<Form>(in, out, bj[k + kPrefetch]);
         if (j >= owned_end) continue;
         const v4d uj = load3(A.u + 3 * j);
-        const double* g = A.geometry + 4 * b; // n, l
+        const BondScalar* g = A.geometry + 4 * b; // n, l
         const v4d n = load3(g);
         v4d s = splat(0.0);
         BondDeformation d = with_shear ? bond_deformation(A, b, ui, uj, n, s)

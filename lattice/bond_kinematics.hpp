@@ -5,6 +5,8 @@
 // this F_b is what the stress gauge (Eq. 8) and the bond-virial stress sum.
 #pragma once
 
+#include <array>
+
 #include "lattice/vec4.hpp"
 
 namespace sb::lattice {
@@ -17,8 +19,8 @@ SB_INLINE double normal_deformation(v4d ui, v4d uj, v4d n) {
   return dot3(uj - ui, n);
 }
 [[gnu::always_inline]] inline double normal_deformation(const double* u, int i, int j,
-                                                        const double* n) {
-  return normal_deformation(load3(u + 3 * i), load3(u + 3 * j), load3(n));
+                                                        const std::array<double, 3>& n) {
+  return normal_deformation(load3(u + 3 * i), load3(u + 3 * j), load3(n.data()));
 }
 
 /// s = l (eps n - (n . eps n) n) for eps the mean of the two strains (6 values xx yy zz yz xz xy).

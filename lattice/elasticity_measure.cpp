@@ -16,7 +16,7 @@ SymTensor bond_virial_stress(const Lattice& L, const BondForces& f,
     volume += L.particles.volume[p];
     for (int q = A.row[p]; q < A.row[p + 1]; ++q) {
       const int b = A.bond[q];
-      const double* n = L.bonds.normal(b);
+      const auto n = L.bonds.normal(b);
       const double* fs = f.fs(b);
       const double F[3] = {f.fn(b) * n[0] + fs[0], f.fn(b) * n[1] + fs[1], f.fn(b) * n[2] + fs[2]};
       const double h = 0.5 * L.bonds.length(b);

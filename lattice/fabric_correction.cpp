@@ -22,7 +22,7 @@ std::array<double, 3> axis_sums(const Lattice& L, int body, bool weighted,
     if (B.body[b] != body) continue;
     const double share = inside.empty() ? 1.0 : 0.5 * (inside[B.i[b]] + inside[B.j[b]]);
     if (share == 0) continue;
-    const double* n = B.normal(b);
+    const auto n = B.normal(b);
     const double l = B.length(b), h = weighted ? p2(n[2]) : 1.0;
     for (int k = 0; k < 3; ++k) {
       const double n2 = n[k] * n[k], n4 = n2 * n2;

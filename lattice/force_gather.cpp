@@ -16,8 +16,8 @@ void linear_normal_spring_forces(const Lattice& L, const double* u, double* forc
   // t > 0 adds into its own slice of `scratch`; the slices are summed at the end.
   const int* bi = L.bonds.i.data();
   const int* bj = L.bonds.j.data();
-  const double* geo = L.bonds.geometry.data(); // n, l
-  const double* kn = L.bonds.kn.data();
+  const BondScalar* geo = L.bonds.geometry.data(); // n, l
+  const BondScalar* kn = L.bonds.kn.data();
   const long nb = static_cast<long>(L.bond_count());
   const std::size_t n3 = 3 * L.particle_count();
   const int nt = std::max(1, threads);
@@ -36,7 +36,7 @@ void linear_normal_spring_forces(const Lattice& L, const double* u, double* forc
       const double ui0 = u[3 * i], ui1 = u[3 * i + 1], ui2 = u[3 * i + 2];
       double Fi0 = 0, Fi1 = 0, Fi2 = 0;
       for (; b < b1 && bi[b] == i; ++b) {
-        const double* g = geo + 4 * b;
+        const BondScalar* g = geo + 4 * b;
         const double* uj = u + 3 * bj[b];
         const double fn =
             kn[b] * ((uj[0] - ui0) * g[0] + (uj[1] - ui1) * g[1] + (uj[2] - ui2) * g[2]);

@@ -9,6 +9,7 @@
 // memory); bonds are (i < j) sorted by their governing body (one law group each), then by i, j.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -27,17 +28,27 @@ struct Particles {
   std::size_t size() const { return mass.size(); }
 };
 
+/// The bonds' geometry and stiffnesses are stored in single precision and every sum over them is
+/// taken in double (the kernels widen each value as they load it). It takes 24 of a bond's 60 B
+/// and as much of the bond sweep's streamed traffic; the model is the one these values define
+/// (a force and its energy use the same n, l, k_n, k_s), |n| = 1 to ~1e-7.
+using BondScalar = float;
+
 struct Bonds {
-  std::vector<int> i, j;        // particles, i < j
-  std::vector<double> geometry; // per bond n (unit vector from i to j, reference) and length l, m
-  std::vector<double> kn, ks;   // normal and shear spring stiffness (Eq. 5-6), N/m
-  std::vector<int> body;        // body whose law governs the bond
+  std::vector<int> i, j;            // particles, i < j
+  std::vector<BondScalar> geometry; // per bond n (unit vector from i to j, reference), length l, m
+  std::vector<BondScalar> kn, ks;   // normal and shear spring stiffness (Eq. 5-6), N/m
+  std::vector<int> body;            // body whose law governs the bond
   // lattice.thresholds = "equalized": per bond the factor on its normal thresholds
   // (threshold_equalization.hpp); empty otherwise (every factor 1).
   std::vector<float> threshold_factor;
 
   std::size_t size() const { return i.size(); }
-  const double* normal(std::size_t b) const { return &geometry[4 * b]; }
+  /// n of bond b, widened to double.
+  std::array<double, 3> normal(std::size_t b) const {
+    const BondScalar* g = &geometry[4 * b];
+    return {g[0], g[1], g[2]};
+  }
   double length(std::size_t b) const { return geometry[4 * b + 3]; }
 };
 

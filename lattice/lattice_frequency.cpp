@@ -73,7 +73,7 @@ double measured_omega_max(Lattice& lattice, ShearForm form,
     throw std::logic_error("measured_omega_max: the paper shear form's stiffness is not symmetric");
   const bool scaled =
       std::any_of(tangent_factor.begin(), tangent_factor.end(), [](double t) { return t != 1.0; });
-  std::vector<double> kn; // the springs at their largest tangent, for the measurement only
+  std::vector<BondScalar> kn; // the springs at their largest tangent, for the measurement only
   if (scaled) {
     kn = lattice.bonds.kn;
     for (std::size_t b = 0; b < lattice.bond_count(); ++b)

@@ -171,7 +171,7 @@ LinearSpringNetwork::LinearSpringNetwork(const Lattice& L, int block, bool allow
         const long b = by_row[q];
         j_.push_back(L.bonds.j[b]);
         top = std::max<long>(top, L.bonds.j[b] + 1);
-        const double s = std::sqrt(L.bonds.kn[b]);
+        const double s = std::sqrt(static_cast<double>(L.bonds.kn[b]));
         for (int a = 0; a < 3; ++a)
           w_.push_back(s * L.bonds.geometry[4 * b + a]);
       }

@@ -109,7 +109,7 @@ PatchStiffness patch_stiffness(const Lattice& L, const std::vector<unsigned char
   std::vector<std::array<double, 4>> value; // delta, s per column
   for (const int b : bonds) {
     const int i = L.bonds.i[b], j = L.bonds.j[b];
-    const double* nb = L.bonds.normal(b);
+    const auto nb = L.bonds.normal(b);
     const double l = L.bonds.length(b), kn = L.bonds.kn[b], ks = L.bonds.ks[b];
     const int si = s_index[i], sj = s_index[j];
     cols.clear();
@@ -128,7 +128,7 @@ PatchStiffness patch_stiffness(const Lattice& L, const std::vector<unsigned char
       value[k][0] = ni + nj;
       const double* ei = si >= 0 ? &eps[(si * n + c) * 6] : zero;
       const double* ej = sj >= 0 ? &eps[(sj * n + c) * 6] : zero;
-      shear_deformation(ei, ej, nb, l, &value[k][1]);
+      shear_deformation(ei, ej, nb.data(), l, &value[k][1]);
     }
     for (std::size_t a = 0; a < cols.size(); ++a)
       for (std::size_t c = 0; c < cols.size(); ++c)

@@ -99,9 +99,9 @@ std::array<double, 2> card_energies(double E, double nu, double e, double V) {
 
 Lattice with_factors(const Lattice& base, double fn, double fs) {
   Lattice L = base;
-  for (double& k : L.bonds.kn)
+  for (BondScalar& k : L.bonds.kn)
     k *= fn;
-  for (double& k : L.bonds.ks)
+  for (BondScalar& k : L.bonds.ks)
     k *= fs;
   return L;
 }

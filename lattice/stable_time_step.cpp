@@ -27,7 +27,7 @@ Block strain_block(const StencilScalar* g, const double* n, double l) {
 // Row sums of a c n n^T coupling along bond b (a normal spring c = k, a dashpot c = c_b): 2 c
 // |n_a| |n|_1 on each end's three rows (the diagonal block and the off-diagonal one).
 void add_axial_rows(const Bonds& B, std::size_t b, double c, double* rows) {
-  const double* nb = B.normal(b);
+  const auto nb = B.normal(b);
   const double n1 = std::abs(nb[0]) + std::abs(nb[1]) + std::abs(nb[2]);
   for (int a = 0; a < 3; ++a) {
     const double r = 2.0 * c * std::abs(nb[a]) * n1;
@@ -47,7 +47,7 @@ void add_bond_rows(const Lattice& L, ShearForm form, const std::vector<double>& 
   std::vector<int> support;
   std::vector<Block> blocks;
   for (std::size_t b = b0; b < b1; ++b) {
-    const double* nb = B.normal(b);
+    const auto nb = B.normal(b);
     const double t = tangent_factor.empty() ? 1.0 : tangent_factor[B.body[b]];
     add_axial_rows(B, b, t * B.kn[b], rows);
     const double ks = std::abs(B.ks[b]);
@@ -67,7 +67,7 @@ void add_bond_rows(const Lattice& L, ShearForm form, const std::vector<double>& 
     };
     for (int end : {B.i[b], B.j[b]})
       for (int q = A.row[end]; q < A.row[end + 1]; ++q) {
-        const Block blk = strain_block(g + 3 * q, nb, B.length(b));
+        const Block blk = strain_block(g + 3 * q, nb.data(), B.length(b));
         add(A.neighbour[q], blk, 1.0);
         add(end, blk, -1.0);
       }

@@ -118,7 +118,7 @@ SurfaceContact::SurfaceContact(const Lattice& L, double factor) : L_(L), factor_
     const double* np = &slave_normal_[3 * s];
     for (int q = L.adjacency.row[p]; q < L.adjacency.row[p + 1]; ++q) {
       const int b = L.adjacency.bond[q];
-      const double* nb = L.bonds.normal(static_cast<std::size_t>(b));
+      const auto nb = L.bonds.normal(static_cast<std::size_t>(b));
       const double c = nb[0] * np[0] + nb[1] * np[1] + nb[2] * np[2];
       normal_k_[surface_row_[p]] += L.bonds.kn[b] * c * c;
     }

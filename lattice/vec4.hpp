@@ -31,6 +31,10 @@ SB_INLINE void store4(double* p, v4d v) {
 SB_INLINE v4d load3(const double* p) {
   return v4d{p[0], p[1], p[2], 0.0};
 }
+/// The same from single precision (the bonds' stored geometry), each value widened exactly.
+SB_INLINE v4d load3(const float* p) {
+  return v4d{p[0], p[1], p[2], 0.0};
+}
 SB_INLINE v4d splat(double x) {
   return v4d{x, x, x, x};
 }

@@ -41,8 +41,10 @@ TEST(EnergyWeights, AWeightedLatticeKeepsItsEnergy) {
 
 // A uniform weight c scales every spring and every mass by c: the accelerations, the time step
 // and so the motion are those of the unweighted lattice, and every energy is c times its own.
+// c is a power of two so that the single-precision stiffnesses (lattice.hpp's BondScalar) scale
+// exactly: any other c rounds each k to float again (~6e-8), and the motions would differ by that.
 TEST(EnergyWeights, AUniformWeightScalesTheEnergyAndKeepsTheMotion) {
-  const double c = 0.3;
+  const double c = 0.25;
   Lattice weighted = test::box_lattice(6, 6, 6, 1.0, 40e9, 0.2, 2680);
   Lattice plain = weighted;
   apply_energy_weights(weighted, [&](const Vec3&) { return c; });

@@ -58,7 +58,7 @@ TEST(FabricCorrection, LeavesABodyThatWouldNeedALargeFactorAsBuilt) {
   Lattice L = test::box_lattice(12, 12, 12, 1.0, kE, 0.2, kRho, AlphaMode::local);
   for (std::size_t b = 0; b < L.bond_count(); ++b)
     L.bonds.kn[b] *= 1 + 20 * std::pow(L.bonds.normal(b)[2], 8);
-  const std::vector<double> kn = L.bonds.kn;
+  const auto kn = L.bonds.kn;
   const std::vector<FabricCorrection> f = correct_axial_fabric(L);
   ASSERT_EQ(f.size(), 1u);
   EXPECT_TRUE(f[0].refused);

@@ -50,14 +50,14 @@ TEST(MeasuredTimeStep, LanczosFindsTheHighestFrequencyOfTheAssembledStiffness) {
   }
   // The laws' largest tangent: every k_n times 2 is what the measurement must see.
   Lattice stiff = L;
-  for (double& k : stiff.bonds.kn)
+  for (auto& k : stiff.bonds.kn)
     k *= 2.0;
   const double exact = test::dense_omega_max(stiff, ShearForm::conservative);
   EXPECT_NEAR(measured_omega_max(L, ShearForm::conservative, {2.0}, 1, 120), exact, 1e-8 * exact);
   EXPECT_THROW(measured_omega_max(L, ShearForm::paper, {1.0}, 1), std::logic_error);
   // Per body: two blocks, the second's k_n x 3; the lattice's own k_n come back bit for bit.
   Lattice blocks = test::colliding_blocks(0.5, 0.0).lattice;
-  const std::vector<double> kn = blocks.bonds.kn;
+  const auto kn = blocks.bonds.kn;
   Lattice stiff_b = blocks;
   for (std::size_t b = 0; b < stiff_b.bond_count(); ++b)
     if (stiff_b.bonds.body[b] == 1) stiff_b.bonds.kn[b] *= 3.0;
@@ -110,8 +110,10 @@ TEST(MeasuredTimeStep, TheStepIsTheSchemesStabilityLimit) {
               stable, unstable);
   // Leapfrog keeps 1/2 m v_{n-1/2}.v_{n+1/2} + W of a linear system exactly (round-off only).
   EXPECT_NEAR(stable, 1.0, 1e-9);
-  // Beyond the limit the top mode grows by about 1.9 per step (omega dt = 2.1).
-  EXPECT_GT(unstable, 1e6);
+  // Beyond the limit the top mode grows by about 1.9 per step (omega dt = 2.1). It flips sign
+  // every step, so its m v_{n-1/2}.v_{n+1/2} is negative and the sum with W may have either sign:
+  // the growth is in the magnitude.
+  EXPECT_GT(std::abs(unstable), 1e6);
 }
 
 // Two blocks that collide: the contact's rows lower the measured step as they do the bound's,

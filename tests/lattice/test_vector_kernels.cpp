@@ -107,7 +107,7 @@ TEST(VectorKernels, BondSweepIsTheScalarFormulas) {
     double Fi[3] = {0, 0, 0}, Hi[6] = {0, 0, 0, 0, 0, 0};
     for (; b < nb && B.i[b] == i; ++b) {
       const int j = B.j[b];
-      const double* n3 = B.normal(b);
+      const auto n3 = B.normal(b);
       const double l = B.length(b);
       const double* ei = &e[6 * i];
       const double* ej = &e[6 * j];
