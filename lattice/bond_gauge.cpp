@@ -97,7 +97,7 @@ BondGauges::BondGauges(const Lattice& L, const std::vector<GaugeDefinition>& gau
 void BondGauges::evaluate(const Lattice& L, const BondForces& f, std::vector<double>& out,
                           const double* H) const {
   out.resize(names_.size());
-  const bool pair = H != nullptr && !entry_.empty();
+  const bool pair = force_read(H) == GaugeForce::pair;
   for (std::size_t g = 0; g < names_.size(); ++g) {
     const double* n = &normal_[3 * g];
     const auto n_dot_Hg = [n](const double* t, const StencilScalar* v) {

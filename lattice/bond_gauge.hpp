@@ -73,6 +73,12 @@ public:
   /// null (null: no conservative shear, and the pair force is the spring's).
   void evaluate(const Lattice& lattice, const BondForces& forces, std::vector<double>& out,
                 const double* hstress = nullptr) const;
+  /// The force evaluate() reads with this `hstress`: `pair` only where it was asked for and there
+  /// is a conservative shear (a stencil and H), else `spring` (the same force there). The summary
+  /// reports this, not the asked value.
+  GaugeForce force_read(const double* hstress) const {
+    return hstress != nullptr && !entry_.empty() ? GaugeForce::pair : GaugeForce::spring;
+  }
 
 private:
   std::vector<std::string> names_;

@@ -191,7 +191,7 @@ struct BondArrays {
                                                                v4d& s) {
   const BondArrays A = BondArrays::of(in);
   const v4d ui = load3(in.u + 3 * A.i[b]), uj = load3(in.u + 3 * A.j[b]);
-  const v4d n = load3(A.geometry + 4 * b);
+  const v4d n = load3_of4(A.geometry + 4 * b);
   s = splat(0.0);
   return in.strain ? bond_deformation(A, b, ui, uj, n, s)
                    : normal_only_deformation(A, b, ui, uj, n);
@@ -388,7 +388,7 @@ private:
         if (j >= owned_end) continue;
         const v4d uj = load3(A.u + 3 * j);
         const BondScalar* g = A.geometry + 4 * b; // n, l
-        const v4d n = load3(g);
+        const v4d n = load3_of4(g);
         v4d s = splat(0.0);
         BondDeformation d = with_shear ? bond_deformation(A, b, ui, uj, n, s)
                                        : normal_only_deformation(A, b, ui, uj, n);

@@ -174,7 +174,7 @@ nlohmann::json LatticeModel::summary(double loop_seconds) const {
     gauge_setup.push_back({{"name", gauges_->names()[g]},
                            {"bonds_cut", gauges_->bonds_cut(g)},
                            {"kind", enum_name(scene_.lattice.gauge_kind)},
-                           {"force", enum_name(scene_.lattice.gauge_force)},
+                           {"force", enum_name(gauges_->force_read(solver.hstress()))},
                            {"slab_m", gauge_slab_}});
   s["gauge_setup"] = gauge_setup;
   return s;

@@ -31,9 +31,14 @@ SB_INLINE void store4(double* p, v4d v) {
 SB_INLINE v4d load3(const double* p) {
   return v4d{p[0], p[1], p[2], 0.0};
 }
-/// The same from single precision (the bonds' stored geometry), each value widened exactly.
-SB_INLINE v4d load3(const float* p) {
-  return v4d{p[0], p[1], p[2], 0.0};
+/// (p[0], p[1], p[2], 0) from a record of 4 floats (a bond's n and l, lattice.hpp): one 4-wide
+/// load and widening, each value exact in double; reads p[3] and drops it.
+SB_INLINE v4d load3_of4(const float* p) {
+  using v4f = float __attribute__((vector_size(16)));
+  v4f f;
+  std::memcpy(&f, p, sizeof f);
+  const v4d d = __builtin_convertvector(f, v4d);
+  return __builtin_shuffle(d, v4d{0.0, 0.0, 0.0, 0.0}, v4l{0, 1, 2, 4});
 }
 SB_INLINE v4d splat(double x) {
   return v4d{x, x, x, x};

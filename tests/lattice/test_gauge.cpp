@@ -74,6 +74,10 @@ TEST(Gauge, ThePairForceGaugeOfAWholePlaneIsTheForceAcrossIt) {
     if (z[3 * p + 2] > z0) across += solver.force()[3 * p + 2];
   }
   ASSERT_NE(solver.hstress(), nullptr);
+  // What the summary reports: pair where asked and there is an H, spring otherwise.
+  EXPECT_EQ(pair.force_read(solver.hstress()), GaugeForce::pair);
+  EXPECT_EQ(pair.force_read(nullptr), GaugeForce::spring);
+  EXPECT_EQ(spring.force_read(solver.hstress()), GaugeForce::spring);
   std::vector<double> by_pair, by_spring, by_normal;
   const std::vector<double> no_shear(6 * n, 0.0);
   pair.evaluate(solver.lattice(), solver.bond_forces(), by_pair, solver.hstress());
