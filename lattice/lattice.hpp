@@ -29,9 +29,10 @@ struct Particles {
 };
 
 /// The bonds' geometry and stiffnesses are stored in single precision and every sum over them is
-/// taken in double (the kernels widen each value as they load it). It takes 24 of a bond's 60 B
-/// and as much of the bond sweep's streamed traffic; the model is the one these values define
-/// (a force and its energy use the same n, l, k_n, k_s), |n| = 1 to ~1e-7.
+/// taken in double (the kernels widen each value as they load it): a bond (i, j, body, n, l, k_n,
+/// k_s) takes 36 B instead of 60, and the bond sweep streams as much less. The model is the one
+/// these values define (a force and its energy use the same n, l, k_n, k_s); |n| = 1 to ~1e-7.
+/// Not a switch: vec4.hpp's load3_of4 and test_single_precision_bonds.cpp assume float.
 using BondScalar = float;
 
 struct Bonds {

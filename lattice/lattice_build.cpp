@@ -232,13 +232,16 @@ void assign_spring_stiffness(const EdgeBonds& e, const std::vector<BodyElastic>&
       own[B.body[b]] = 1.0;
     }
     const double alpha_bond = 0.5 * (e.alpha_particle[B.i[b]] + e.alpha_particle[B.j[b]]);
+    double kn = B.kn[b], ks = B.ks[b]; // summed in double, stored (rounded) once
     for (int body = 0; body < nbody; ++body) {
       if (w[body] == 0) continue;
       const double al = alpha == AlphaMode::global ? body_alpha[body] : alpha_bond;
       const SpringStiffness k = spring_stiffness(bodies[body].E, bodies[body].nu, al);
-      B.kn[b] += w[body] * (bodies[body].kn_factor * k.kn);
-      B.ks[b] += w[body] * (bodies[body].ks_factor * k.ks);
+      kn += w[body] * (bodies[body].kn_factor * k.kn);
+      ks += w[body] * (bodies[body].ks_factor * k.ks);
     }
+    B.kn[b] = static_cast<BondScalar>(kn);
+    B.ks[b] = static_cast<BondScalar>(ks);
   }
 }
 

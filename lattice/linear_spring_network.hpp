@@ -8,7 +8,8 @@
 // Why a layout of its own (measured in bench/normal_spring_layouts on the headline lattice):
 //  - a particle's u and f share one 64-byte record (u x y z 0 | f x y z 0): a bond's read of
 //    u_j and update of f_j touch one cache line, and one 4-wide SIMD load each;
-//  - a bond streams 28 bytes (j, w) instead of 48 (i, j, n, l, k_n);
+//  - a bond streams 28 bytes (j, w) instead of 48 (i, j, n, l, k_n; measured with the bonds in
+//    double, before lattice.hpp's float BondScalar: the fused pass now streams 28 too);
 //  - the bonds of a particle (its row) have 1..~15 entries, and the branch at the end of each
 //    row mispredicts about once per 6.6 bonds: within blocks of `block` particles the rows are
 //    taken in order of length, and each length has its own fully unrolled loop;

@@ -287,11 +287,15 @@ TEST(Cli, ShearNoneIsTheNormalSpringLatticeAndCheckSaysItsPoissonRatio) {
   EXPECT_NE(r.out.find("nu 0.250 (card 0.310)", flyer), std::string::npos) << r.out;
 
   const fs::path out = sb::test::fresh_dir("cli", "shear-none");
+  // (gauge_force "pair" asked: without shear springs the gauge reads the spring force, and the
+  // summary names the force it read.)
   const Result run = shockbench("run " + bar + " --method lattice --quiet --set " +
-                                "'lattice.shear=\"none\"' --out " + out.string());
+                                "'lattice.shear=\"none\"' --set 'lattice.gauge_force=\"pair\"' " +
+                                "--out " + out.string());
   ASSERT_EQ(run.code, 0) << run.out;
   const auto s = sb::test::read_json(out / "summary.json")["methods"]["lattice"];
   EXPECT_EQ(s["shear_form"], "none");
+  EXPECT_EQ(s["gauge_setup"][0]["force"], "spring");
   // Every law elastic and no shear springs: an elastic impact keeps its energy (1 %, the
   // stability map's bound for the schemes).
   EXPECT_LT(std::abs(s["energy"]["balance_error"].get<double>()), 0.01);

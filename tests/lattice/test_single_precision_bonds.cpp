@@ -6,16 +6,20 @@
 //  - the normal-spring forces of the solver's pass (which widens each stored value) against the
 //    same forces summed here in double with n and l taken from the positions: per particle the two
 //    differ by at most the rounding of n (each component 2^-24 relative, entering both the
-//    deformation and the direction) summed over its bonds.
-// (Energy conservation to 1e-9 over hundreds of steps, test_measured_time_step.cpp and
-// test_energy_weights.cpp, is what shows the sums are taken in double: float sums drift ~1e-7.)
+//    deformation and the direction) summed over its bonds. That bound would also admit a float
+//    accumulator: what shows the sums are double is the solver's energy conservation to 1e-9
+//    over hundreds of steps (test_measured_time_step.cpp; float sums drift ~1e-7).
+// The stiffnesses are not checked here: the lattice keeps no double k to compare with (each k is
+// the calibration's double rounded once, lattice_build.cpp).
 #include "lattice/force_gather.hpp"
 #include "lattice/lattice_build.hpp"
 #include "lattice_test_support.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 namespace sb::lattice {
@@ -36,7 +40,7 @@ Lattice jittered_box() {
 TEST(SinglePrecisionBonds, TheStoredGeometryIsTheDoubleGeometryRoundedOnce) {
   const Lattice L = jittered_box();
   const std::vector<double>& X = L.particles.position;
-  int off_axis = 0; // components that a float cannot hold exactly (so the test sees a rounding)
+  int off_axis = 0; // components a float cannot hold exactly (so the test sees roundings)
   for (std::size_t b = 0; b < L.bond_count(); ++b) {
     const int i = L.bonds.i[b], j = L.bonds.j[b];
     double d[3], l2 = 0;
@@ -53,7 +57,7 @@ TEST(SinglePrecisionBonds, TheStoredGeometryIsTheDoubleGeometryRoundedOnce) {
       off_axis += n[a] != exact;
     }
   }
-  EXPECT_GT(off_axis, static_cast<int>(L.bond_count())); // most components were rounded
+  EXPECT_GT(off_axis, static_cast<int>(L.bond_count())); // over a third of them were rounded
 }
 
 TEST(SinglePrecisionBonds, TheForcesAreTheDoubleForcesToTheRoundingOfTheNormals) {
