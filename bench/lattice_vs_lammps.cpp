@@ -267,13 +267,9 @@ int main(int argc, char** argv) {
     std::fprintf(f, "\nBond Coeffs # harmonic: K = k_n/2, r0 = l\n\n");
     // r0 from the double positions (the stored l is float): LAMMPS's springs start unstressed.
     const auto& X = L.particles.position;
-    for (std::size_t b = 0; b < nb; ++b) {
-      double l2 = 0;
-      for (int a = 0; a < 3; ++a)
-        l2 += (X[3 * L.bonds.j[b] + a] - X[3 * L.bonds.i[b] + a]) *
-              (X[3 * L.bonds.j[b] + a] - X[3 * L.bonds.i[b] + a]);
-      std::fprintf(f, "%zu %.17g %.17g\n", b + 1, 0.5 * L.bonds.kn[b], std::sqrt(l2));
-    }
+    for (std::size_t b = 0; b < nb; ++b)
+      std::fprintf(f, "%zu %.17g %.17g\n", b + 1, 0.5 * L.bonds.kn[b],
+                   reference_bond(X, L.bonds.i[b], L.bonds.j[b]).l);
     std::fprintf(f, "\nAtoms # hybrid\n\n");
     for (std::size_t p = 0; p < n; ++p)
       std::fprintf(f, "%zu 1 %.17g %.17g %.17g %d 0 %.17g\n", p + 1, X[3 * p], X[3 * p + 1],

@@ -1,5 +1,7 @@
 #include "lattice/bond_gauge.hpp"
 
+#include "lattice/vec4.hpp"
+
 #include "workbench/base/error.hpp"
 
 #include <algorithm>
@@ -100,11 +102,11 @@ void BondGauges::evaluate(const Lattice& L, const BondForces& f, std::vector<dou
   const bool pair = force_read(H) == GaugeForce::pair;
   for (std::size_t g = 0; g < names_.size(); ++g) {
     const double* n = &normal_[3 * g];
-    const auto n_dot_Hg = [n](const double* t, const StencilScalar* v) {
-      const double x = t[0] * v[0] + t[5] * v[1] + t[4] * v[2];
-      const double y = t[5] * v[0] + t[1] * v[1] + t[3] * v[2];
-      const double z = t[4] * v[0] + t[3] * v[1] + t[2] * v[2];
-      return x * n[0] + y * n[1] + z * n[2];
+    const v4d nv = load3(n);
+    const auto n_dot_Hg = [nv](const double* t, const StencilScalar* v) { // n . (H v)
+      v4d c0, c1, c2;
+      sym_columns(t, c0, c1, c2);
+      return dot3((c0 * splat(v[0]) + c1 * splat(v[1])) + c2 * splat(v[2]), nv);
     };
     double sum = 0;
     for (std::size_t q = row_[g]; q < row_[g + 1]; ++q) {

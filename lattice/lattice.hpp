@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -27,6 +28,23 @@ struct Particles {
 
   std::size_t size() const { return mass.size(); }
 };
+
+/// The bond from particle i to j in double from reference positions X (3 per particle): d = X_j -
+/// X_i and l = |d|; the stored n and l are d / l and l rounded to BondScalar.
+struct ReferenceBond {
+  std::array<double, 3> d;
+  double l;
+};
+inline ReferenceBond reference_bond(const std::vector<double>& X, int i, int j) {
+  ReferenceBond r{};
+  double l2 = 0;
+  for (int c = 0; c < 3; ++c) {
+    r.d[c] = X[3 * j + c] - X[3 * i + c];
+    l2 += r.d[c] * r.d[c];
+  }
+  r.l = std::sqrt(l2);
+  return r;
+}
 
 /// The bonds' geometry and stiffnesses are stored in single precision and every sum over them is
 /// taken in double (the kernels widen each value as they load it): a bond (i, j, body, n, l, k_n,

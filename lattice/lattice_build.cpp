@@ -193,12 +193,7 @@ EdgeBonds add_bonds_from_edges(const TetsAroundParticles& T, const std::vector<i
         for (double s : share)
           e.mixed_share.push_back(s / total);
       }
-      double d[3], l2 = 0;
-      for (int c = 0; c < 3; ++c) {
-        d[c] = P.position[3 * j + c] - P.position[3 * a + c];
-        l2 += d[c] * d[c];
-      }
-      const double l = std::sqrt(l2);
+      const auto [d, l] = reference_bond(P.position, a, j);
       B.i.push_back(a);
       B.j.push_back(j);
       for (int c = 0; c < 3; ++c)

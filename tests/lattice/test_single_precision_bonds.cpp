@@ -42,13 +42,7 @@ TEST(SinglePrecisionBonds, TheStoredGeometryIsTheDoubleGeometryRoundedOnce) {
   const std::vector<double>& X = L.particles.position;
   int off_axis = 0; // components a float cannot hold exactly (so the test sees roundings)
   for (std::size_t b = 0; b < L.bond_count(); ++b) {
-    const int i = L.bonds.i[b], j = L.bonds.j[b];
-    double d[3], l2 = 0;
-    for (int a = 0; a < 3; ++a) {
-      d[a] = X[3 * j + a] - X[3 * i + a];
-      l2 += d[a] * d[a];
-    }
-    const double l = std::sqrt(l2);
+    const auto [d, l] = reference_bond(X, L.bonds.i[b], L.bonds.j[b]);
     ASSERT_LE(std::abs(L.bonds.length(b) - l), kFloatRounding * l) << "bond " << b;
     const auto n = L.bonds.normal(b);
     for (int a = 0; a < 3; ++a) {
@@ -72,12 +66,8 @@ TEST(SinglePrecisionBonds, TheForcesAreTheDoubleForcesToTheRoundingOfTheNormals)
   std::vector<double> exact(n3, 0.0), bound(n3 / 3, 0.0);
   for (std::size_t b = 0; b < L.bond_count(); ++b) {
     const int i = L.bonds.i[b], j = L.bonds.j[b];
-    double d[3], l2 = 0, delta = 0, du = 0;
-    for (int a = 0; a < 3; ++a) {
-      d[a] = X[3 * j + a] - X[3 * i + a];
-      l2 += d[a] * d[a];
-    }
-    const double l = std::sqrt(l2);
+    const auto [d, l] = reference_bond(X, i, j);
+    double delta = 0, du = 0;
     for (int a = 0; a < 3; ++a) {
       delta += (u[3 * j + a] - u[3 * i + a]) * d[a] / l;
       du += std::abs(u[3 * j + a] - u[3 * i + a]);
